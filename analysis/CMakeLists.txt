@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: GPL-2.0-only
+# bondgran-analyze: library `bga` (analysis/lib/*.cpp, globbed so that every
+# engineer's sources there are picked up) and the thin front end analysis/cli/main.cpp.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.0 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+
+file(GLOB BGA_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
+add_library(bga STATIC ${BGA_LIB_SOURCES})
+target_include_directories(bga PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+target_compile_features(bga PUBLIC cxx_std_17)
+target_compile_definitions(bga PUBLIC
+  BGA_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
+  BGA_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bga PUBLIC CGAL::CGAL Eigen3::Eigen ZLIB::ZLIB)
+
+add_executable(bondgran-analyze ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+target_link_libraries(bondgran-analyze PRIVATE bga)
+set_target_properties(bondgran-analyze PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Replay driver for the fuzz harness (plain main(), any compiler): runs the harness
+# over files/directories given on the command line; used by a ctest on the seed corpus.
+add_executable(bga_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_dump_reader.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(bga_fuzz_replay PRIVATE bga)
+
+# libFuzzer build (needs clang with libclang-rt: Debian clang-14 + libclang-rt-14-dev).
+# Off by default; the harness can also be built standalone, see analysis/README.md.
+option(BGA_BUILD_FUZZ "Build the libFuzzer harness for the dump reader (needs clang)" OFF)
+if(BGA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Benchmark helper (not a test): generator of large synthetic dumps.
+add_executable(bga_bench_gen ${CMAKE_SOURCE_DIR}/bench/analysis/gen_dump.cpp)
+target_link_libraries(bga_bench_gen PRIVATE bga)
+
+if(BONDGRAN_BUILD_TESTS AND TARGET GTest::gtest_main)
+  include(GoogleTest)
+  find_program(BGA_LMP_EXECUTABLE NAMES lmp lmp_serial PATHS /usr/bin)
+  set(BGA_TESTWORK ${CMAKE_CURRENT_BINARY_DIR}/testwork)
+  file(GLOB BGA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
+  foreach(src ${BGA_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(bga_${name} ${src})
+    target_link_libraries(bga_${name} PRIVATE bga GTest::gtest_main)
+    target_include_directories(bga_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    target_compile_definitions(bga_${name} PRIVATE
+      BGA_EXE="$<TARGET_FILE:bondgran-analyze>"
+      BGA_LMP="${BGA_LMP_EXECUTABLE}"
+      BGA_TEST_SRC_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests"
+      BGA_TESTWORK="${BGA_TESTWORK}/${name}")
+    add_dependencies(bga_${name} bondgran-analyze)
+    gtest_discover_tests(bga_${name} TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS analysis TIMEOUT 600)
+  endforeach()
+  add_test(NAME analysis.fuzz_replay_seed_corpus
+           COMMAND bga_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  set_tests_properties(analysis.fuzz_replay_seed_corpus PROPERTIES LABELS analysis)
+endif()
