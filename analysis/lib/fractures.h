@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// Fracture (bond-break) event statistics for bondgran-analyze.
+//
+// Reads the event file written by `fix bondgran/fracture`, counts new
+// fractures per step interval, finds the peaks of the count series and
+// correlates per-cell fracture counts with strain increments on an x-z grid.
+// The methods are documented in doc/analysis_fractures_faults.md.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace bga {
+
+// One line of a bondgran/fracture file.
+struct FractureEvent {
+    int64_t step = 0;
+    double time = 0.0;
+    int64_t id1 = 0, id2 = 0;
+    int mode = 0; // 1 tensile, 2 shear
+    double x = 0, y = 0, z = 0;
+    double nx = 0, ny = 0, nz = 0;
+    double fn = 0, fs = 0, d0 = 0, energy = 0;
+};
+
+struct FractureReadInfo {
+    int header_blocks = 0;       // number of "# columns:" header lines seen
+    int64_t superseded = 0;      // events dropped because a later block restarted earlier
+};
+
+// Parse a fracture file. Comment lines (first non-blank character '#') and
+// blank lines are skipped anywhere. A data line must have exactly 15 fields:
+// integer step, float time, integer id1 id2 mode (mode 1 or 2), 10 floats.
+// Throws InputError("<name>:<line>: ...") on a malformed line.
+// Restart handling: when a new header block starts and its first event has a
+// step <= the last step already read, the earlier events with step >= that
+// first step are dropped (they belong to a run that was restarted from an
+// earlier point) and counted in info->superseded.
+// The result is sorted by (step, id1, id2).
+std::vector<FractureEvent> parse_fractures(std::istream& in, const std::string& name,
+                                           FractureReadInfo* info = nullptr);
+std::vector<FractureEvent> read_fractures(const std::string& path,
+                                          FractureReadInfo* info = nullptr);
+
+// One step interval (step_begin, step_end]. The very first interval of a
+// series also contains step_begin itself (so that events at the origin step
+// are counted).
+struct IntervalCount {
+    int64_t step_begin = 0, step_end = 0;
+    int64_t total = 0, tensile = 0, shear = 0;
+    double shear_share = 0.0; // shear / total, NaN when total == 0
+    double energy = 0.0;      // sum of released energy
+};
+
+// A regular series of intervals: origin, origin+interval, ...
+struct IntervalGrid {
+    int64_t origin = 0;
+    int64_t interval = 1;
+    int64_t count = 0; // number of intervals
+    // Index of the interval containing `step`, or -1 if outside.
+    int64_t index(int64_t step) const;
+};
+
+// Round a positive value to the nearest number of the form {1,2,2.5,5} x 10^k
+// (at least 1).
+int64_t nice_interval(double raw);
+
+// Regular grid of intervals covering [first, last]: origin = floor(first /
+// interval) * interval (floor division), enough intervals to contain `last`.
+IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval);
+
+// Count events per interval of `grid` (events outside the grid are ignored).
+std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent>& ev,
+                                              const IntervalGrid& grid);
+// Count events per explicit interval list (each (begin, end]; the first one
+// also includes its begin step). Intervals must be sorted and disjoint.
+std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent>& ev,
+                                              const std::vector<std::pair<int64_t, int64_t>>& iv);
+
+// Robust statistics.
+double median(std::vector<double> v);            // NaN for empty input
+double mad_sigma(const std::vector<double>& v);  // 1.4826 * median |v - median|
+
+// Peak detection on a count series (see doc): a peak is an interval whose
+// value is a local maximum (>= left neighbour, > right neighbour; plateaus
+// are represented by their first interval) and exceeds threshold
+// = median + k * sigma, sigma = 1.4826 MAD, or, when MAD is 0, 1.2533 x the
+// mean absolute deviation from the median. Among peaks closer than
+// `min_separation` intervals only the highest is kept (earlier wins ties).
+// Each peak's extent is the maximal run of intervals above the threshold
+// around it.
+struct Peak {
+    int64_t index = 0;       // interval index of the maximum
+    double value = 0.0;
+    int64_t first = 0, last = 0; // extent (interval indices, inclusive)
+};
+struct PeakResult {
+    double median = 0, sigma = 0, threshold = 0;
+    std::vector<Peak> peaks;
+};
+PeakResult find_peaks(const std::vector<double>& series, double k, int64_t min_separation);
+
+// Correlation coefficients; NaN when fewer than 3 pairs or zero variance.
+double pearson(const std::vector<double>& a, const std::vector<double>& b);
+std::vector<double> ranks(const std::vector<double>& v); // 1-based, ties averaged
+double spearman(const std::vector<double>& a, const std::vector<double>& b);
+
+// A per-particle strain field of one strain dump, projected on x-z.
+struct StrainField {
+    int64_t step = 0;        // step of the later frame (end of the increment)
+    std::vector<double> x, z, r, value; // r may be empty (no radius column)
+    std::vector<char> valid;
+};
+
+// Per-cell comparison of fracture counts and mean strain on an x-z grid.
+struct CellCorrelation {
+    int64_t n_cells = 0;      // cells with at least one valid particle
+    int64_t n_fractures = 0;  // fractures falling into those cells
+    double pearson = 0, spearman = 0;
+    std::vector<double> counts, mean_strain; // per used cell (for pooling)
+};
+// Grid cells of size `cell` anchored at (x0, z0); cells without a valid
+// particle are excluded; fractures outside used cells are not counted.
+CellCorrelation correlate_cells(const StrainField& f, const std::vector<FractureEvent>& ev,
+                                double cell, double x0, double z0);
+
+} // namespace bga
