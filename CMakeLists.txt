@@ -1,0 +1,77 @@
+# BONDGRAN: bonded-granular rock mechanics for LAMMPS
+# SPDX-License-Identifier: GPL-2.0-only
+cmake_minimum_required(VERSION 3.16)
+project(bondgran LANGUAGES C CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+option(BONDGRAN_BUILD_TESTS "Build the tests" ON)
+option(BONDGRAN_BUILD_LAMMPS_STYLES "Build the LAMMPS styles (needs LAMMPS)" ON)
+option(BONDGRAN_BUILD_ANALYSIS "Build bondgran-analyze (needs CGAL, Eigen)" ON)
+
+enable_testing()
+
+if(BONDGRAN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+
+# ---------------------------------------------------------------- LAMMPS styles
+if(BONDGRAN_BUILD_LAMMPS_STYLES)
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+  find_package(LAMMPS REQUIRED)
+  set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ tree with the headers liblammps-dev lacks")
+  if(NOT LAMMPS_SOURCE_DIR OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/fix_neigh_history.h")
+    message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS src/ tree "
+      "(no fix_neigh_history.h). Run scripts/setup.sh, which prints the directory to use.")
+  endif()
+  # LAMMPS_VERSION_NUMBER (yyyymmdd) from version.h
+  file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lmp_ver REGEX "^#define LAMMPS_VERSION ")
+  string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\1;\\2;\\3" _lmp_ver "${_lmp_ver}")
+  list(GET _lmp_ver 0 _d)
+  list(GET _lmp_ver 1 _m)
+  list(GET _lmp_ver 2 _y)
+  set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+  list(FIND _months ${_m} _mi)
+  math(EXPR _mi "${_mi} + 1")
+  if(_mi LESS 10)
+    set(_mi "0${_mi}")
+  endif()
+  if(_d LESS 10)
+    set(_d "0${_d}")
+  endif()
+  set(LAMMPS_VERSION_NUMBER "${_y}${_mi}${_d}")
+  message(STATUS "LAMMPS headers: ${LAMMPS_SOURCE_DIR} (version ${LAMMPS_VERSION_NUMBER}); library ${LAMMPS_VERSION}")
+  if(LAMMPS_VERSION AND NOT LAMMPS_VERSION STREQUAL LAMMPS_VERSION_NUMBER)
+    message(FATAL_ERROR "Installed LAMMPS library is ${LAMMPS_VERSION} but the headers in "
+      "${LAMMPS_SOURCE_DIR} are ${LAMMPS_VERSION_NUMBER}: they must match.")
+  endif()
+
+  file(GLOB BONDGRAN_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/BONDGRAN/*.cpp)
+  add_library(bondgran SHARED ${BONDGRAN_STYLE_SOURCES} src/bondgran_register.cpp)
+  target_include_directories(bondgran BEFORE PUBLIC ${LAMMPS_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
+  target_compile_definitions(bondgran PUBLIC OMPI_SKIP_MPICXX LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
+  target_link_libraries(bondgran PUBLIC LAMMPS::lammps MPI::MPI_CXX)
+  set_target_properties(bondgran PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+  add_executable(lmp_bondgran src/main.cpp)
+  target_link_libraries(lmp_bondgran PRIVATE bondgran)
+  set_target_properties(lmp_bondgran PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+    BUILD_RPATH ${CMAKE_BINARY_DIR})
+endif()
+
+# -------------------------------------------------------------- analysis tool
+if(BONDGRAN_BUILD_ANALYSIS AND EXISTS ${CMAKE_SOURCE_DIR}/analysis/CMakeLists.txt)
+  add_subdirectory(analysis)
+endif()
+
+# ---------------------------------------------------------------------- tests
+if(BONDGRAN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,320 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+------------------------------------------------------------------------- */
+
+// The bonded-particle contact law of pair_style bondgran, written as plain C++
+// with no LAMMPS types so it can be unit-tested against analytic answers.
+//
+// Particles a and b, centre distance D, unit normal n pointing from b to a.
+//   kn = 2 Ea Ra Eb Rb / (Ea Ra + Eb Rb)   (= 2 E Ra Rb / (Ra + Rb) for one material)
+//   ks = the same with ratio*E,  A = pi min(Ra, Rb)^2
+// Bonded pair (reference distance d0 = D at bond creation):
+//   un = d0 - D (compression positive); Fn = kn un in compression and in tension
+//   up to the opening d_el = t A / kn; with zeta > 0 the tensile force then falls
+//   linearly to zero at d_r = d_el (1 + zeta); unloading/reloading in tension
+//   follows the secant through the envelope point at the largest opening reached;
+//   damage w = 1 - F_env(umax) / (t A) scales the cohesion. Opening beyond d_r
+//   breaks the bond in tension.
+//   Shear: Fs <- rot(Fs_old) - ks dUs; Fs_max = c A (1 - w) + Fn tan(phi_b);
+//   |Fs| > Fs_max breaks the bond in shear; it continues as a sliding contact if
+//   the spheres touch (D < Ra + Rb), else separates.
+// Unbonded contact (never bonded or broken): acts while D < Ra + Rb with
+//   Fn = kn (Ra + Rb - D), |Fs| <= Fn tan(phi_r); shear cleared on separation.
+
+#ifndef BONDGRAN_LAW_H
+#define BONDGRAN_LAW_H
+
+#include <cmath>
+
+namespace BondGran {
+
+// ------------------------------------------------------------------ state
+// Per-pair history, stored as consecutive doubles in LAMMPS neighbour history.
+// The order is part of the restart format.
+enum HistoryIndex : int {
+  H_FLAG = 0,    // NONE, BONDED or BROKEN (see below)
+  H_D0 = 1,      // reference distance of the bond
+  H_FS = 2,      // shear force on particle a (3 components: 2,3,4)
+  H_UMAX = 5,    // largest tensile opening reached (softening bookkeeping)
+  H_SIZE = 6
+};
+
+constexpr double FLAG_NONE = 0.0;      // never bonded (or history cleared)
+constexpr double FLAG_BONDED = 1.0;    // intact bond
+constexpr double FLAG_BROKEN = 2.0;    // was bonded, bond broken
+
+enum class Break : int { NONE = 0, TENSILE = 1, SHEAR = 2 };
+
+// -------------------------------------------------------------- parameters
+// Material of one particle side.
+struct Material {
+  double E = 0.0;           // equivalent Young's modulus
+  double ratio = 0.0;       // ks/kn
+  double tensile = 0.0;     // tensile strength t
+  double cohesion = 0.0;    // cohesion c
+  double tan_phib = 0.0;    // tan(intact friction angle)
+  double tan_phir = 0.0;    // tan(residual friction angle)
+  double zeta = 0.0;        // softening factor
+};
+
+// Everything the law needs for one pair of particles.
+struct PairParams {
+  double kn = 0.0, ks = 0.0;    // stiffnesses
+  double A = 0.0;               // bond cross-section pi min(Ra,Rb)^2
+  double ft = 0.0;              // tensile strength force t*A
+  double fc = 0.0;              // cohesion force c*A
+  double tan_phib = 0.0, tan_phir = 0.0;
+  double d_el = 0.0;            // elastic limit opening t*A/kn
+  double d_r = 0.0;             // rupture opening d_el*(1+zeta)
+  bool can_bond = false;        // tensile or cohesion nonzero
+};
+
+constexpr double PI = 3.14159265358979323846;
+
+inline double harmonic2(double a, double b) { return (a + b > 0.0) ? 2.0 * a * b / (a + b) : 0.0; }
+
+// Pair parameters from the two sides' materials (each with its own radius).
+// For one material on both sides this gives kn = 2 E Ra Rb/(Ra+Rb), ks = ratio kn.
+// Strengths and angles: the minimum of the two sides.
+inline PairParams make_params(const Material &ma, double Ra, const Material &mb, double Rb)
+{
+  PairParams p;
+  p.kn = harmonic2(ma.E * Ra, mb.E * Rb);
+  p.ks = harmonic2(ma.ratio * ma.E * Ra, mb.ratio * mb.E * Rb);
+  const double r = (Ra < Rb) ? Ra : Rb;
+  p.A = PI * r * r;
+  const double t = (ma.tensile < mb.tensile) ? ma.tensile : mb.tensile;
+  const double c = (ma.cohesion < mb.cohesion) ? ma.cohesion : mb.cohesion;
+  p.ft = t * p.A;
+  p.fc = c * p.A;
+  p.tan_phib = (ma.tan_phib < mb.tan_phib) ? ma.tan_phib : mb.tan_phib;
+  p.tan_phir = (ma.tan_phir < mb.tan_phir) ? ma.tan_phir : mb.tan_phir;
+  const double zeta = (ma.zeta < mb.zeta) ? ma.zeta : mb.zeta;
+  p.d_el = (p.kn > 0.0) ? p.ft / p.kn : 0.0;
+  p.d_r = p.d_el * (1.0 + zeta);
+  p.can_bond = (t > 0.0 || c > 0.0);
+  return p;
+}
+
+// Tensile envelope force (magnitude) at opening u >= d_el on the softening branch.
+inline double envelope(const PairParams &p, double u)
+{
+  if (u <= p.d_el) return p.kn * u;
+  if (u >= p.d_r || p.d_r <= p.d_el) return 0.0;
+  return p.ft * (p.d_r - u) / (p.d_r - p.d_el);
+}
+
+// Damage of a bond whose largest opening was umax.
+inline double damage(const PairParams &p, double umax)
+{
+  if (umax <= p.d_el || p.ft <= 0.0) return 0.0;
+  return 1.0 - envelope(p, umax) / p.ft;
+}
+
+// -------------------------------------------------------------- evaluation
+struct Result {
+  double fn = 0.0;          // normal force on a along n (positive = repulsive)
+  double fs[3] = {0, 0, 0}; // tangential force on a
+  Break broke = Break::NONE;
+  // values just before rupture (set when broke != NONE)
+  double fn_pre = 0.0;      // normal force magnitude
+  double fs_pre = 0.0;      // tangential force magnitude
+  double energy_pre = 0.0;  // elastic energy Fn^2/(2kn) + Fs^2/(2ks)
+  bool active = false;      // pair carries a history worth keeping
+};
+
+inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+inline double elastic_energy(const PairParams &p, double fn, const double *fs)
+{
+  double e = 0.0;
+  if (p.kn > 0.0) e += 0.5 * fn * fn / p.kn;
+  if (p.ks > 0.0) e += 0.5 * dot3(fs, fs) / p.ks;
+  return e;
+}
+
+// Rotate the stored shear force onto the plane normal to n, keeping its magnitude.
+inline void rotate_shear(double *fs, const double *n)
+{
+  const double mag2 = dot3(fs, fs);
+  if (mag2 == 0.0) return;
+  const double fn = dot3(fs, n);
+  fs[0] -= fn * n[0];
+  fs[1] -= fn * n[1];
+  fs[2] -= fn * n[2];
+  const double new2 = dot3(fs, fs);
+  if (new2 > 0.0) {
+    const double s = std::sqrt(mag2 / new2);
+    fs[0] *= s;
+    fs[1] *= s;
+    fs[2] *= s;
+  }
+}
+
+// Cap the shear force at magnitude fmax (fmax <= 0 clears it).
+inline void cap_shear(double *fs, double fmax)
+{
+  if (fmax <= 0.0) {
+    fs[0] = fs[1] = fs[2] = 0.0;
+    return;
+  }
+  const double m2 = dot3(fs, fs);
+  if (m2 > fmax * fmax) {
+    const double s = fmax / std::sqrt(m2);
+    fs[0] *= s;
+    fs[1] *= s;
+    fs[2] *= s;
+  }
+}
+
+// Evaluate one pair.
+//   h      history (H_SIZE doubles) of the pair, from a's point of view; updated
+//          only when update is true (LAMMPS' setup passes re-evaluate without
+//          advancing the history)
+//   D      centre distance, radsum = Ra + Rb
+//   n      unit normal from b to a
+//   dus    tangential relative displacement increment of a w.r.t. b at the
+//          contact point during this step (vt * dt), in the contact plane
+// Returns forces on a (b gets the opposite) and any rupture.
+inline Result evaluate(const PairParams &p, double *h, double D, double radsum, const double *n,
+                       const double *dus, bool update)
+{
+  Result r;
+  double fs[3] = {h[H_FS], h[H_FS + 1], h[H_FS + 2]};
+
+  if (h[H_FLAG] == FLAG_BONDED) {
+    const double un = h[H_D0] - D;
+    double umax = h[H_UMAX];
+    double fn;
+    bool tensile_break = false;
+    if (un >= 0.0) {
+      fn = p.kn * un;
+    } else {
+      const double u = -un;
+      const double limit = (p.d_r > p.d_el) ? p.d_r : p.d_el;
+      if (u > limit) {
+        tensile_break = true;
+        // force the bond would carry: the elastic trial force without softening,
+        // the (vanishing) envelope force at the end of the softening branch
+        fn = (p.d_r > p.d_el) ? 0.0 : -p.kn * u;
+      } else if (u <= p.d_el && umax <= p.d_el) {
+        fn = -p.kn * u;
+      } else if (u >= umax) {
+        umax = u;    // on the softening envelope
+        fn = -envelope(p, u);
+      } else {
+        // secant unloading/reloading through the envelope point at umax
+        fn = -envelope(p, umax) * u / umax;
+      }
+    }
+
+    rotate_shear(fs, n);
+    fs[0] -= p.ks * dus[0];
+    fs[1] -= p.ks * dus[1];
+    fs[2] -= p.ks * dus[2];
+
+    if (tensile_break) {
+      r.broke = Break::TENSILE;
+      r.fn_pre = std::fabs(fn);
+      r.fs_pre = std::sqrt(dot3(fs, fs));
+      r.energy_pre = elastic_energy(p, fn, fs);
+      if (update) {
+        h[H_FLAG] = FLAG_BROKEN;
+        h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+        h[H_UMAX] = 0.0;
+      }
+      // forces reset to zero: the pair is apart (opening beyond rupture)
+      r.active = true;
+      return r;
+    }
+
+    const double w = damage(p, umax);
+    const double fsmax = p.fc * (1.0 - w) + fn * p.tan_phib;
+    const double fsmag2 = dot3(fs, fs);
+    if (fsmag2 > 0.0 && (fsmax < 0.0 || fsmag2 > fsmax * fsmax)) {
+      r.broke = Break::SHEAR;
+      r.fn_pre = std::fabs(fn);
+      r.fs_pre = std::sqrt(fsmag2);
+      r.energy_pre = elastic_energy(p, fn, fs);
+      r.active = true;
+      if (D < radsum) {
+        // continues as a sliding contact with the residual friction
+        r.fn = p.kn * (radsum - D);
+        cap_shear(fs, r.fn * p.tan_phir);
+      } else {
+        r.fn = 0.0;
+        fs[0] = fs[1] = fs[2] = 0.0;
+      }
+      r.fs[0] = fs[0];
+      r.fs[1] = fs[1];
+      r.fs[2] = fs[2];
+      if (update) {
+        h[H_FLAG] = FLAG_BROKEN;
+        h[H_FS] = fs[0];
+        h[H_FS + 1] = fs[1];
+        h[H_FS + 2] = fs[2];
+        h[H_UMAX] = 0.0;
+      }
+      return r;
+    }
+
+    r.fn = fn;
+    r.fs[0] = fs[0];
+    r.fs[1] = fs[1];
+    r.fs[2] = fs[2];
+    r.active = true;
+    if (update) {
+      h[H_FS] = fs[0];
+      h[H_FS + 1] = fs[1];
+      h[H_FS + 2] = fs[2];
+      h[H_UMAX] = umax;
+    }
+    return r;
+  }
+
+  // unbonded (never bonded or broken): frictional contact while touching
+  if (D >= radsum) {
+    if (update) {
+      h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+      // a broken pair is remembered while it stays in the neighbour list
+      if (h[H_FLAG] != FLAG_BROKEN) h[H_FLAG] = FLAG_NONE;
+    }
+    r.active = (h[H_FLAG] == FLAG_BROKEN);
+    return r;
+  }
+  r.fn = p.kn * (radsum - D);
+  rotate_shear(fs, n);
+  fs[0] -= p.ks * dus[0];
+  fs[1] -= p.ks * dus[1];
+  fs[2] -= p.ks * dus[2];
+  cap_shear(fs, r.fn * p.tan_phir);
+  r.fs[0] = fs[0];
+  r.fs[1] = fs[1];
+  r.fs[2] = fs[2];
+  r.active = true;
+  if (update) {
+    h[H_FS] = fs[0];
+    h[H_FS + 1] = fs[1];
+    h[H_FS + 2] = fs[2];
+  }
+  return r;
+}
+
+// Largest distance at which an intact bond of reference distance d0 can exist.
+inline double max_bond_distance(const PairParams &p, double d0)
+{
+  return d0 + ((p.d_r > p.d_el) ? p.d_r : p.d_el);
+}
+
+// Elastic stiffness of the pair for time-step estimates.
+inline double critical_dt(double kn, double ma, double mb)
+{
+  if (kn <= 0.0) return 0.0;
+  const double meff = ma * mb / (ma + mb);
+  return std::sqrt(meff / kn);
+}
+
+}    // namespace BondGran
+
+#endif

@@ -1,0 +1,722 @@
+/* ----------------------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+
+   pair_style bondgran: the plumbing around the contact/bond law of
+   bondgran_law.h (neighbours, history, forces, torques, tallies).
+------------------------------------------------------------------------- */
+
+#include "pair_bondgran.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace BondGran;
+
+static constexpr double DEG2RAD = BondGran::PI / 180.0;
+// warn when the time step exceeds this fraction of min sqrt(m_eff/kn)
+static constexpr double DT_SAFE_FRACTION = 0.2;
+
+/* ---------------------------------------------------------------------- */
+
+PairBondgran::PairBondgran(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  restartinfo = 1;
+  writedata = 1;
+  beyond_contact = 1;                  // bonded pairs act beyond contact
+  nondefault_history_transfer = 1;     // only the shear force flips sign
+  single_extra = 6;
+  svector = new double[single_extra];
+  comm_reverse = 1;
+
+  fix_history = nullptr;
+  record_events = 0;
+  allocated_types = 0;
+  side = nullptr;
+  bondcut = nullptr;
+  maxrad = onerad = nullptr;
+  create_gamma = 0.0;
+  dt = 0.0;
+  dt_report_pending = 0;
+  dtcrit_local = 0.0;
+  nbond_last = -1;
+  nbreak_local = 0;
+  nbond_atom = nullptr;
+  nmax_atom = 0;
+
+  // placeholder keeps the history fix at this position in the fix list
+  fix_dummy = dynamic_cast<FixDummy *>(
+      modify->add_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairBondgran::~PairBondgran()
+{
+  if (copymode) return;
+  delete[] svector;
+  if (!fix_history)
+    modify->delete_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me));
+  else
+    modify->delete_fix("NEIGH_HISTORY_BG" + std::to_string(instance_me));
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(bondcut);
+    for (int i = 0; i <= allocated_types; i++) delete[] side[i];
+    delete[] side;
+    delete[] maxrad;
+    delete[] onerad;
+  }
+  memory->destroy(nbond_atom);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBondgran::allocate()
+{
+  allocated = 1;
+  int n = atom->ntypes;
+  allocated_types = n;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(bondcut, n + 1, n + 1, "pair:bondcut");
+  side = new Material *[n + 1];
+  for (int i = 0; i <= n; i++) side[i] = new Material[n + 1];
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) {
+      setflag[i][j] = 0;
+      bondcut[i][j] = 0.0;
+    }
+  maxrad = new double[n + 1];
+  onerad = new double[n + 1];
+  for (int i = 0; i <= n; i++) maxrad[i] = onerad[i] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBondgran::settings(int narg, char **arg)
+{
+  if (narg != 0)
+    error->all(FLERR, "Illegal pair_style bondgran command: takes no arguments (got '{}')", arg[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+Material PairBondgran::parse_material(int narg, char **arg) const
+{
+  // E ratio tensile cohesion friction residual [softening zeta]
+  static const char *names[] = {"E", "ratio", "tensile", "cohesion", "friction", "residual"};
+  double v[6];
+  for (int k = 0; k < 6; k++) {
+    v[k] = utils::numeric(FLERR, arg[k], false, lmp);
+    if (!std::isfinite(v[k]))
+      error->all(FLERR, "Pair_coeff bondgran: {} must be finite (got '{}')", names[k], arg[k]);
+  }
+  if (v[0] <= 0.0) error->all(FLERR, "Pair_coeff bondgran: E must be > 0 (got {})", arg[0]);
+  if (v[1] < 0.0) error->all(FLERR, "Pair_coeff bondgran: ratio must be >= 0 (got {})", arg[1]);
+  if (v[2] < 0.0) error->all(FLERR, "Pair_coeff bondgran: tensile must be >= 0 (got {})", arg[2]);
+  if (v[3] < 0.0)
+    error->all(FLERR, "Pair_coeff bondgran: cohesion must be >= 0 (got {})", arg[3]);
+  if (v[4] < 0.0 || v[4] >= 90.0)
+    error->all(FLERR, "Pair_coeff bondgran: friction must be in [0, 90) degrees (got {})", arg[4]);
+  if (v[5] < 0.0 || v[5] >= 90.0)
+    error->all(FLERR, "Pair_coeff bondgran: residual must be in [0, 90) degrees (got {})", arg[5]);
+
+  Material m;
+  m.E = v[0];
+  m.ratio = v[1];
+  m.tensile = v[2];
+  m.cohesion = v[3];
+  m.tan_phib = std::tan(v[4] * DEG2RAD);
+  m.tan_phir = std::tan(v[5] * DEG2RAD);
+  m.zeta = 0.0;
+
+  int iarg = 6;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "softening") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Pair_coeff bondgran: keyword softening needs a value");
+      m.zeta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!std::isfinite(m.zeta) || m.zeta < 0.0)
+        error->all(FLERR, "Pair_coeff bondgran: softening zeta must be >= 0 (got {})",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Pair_coeff bondgran: unknown keyword '{}'", arg[iarg]);
+    }
+  }
+  return m;
+}
+
+void PairBondgran::coeff(int narg, char **arg)
+{
+  if (narg < 8)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: pair_coeff I J E ratio tensile cohesion "
+               "friction residual [softening zeta] (got {} arguments)",
+               narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  Material m = parse_material(narg - 2, &arg[2]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      side[i][j] = side[j][i] = m;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair selected");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBondgran::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair style bondgran requires atom style sphere (per-atom radius, rmass, omega "
+               "and torque)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR,
+               "Pair style bondgran requires ghost atoms to store velocity: use comm_modify vel "
+               "yes");
+
+  // a plain (cutoff-based) half list: every pair within the largest bond length
+  // plus skin is listed, so intact bonds longer than the contact range are never
+  // dropped; unbonded far pairs are skipped cheaply in compute()
+  int irequest = neighbor->request(this, instance_me);
+  neighbor->requests[irequest]->history = 1;
+
+  dt = update->dt;
+
+  if (fix_history == nullptr) {
+    auto cmd = fmt::format("NEIGH_HISTORY_BG{} all NEIGH_HISTORY {}", instance_me, (int) H_SIZE);
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me), cmd, 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+  int ifix = modify->find_fix("NEIGH_HISTORY_BG" + std::to_string(instance_me));
+  if (ifix < 0) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
+  fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
+
+  // largest radius per type (for the contact range)
+  int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++) onerad[i] = 0.0;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) onerad[type[i]] = MAX(onerad[type[i]], radius[i]);
+  MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+
+  dt_report_pending = 1;
+  dtcrit_local = 0.0;
+  nbond_last = -1;
+  nbreak_local = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairBondgran::init_one(int i, int j)
+{
+  if (!allocated) allocate();
+  if (setflag[i][j] == 0) {
+    if (setflag[i][i] == 0 || setflag[j][j] == 0)
+      error->all(FLERR, "All pair coeffs are not set (pair_style bondgran, types {} {})", i, j);
+    // mixing: each side keeps its own material; kn, ks are combined per pair
+    side[i][j] = side[i][i];
+    side[j][i] = side[j][j];
+  }
+  double cut = maxrad[i] + maxrad[j];
+  cut = MAX(cut, bondcut[i][j]);
+  cut = MAX(cut, bondcut[j][i]);
+  if (create_gamma > 0.0) cut = MAX(cut, create_gamma * (maxrad[i] + maxrad[j]));
+  bondcut[j][i] = bondcut[i][j] = MAX(bondcut[i][j], bondcut[j][i]);
+  return cut;
+}
+
+/* ---------------------------------------------------------------------- */
+
+BondGran::PairParams PairBondgran::params(int i, int j) const
+{
+  const int it = atom->type[i], jt = atom->type[j];
+  return make_params(side[it][jt], atom->radius[i], side[jt][it], atom->radius[j]);
+}
+
+bool PairBondgran::type_pair_can_bond(int itype, int jtype) const
+{
+  const Material &a = side[itype][jtype], &b = side[jtype][itype];
+  return MIN(a.tensile, b.tensile) > 0.0 || MIN(a.cohesion, b.cohesion) > 0.0;
+}
+
+void PairBondgran::note_bond_range(int itype, int jtype, double dmax)
+{
+  bondcut[itype][jtype] = MAX(bondcut[itype][jtype], dmax);
+  bondcut[jtype][itype] = bondcut[itype][jtype];
+}
+
+void PairBondgran::finish_bond_creation(bigint ncreated)
+{
+  // make the bond ranges global and forget the creation range
+  int n = atom->ntypes;
+  std::vector<double> loc, glob((size_t) (n + 1) * (n + 1));
+  loc.reserve(glob.size());
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) loc.push_back(bondcut[i][j]);
+  MPI_Allreduce(loc.data(), glob.data(), (int) loc.size(), MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) bondcut[i][j] = glob[(size_t) i * (n + 1) + j];
+  create_gamma = 0.0;
+  if (nbond_last >= 0) nbond_last += ncreated;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairBondgran::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // the setup pass at the start of a run re-evaluates forces from the stored
+  // history without advancing it (as LAMMPS' granular styles do)
+  const bool update_history = (update->setupflag == 0);
+  const bool want_events = update_history && record_events > 0;
+  if (!events.empty()) events.clear();
+
+  if (neighbor->ago == 0) check_bond_count();
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double dtstep = update->dt;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+
+  const bool track_dt = dt_report_pending != 0;
+  double dtmin2 = track_dt ? 1.0e300 : 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double radi = radius[i];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *h = &allhist[H_SIZE * jj];
+
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+
+      // far unbonded pairs: nothing to do (history cleared unless it was a broken bond)
+      if (h[H_FLAG] != FLAG_BONDED && rsq >= radsum * radsum) {
+        if (h[H_FLAG] == FLAG_NONE) {
+          touch[jj] = 0;
+        } else if (update_history) {
+          h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+        }
+        continue;
+      }
+      if (rsq == 0.0) error->one(FLERR, "Pair bondgran: atoms {} and {} coincide", tag[i], tag[j]);
+
+      const int jtype = type[j];
+      const PairParams p = make_params(side[itype][jtype], radi, side[jtype][itype], radj);
+
+      const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+
+      // contact point splits the centre line in the ratio of the radii
+      const double ra = r * radi / radsum;
+      const double rb = r * radj / radsum;
+
+      // relative velocity of i w.r.t. j at the contact point
+      const double wx = ra * omega[i][0] + rb * omega[j][0];
+      const double wy = ra * omega[i][1] + rb * omega[j][1];
+      const double wz = ra * omega[i][2] + rb * omega[j][2];
+      double vr[3] = {v[i][0] - v[j][0] - (wy * n[2] - wz * n[1]),
+                      v[i][1] - v[j][1] - (wz * n[0] - wx * n[2]),
+                      v[i][2] - v[j][2] - (wx * n[1] - wy * n[0])};
+      const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+      double dus[3];
+      if (update_history) {
+        dus[0] = (vr[0] - vn * n[0]) * dtstep;
+        dus[1] = (vr[1] - vn * n[1]) * dtstep;
+        dus[2] = (vr[2] - vn * n[2]) * dtstep;
+      } else {
+        dus[0] = dus[1] = dus[2] = 0.0;
+      }
+
+      const double d0 = h[H_D0];
+      const Result res = evaluate(p, h, r, radsum, n, dus, update_history);
+      touch[jj] = res.active ? 1 : 0;
+
+      if (track_dt) {
+        const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+        const double t2 = meff / p.kn;
+        if (t2 < dtmin2) dtmin2 = t2;
+      }
+
+      if (res.broke != Break::NONE) {
+        if (newton_pair || j < nlocal || tag[i] < tag[j]) {
+          nbreak_local++;
+          if (want_events) {
+            BondgranEvent e;
+            e.step = update->ntimestep;
+            e.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+            const bool iforward = tag[i] < tag[j];
+            e.id1 = iforward ? tag[i] : tag[j];
+            e.id2 = iforward ? tag[j] : tag[i];
+            e.mask1 = iforward ? mask[i] : mask[j];
+            e.mask2 = iforward ? mask[j] : mask[i];
+            e.mode = static_cast<int>(res.broke);
+            const double sgn = iforward ? 1.0 : -1.0;
+            for (int k = 0; k < 3; k++) e.n[k] = sgn * n[k];
+            e.x[0] = xi - ra * n[0];
+            e.x[1] = yi - ra * n[1];
+            e.x[2] = zi - ra * n[2];
+            e.fn = res.fn_pre;
+            e.fs = res.fs_pre;
+            e.d0 = d0;
+            e.energy = res.energy_pre;
+            events.push_back(e);
+          }
+        }
+      }
+
+      if (res.fn == 0.0 && res.fs[0] == 0.0 && res.fs[1] == 0.0 && res.fs[2] == 0.0) continue;
+
+      const double fx = res.fn * n[0] + res.fs[0];
+      const double fy = res.fn * n[1] + res.fs[1];
+      const double fz = res.fn * n[2] + res.fs[2];
+      // n x fs
+      const double cx = n[1] * res.fs[2] - n[2] * res.fs[1];
+      const double cy = n[2] * res.fs[0] - n[0] * res.fs[2];
+      const double cz = n[0] * res.fs[1] - n[1] * res.fs[0];
+
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      torque[i][0] -= ra * cx;
+      torque[i][1] -= ra * cy;
+      torque[i][2] -= ra * cz;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        torque[j][0] -= rb * cx;
+        torque[j][1] -= rb * cy;
+        torque[j][2] -= rb * cz;
+      }
+
+      if (evflag) {
+        const double evdwl = eflag ? elastic_energy(p, res.fn, res.fs) : 0.0;
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      }
+    }
+  }
+
+  if (track_dt) {
+    dtcrit_local = (dtmin2 < 1.0e300) ? std::sqrt(dtmin2) : 0.0;
+    report_dt();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   print the critical time step estimate once per run (collective)
+------------------------------------------------------------------------- */
+
+void PairBondgran::report_dt()
+{
+  dt_report_pending = 0;
+  double loc = (dtcrit_local > 0.0) ? dtcrit_local : 1.0e300;
+  double glob;
+  MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (comm->me != 0) return;
+  if (glob >= 1.0e300) {
+    utils::logmesg(lmp, "Pair bondgran: no bonds or contacts yet, no critical time step estimate\n");
+    return;
+  }
+  utils::logmesg(lmp,
+                 "Pair bondgran: critical time step estimate min sqrt(m_eff/kn) = {:.6g}; "
+                 "timestep = {:.6g} ({:.3g} of it)\n",
+                 glob, update->dt, update->dt / glob);
+  if (update->dt > DT_SAFE_FRACTION * glob)
+    error->warning(FLERR,
+                   "Pair bondgran: timestep {:.6g} exceeds {} x the critical estimate {:.6g}; "
+                   "the integration may be unstable",
+                   update->dt, DT_SAFE_FRACTION, glob);
+}
+
+/* ----------------------------------------------------------------------
+   after a neighbour list rebuild, every intact bond must still be listed
+------------------------------------------------------------------------- */
+
+void PairBondgran::check_bond_count()
+{
+  bigint loc[2] = {0, nbreak_local}, glob[2];
+  nbreak_local = 0;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  double **firsthist = fix_history->firstvalue;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const double *allhist = firsthist[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      if (allhist[H_SIZE * jj + H_FLAG] != FLAG_BONDED) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      if (newton_pair || j < nlocal || tag[i] < tag[j]) loc[0]++;
+    }
+  }
+  MPI_Allreduce(loc, glob, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbond_last >= 0 && update->setupflag == 0) {
+    const bigint expected = nbond_last - glob[1];
+    if (glob[0] != expected)
+      error->all(FLERR,
+                 "Pair bondgran: {} intact bonds are missing from the neighbour list after "
+                 "re-neighbouring at step {} (expected {}, found {}); this is a bug or the "
+                 "neighbour cutoff was overridden",
+                 expected - glob[0], update->ntimestep, expected, glob[0]);
+  }
+  nbond_last = glob[0];
+}
+
+/* ---------------------------------------------------------------------- */
+
+bigint PairBondgran::count_intact_bonds()
+{
+  bigint n = 0, all = 0;
+  if (list && fix_history && fix_history->firstvalue) {
+    const int inum = list->inum;
+    tagint *tag = atom->tag;
+    const int nlocal = atom->nlocal;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const double *allhist = fix_history->firstvalue[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        if (allhist[H_SIZE * jj + H_FLAG] != FLAG_BONDED) continue;
+        const int j = jlist[jj] & NEIGHMASK;
+        if (force->newton_pair || j < nlocal || tag[i] < tag[j]) n++;
+      }
+    }
+  }
+  MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return all;
+}
+
+void PairBondgran::count_bonds_per_atom(double *out)
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > nmax_atom) {
+    memory->destroy(nbond_atom);
+    nmax_atom = atom->nmax;
+    memory->create(nbond_atom, nmax_atom, "pair:nbond_atom");
+  }
+  for (int i = 0; i < nall; i++) nbond_atom[i] = 0.0;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  if (list && fix_history && fix_history->firstvalue) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const double *allhist = fix_history->firstvalue[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        if (allhist[H_SIZE * jj + H_FLAG] != FLAG_BONDED) continue;
+        const int j = jlist[jj] & NEIGHMASK;
+        nbond_atom[i] += 1.0;
+        if (newton_pair || j < nlocal) nbond_atom[j] += 1.0;
+      }
+    }
+  }
+  if (newton_pair) comm->reverse_comm_pair(this);
+  for (int i = 0; i < nlocal; i++) out[i] = nbond_atom[i];
+}
+
+int PairBondgran::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) buf[m++] = nbond_atom[i];
+  return m;
+}
+
+void PairBondgran::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++) nbond_atom[list_[i]] += buf[m++];
+}
+
+/* ----------------------------------------------------------------------
+   single(): forces from the stored history (no update), for compute pair/local
+   svector: [0] bonded flag (0 none, 1 intact, 2 broken), [1] d0, [2] normal
+   force, [3] shear force magnitude, [4] damage, [5] elastic energy
+------------------------------------------------------------------------- */
+
+double PairBondgran::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq,
+                            double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  if (!list || !fix_history || !fix_history->firstvalue) return 0.0;
+
+  // find the pair in the list of i (or, with a half list, of j)
+  double hist[H_SIZE] = {0.0};
+  bool found = false;
+  double sign = 1.0;
+  auto lookup = [&](int a, int b) {
+    if (a >= atom->nlocal) return false;
+    const int *jlist = list->firstneigh[a];
+    for (int jj = 0; jj < list->numneigh[a]; jj++)
+      if ((jlist[jj] & NEIGHMASK) == b) {
+        memcpy(hist, &fix_history->firstvalue[a][H_SIZE * jj], sizeof(hist));
+        return true;
+      }
+    return false;
+  };
+  found = lookup(i, j);
+  if (!found && lookup(j, i)) {
+    found = true;
+    sign = -1.0;
+  }
+  if (!found) return 0.0;
+  for (int k = 0; k < 3; k++) hist[H_FS + k] *= sign;
+
+  double r = std::sqrt(rsq);
+  if (r == 0.0) return 0.0;
+  double **x = atom->x;
+  const double n[3] = {(x[i][0] - x[j][0]) / r, (x[i][1] - x[j][1]) / r, (x[i][2] - x[j][2]) / r};
+  const PairParams p = params(i, j);
+  const double dus[3] = {0.0, 0.0, 0.0};
+  const Result res = evaluate(p, hist, r, atom->radius[i] + atom->radius[j], n, dus, false);
+  fforce = res.fn / r;
+  svector[0] = hist[H_FLAG];
+  svector[1] = hist[H_D0];
+  svector[2] = res.fn;
+  svector[3] = std::sqrt(dot3(res.fs, res.fs));
+  svector[4] = (hist[H_FLAG] == FLAG_BONDED) ? damage(p, hist[H_UMAX]) : 0.0;
+  svector[5] = elastic_energy(p, res.fn, res.fs);
+  return svector[5];
+}
+
+/* ---------------------------------------------------------------------- */
+
+static void write_material(FILE *fp, const Material &m)
+{
+  fwrite(&m, sizeof(Material), 1, fp);
+}
+
+void PairBondgran::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      write_material(fp, side[i][j]);
+      fwrite(&bondcut[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairBondgran::read_restart(FILE *fp)
+{
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) {
+      if (me == 0) {
+        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &side[i][j], sizeof(Material), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &bondcut[i][j], sizeof(double), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(&side[i][j], sizeof(Material), MPI_CHAR, 0, world);
+      MPI_Bcast(&bondcut[i][j], 1, MPI_DOUBLE, 0, world);
+    }
+  // bonds were made earlier: keep their count check off until the next rebuild
+  nbond_last = -1;
+}
+
+static void print_material(FILE *fp, const Material &m)
+{
+  fmt::print(fp, "{:.16g} {:.16g} {:.16g} {:.16g} {:.16g} {:.16g}", m.E, m.ratio, m.tensile,
+             m.cohesion, std::atan(m.tan_phib) / DEG2RAD, std::atan(m.tan_phir) / DEG2RAD);
+  if (m.zeta > 0.0) fmt::print(fp, " softening {:.16g}", m.zeta);
+}
+
+void PairBondgran::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fprintf(fp, "%d ", i);
+    print_material(fp, side[i][i]);
+    fprintf(fp, "\n");
+  }
+}
+
+void PairBondgran::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (i != j && !setflag[i][j]) continue;    // mixed: reproduced by mixing
+      fprintf(fp, "%d %d ", i, j);
+      print_material(fp, side[i][j]);
+      fprintf(fp, "\n");
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairBondgran::memory_usage()
+{
+  double bytes = Pair::memory_usage();
+  bytes += (double) nmax_atom * sizeof(double);
+  return bytes;
+}

@@ -1,0 +1,99 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(bondgran,PairBondgran);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_BONDGRAN_H
+#define LMP_PAIR_BONDGRAN_H
+
+#include "bondgran_law.h"
+#include "pair.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// One bond rupture, as seen by the rank that evaluated the pair.
+struct BondgranEvent {
+  bigint step;
+  double time;
+  tagint id1, id2;     // id1 < id2
+  int mode;            // 1 tensile, 2 shear
+  int mask1, mask2;    // group masks of the two atoms
+  double x[3];         // contact point
+  double n[3];         // unit normal from id2 to id1
+  double fn, fs;       // force magnitudes just before rupture
+  double d0;           // bond reference distance
+  double energy;       // elastic energy released
+};
+
+class PairBondgran : public Pair {
+ public:
+  PairBondgran(class LAMMPS *);
+  ~PairBondgran() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // ---- interface for bondgran/create and the fixes of the package
+  class FixNeighHistory *fix_history;
+  // pair parameters for atoms i and j (local or ghost indices)
+  BondGran::PairParams params(int i, int j) const;
+  bool type_pair_can_bond(int itype, int jtype) const;
+  // range used by bondgran/create for the next init (0 = none)
+  void set_create_range(double gamma) { create_gamma = gamma; }
+  // register the largest distance a new bond of this type pair can reach
+  void note_bond_range(int itype, int jtype, double dmax);
+  void finish_bond_creation(bigint ncreated);
+  // intact bonds, all ranks (collective)
+  bigint count_intact_bonds();
+  // intact bonds of each owned atom into out[0..nlocal) (collective)
+  void count_bonds_per_atom(double *out);
+
+  // ruptures of the last force evaluation; filled only when record_events > 0
+  std::vector<BondgranEvent> events;
+  int record_events;
+
+ protected:
+  int allocated_types;
+  // side[i][j]: material of the type-i particle in a pair of types (i, j)
+  BondGran::Material **side;
+  double **bondcut;    // largest distance an intact bond of type pair i,j can reach
+  double *maxrad, *onerad;
+  double create_gamma;
+  double dt;
+  int dt_report_pending;
+  double dtcrit_local;
+  bigint nbond_last;        // intact bonds at the last check (-1 = unknown)
+  bigint nbreak_local;      // ruptures on this rank since the last check
+  double *nbond_atom;       // per-atom scratch for count_bonds_per_atom
+  int nmax_atom;
+  class FixDummy *fix_dummy;
+
+  void allocate();
+  void check_bond_count();
+  void report_dt();
+  BondGran::Material parse_material(int narg, char **arg) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,25 @@
+# BONDGRAN tests
+find_program(SYSTEM_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
+if(NOT SYSTEM_PYTHON)
+  set(SYSTEM_PYTHON /usr/bin/python3)
+endif()
+
+# law unit tests: plain C++, no LAMMPS
+add_executable(test_law unit/test_law.cpp)
+target_include_directories(test_law PRIVATE ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
+target_link_libraries(test_law PRIVATE GTest::gtest GTest::gtest_main)
+add_test(NAME law COMMAND test_law)
+
+if(BONDGRAN_BUILD_LAMMPS_STYLES)
+  set(_env "BONDGRAN_BUILD=${CMAKE_BINARY_DIR}" "BONDGRAN_SOURCE=${CMAKE_SOURCE_DIR}"
+    "PYTHONPATH=${CMAKE_SOURCE_DIR}/python:${CMAKE_SOURCE_DIR}/tests/lammps"
+    "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")
+  file(GLOB _pytests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/lammps/test_*.py)
+  foreach(t ${_pytests})
+    get_filename_component(_name ${t} NAME_WE)
+    string(REPLACE "test_" "" _name ${_name})
+    add_test(NAME lammps_${_name} COMMAND ${SYSTEM_PYTHON} ${t}
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(lammps_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 900)
+  endforeach()
+endif()

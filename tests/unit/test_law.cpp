@@ -1,0 +1,282 @@
+// BONDGRAN - unit tests of the bond/contact law against analytic answers
+// SPDX-License-Identifier: GPL-2.0-only
+#include "bondgran_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace BondGran;
+
+namespace {
+
+constexpr double EPS = std::numeric_limits<double>::epsilon();
+
+Material rock(double zeta = 0.0)
+{
+  Material m;
+  m.E = 5e9;
+  m.ratio = 1.0 / 3.0;
+  m.tensile = 4.5e6;
+  m.cohesion = 5e6;
+  m.tan_phib = std::tan(18.0 * PI / 180.0);
+  m.tan_phir = std::tan(10.0 * PI / 180.0);
+  m.zeta = zeta;
+  return m;
+}
+
+struct Bond {
+  PairParams p;
+  double h[H_SIZE] = {0};
+  double n[3] = {0, 0, 1};
+  double radsum;
+  Bond(const Material &m, double Ra, double Rb, double d0)
+  {
+    p = make_params(m, Ra, m, Rb);
+    radsum = Ra + Rb;
+    h[H_FLAG] = FLAG_BONDED;
+    h[H_D0] = d0;
+  }
+  Result at(double D, const double *dus = nullptr, bool update = true)
+  {
+    static const double zero[3] = {0, 0, 0};
+    return evaluate(p, h, D, radsum, n, dus ? dus : zero, update);
+  }
+};
+
+}    // namespace
+
+TEST(Params, StiffnessAndArea)
+{
+  const Material m = rock();
+  const double Ra = 0.5, Rb = 1.0;
+  const PairParams p = make_params(m, Ra, m, Rb);
+  EXPECT_NEAR(p.kn, 2.0 * m.E * Ra * Rb / (Ra + Rb), 1e-12 * p.kn);
+  EXPECT_NEAR(p.ks, p.kn / 3.0, 1e-12 * p.kn);
+  EXPECT_NEAR(p.A, PI * Ra * Ra, 1e-15);
+  EXPECT_NEAR(p.ft, m.tensile * PI * Ra * Ra, 1e-9);
+  EXPECT_NEAR(p.d_el, p.ft / p.kn, 1e-20);
+  EXPECT_TRUE(p.can_bond);
+}
+
+TEST(Params, MixingOfTwoMaterials)
+{
+  Material a = rock(), b = rock();
+  b.E = 20e9;
+  b.ratio = 0.5;
+  b.tensile = 1e6;
+  b.cohesion = 2e6;
+  b.tan_phib = std::tan(30.0 * PI / 180.0);
+  const double Ra = 0.7, Rb = 1.1;
+  const PairParams p = make_params(a, Ra, b, Rb);
+  const double kna = a.E * Ra, knb = b.E * Rb;
+  EXPECT_NEAR(p.kn, 2 * kna * knb / (kna + knb), 1e-12 * p.kn);
+  const double ksa = a.ratio * a.E * Ra, ksb = b.ratio * b.E * Rb;
+  EXPECT_NEAR(p.ks, 2 * ksa * ksb / (ksa + ksb), 1e-12 * p.ks);
+  EXPECT_DOUBLE_EQ(p.ft, 1e6 * p.A);
+  EXPECT_DOUBLE_EQ(p.fc, 2e6 * p.A);
+  EXPECT_DOUBLE_EQ(p.tan_phib, a.tan_phib);
+  Material none = rock();
+  none.tensile = none.cohesion = 0.0;
+  EXPECT_FALSE(make_params(none, 1.0, none, 1.0).can_bond);
+  EXPECT_FALSE(make_params(a, 1.0, none, 1.0).can_bond);
+}
+
+TEST(Bonded, ElasticNormalCompressionAndTension)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0);
+  for (double un : {1e-5, 3e-4, -1e-5, -0.5 * b.p.d_el}) {
+    const Result r = b.at(2.0 - un);
+    EXPECT_EQ(r.broke, Break::NONE);
+    EXPECT_NEAR(r.fn, b.p.kn * un, 1e-9 * std::fabs(b.p.kn * un));
+  }
+}
+
+TEST(Bonded, NoForceAtCreationEvenAtAGap)
+{
+  // bonded at a gap of 1% of the radius sum: un = d0 - D = 0 at creation
+  Bond b(rock(), 0.6, 0.9, 1.01 * 1.5);
+  const Result r = b.at(1.01 * 1.5);
+  EXPECT_EQ(r.fn, 0.0);
+  EXPECT_EQ(r.fs[0], 0.0);
+  EXPECT_EQ(r.broke, Break::NONE);
+}
+
+TEST(Bonded, TensilePeakExactlyTA)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0);
+  const double del = b.p.d_el;
+  // just below the elastic limit: force is kn*u, which tends to t*A
+  Result r = b.at(2.0 + del * (1 - 1e-9));
+  EXPECT_EQ(r.broke, Break::NONE);
+  EXPECT_NEAR(-r.fn, b.p.ft, 1e-8 * b.p.ft);
+  // beyond it (zeta = 0): tensile break, trial force reported, zero force applied
+  r = b.at(2.0 + del * (1 + 1e-9));
+  EXPECT_EQ(r.broke, Break::TENSILE);
+  EXPECT_NEAR(r.fn_pre, b.p.ft, 1e-8 * b.p.ft);
+  EXPECT_EQ(r.fn, 0.0);
+  EXPECT_EQ(b.h[H_FLAG], FLAG_BROKEN);
+}
+
+TEST(Bonded, ZeroForceAfterTensileBreak)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0);
+  b.at(2.0 + 2 * b.p.d_el);
+  ASSERT_EQ(b.h[H_FLAG], FLAG_BROKEN);
+  // reloaded in tension: no force; still apart from contact (D > radsum)
+  Result r = b.at(2.0 + 0.5 * b.p.d_el);
+  EXPECT_EQ(r.fn, 0.0);
+  // pushed into contact: unbonded contact law from radsum
+  r = b.at(2.0 - 1e-4);
+  EXPECT_NEAR(r.fn, b.p.kn * 1e-4, 1e-9 * b.p.kn * 1e-4);
+  EXPECT_EQ(r.broke, Break::NONE);
+}
+
+TEST(Bonded, SofteningEnvelopeSecantAndRupture)
+{
+  const double zeta = 2.0;
+  Bond b(rock(zeta), 1.0, 1.0, 2.0);
+  const double del = b.p.d_el, dr = del * (1 + zeta), ft = b.p.ft;
+  EXPECT_NEAR(b.p.d_r, dr, 1e-15);
+  // load along the envelope
+  for (double u : {0.5 * del, del, 1.5 * del, 2.0 * del}) {
+    const Result r = b.at(2.0 + u);
+    const double env = (u <= del) ? b.p.kn * u : ft * (dr - u) / (dr - del);
+    EXPECT_NEAR(-r.fn, env, 1e-9 * ft) << "u/d_el=" << u / del;
+    EXPECT_EQ(r.broke, Break::NONE);
+  }
+  // damage w = 1 - F_env(umax)/(tA) at umax = 2 d_el
+  const double umax = 2.0 * del;
+  const double fenv = ft * (dr - umax) / (dr - del);
+  EXPECT_NEAR(damage(b.p, b.h[H_UMAX]), 1.0 - fenv / ft, 1e-12);
+  // unload: secant through the envelope point at umax
+  for (double u : {1.5 * del, 0.5 * del, 0.1 * del}) {
+    const Result r = b.at(2.0 + u);
+    EXPECT_NEAR(-r.fn, fenv * u / umax, 1e-9 * ft);
+  }
+  // compression after damage: full stiffness
+  Result r = b.at(2.0 - 1e-6);
+  EXPECT_NEAR(r.fn, b.p.kn * 1e-6, 1e-9 * b.p.kn * 1e-6);
+  // reload past umax continues on the envelope
+  r = b.at(2.0 + 2.5 * del);
+  EXPECT_NEAR(-r.fn, ft * (dr - 2.5 * del) / (dr - del), 1e-9 * ft);
+  // rupture beyond d_r
+  r = b.at(2.0 + dr * (1 - 1e-9));
+  EXPECT_EQ(r.broke, Break::NONE);
+  r = b.at(2.0 + dr * (1 + 1e-9));
+  EXPECT_EQ(r.broke, Break::TENSILE);
+  EXPECT_EQ(r.fn, 0.0);
+}
+
+TEST(Bonded, ElasticShearIncrementAndRotation)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0);
+  const double dus[3] = {1e-7, 0.0, 0.0};
+  Result r = b.at(2.0, dus);
+  EXPECT_NEAR(r.fs[0], -b.p.ks * 1e-7, 1e-12 * b.p.ks * 1e-7);
+  r = b.at(2.0, dus);
+  EXPECT_NEAR(r.fs[0], -2 * b.p.ks * 1e-7, 1e-12 * b.p.ks * 1e-7);
+  // rotate the normal by 90 degrees about y: stored force must be rotated
+  // onto the new plane with its magnitude kept
+  b.n[0] = 1;
+  b.n[2] = 0;
+  const double zero[3] = {0, 0, 0};
+  b.h[H_FS + 2] = 1e-3 * std::fabs(b.h[H_FS]);    // give it a component in the new plane
+  const double mag = std::sqrt(dot3(&b.h[H_FS], &b.h[H_FS]));
+  r = b.at(2.0, zero);
+  EXPECT_NEAR(r.fs[0], 0.0, 1e-12 * mag);
+  EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), mag, 1e-12 * mag);
+}
+
+TEST(Bonded, ShearBreakOnMohrCoulombLine)
+{
+  const Material m = rock();
+  for (double un : {0.0, 1e-4, 5e-4, -0.5e-4}) {
+    Bond b(m, 1.0, 1.0, 2.0);
+    const double D = 2.0 - un;
+    const double fn = b.p.kn * un;
+    const double fsmax = b.p.fc + fn * b.p.tan_phib;
+    ASSERT_GT(fsmax, 0.0);
+    // shear displacement giving |Fs| slightly below, then slightly above the line
+    const double us = fsmax / b.p.ks;
+    const double below[3] = {us * (1 - 1e-7), 0, 0};
+    Result r = b.at(D, below);
+    EXPECT_EQ(r.broke, Break::NONE) << "un=" << un;
+    EXPECT_NEAR(std::fabs(r.fs[0]), fsmax, 1e-6 * fsmax);
+    const double more[3] = {us * 2e-7, 0, 0};
+    r = b.at(D, more);
+    EXPECT_EQ(r.broke, Break::SHEAR) << "un=" << un;
+    EXPECT_NEAR(r.fs_pre, fsmax, 1e-6 * fsmax);
+    EXPECT_NEAR(r.fn_pre, std::fabs(fn), 1e-9 * (std::fabs(fn) + 1));
+    EXPECT_EQ(b.h[H_FLAG], FLAG_BROKEN);
+    if (D < b.radsum) {
+      // continues as a sliding contact: Fs capped at Fn tan(phi_r)
+      const double fnc = b.p.kn * (b.radsum - D);
+      EXPECT_NEAR(r.fn, fnc, 1e-9 * fnc);
+      EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), fnc * b.p.tan_phir, 1e-9 * fnc);
+    } else {
+      EXPECT_EQ(r.fn, 0.0);
+      EXPECT_EQ(std::sqrt(dot3(r.fs, r.fs)), 0.0);
+    }
+  }
+}
+
+TEST(Bonded, DamageScalesCohesion)
+{
+  const double zeta = 1.0;
+  Bond b(rock(zeta), 1.0, 1.0, 2.0);
+  const double del = b.p.d_el;
+  b.at(2.0 + 1.5 * del);    // into softening: w = 0.5
+  const double w = damage(b.p, b.h[H_UMAX]);
+  EXPECT_NEAR(w, 0.5, 1e-12);
+  b.at(2.0);                 // back to zero opening (on the secant), Fn = 0
+  const double fsmax = b.p.fc * (1 - w);
+  const double below[3] = {fsmax / b.p.ks * (1 - 1e-7), 0, 0};
+  EXPECT_EQ(b.at(2.0, below).broke, Break::NONE);
+  const double more[3] = {fsmax / b.p.ks * 2e-7, 0, 0};
+  EXPECT_EQ(b.at(2.0, more).broke, Break::SHEAR);
+}
+
+TEST(Unbonded, ContactSlidingAtResidualFriction)
+{
+  const Material m = rock();
+  const PairParams p = make_params(m, 1.0, m, 1.0);
+  double h[H_SIZE] = {0};
+  const double n[3] = {0, 0, 1};
+  const double ov = 1e-4;
+  const double fn = p.kn * ov;
+  // small tangential step: elastic
+  const double small[3] = {0, 1e-9, 0};
+  Result r = evaluate(p, h, 2.0 - ov, 2.0, n, small, true);
+  EXPECT_NEAR(r.fn, fn, 1e-9 * fn);
+  EXPECT_NEAR(r.fs[1], -p.ks * 1e-9, 1e-9 * p.ks * 1e-9);
+  // large step: slides with |Fs| = Fn tan(phi_r), opposite the motion
+  const double big[3] = {0, 1.0, 0};
+  r = evaluate(p, h, 2.0 - ov, 2.0, n, big, true);
+  EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), fn * p.tan_phir, 1e-9 * fn);
+  EXPECT_LT(r.fs[1], 0.0);
+  // no tension for unbonded pairs, history cleared on separation
+  r = evaluate(p, h, 2.0 + 1e-6, 2.0, n, small, true);
+  EXPECT_EQ(r.fn, 0.0);
+  EXPECT_EQ(h[H_FS + 1], 0.0);
+  EXPECT_FALSE(r.active);
+}
+
+TEST(Unbonded, SetupPassDoesNotAdvanceHistory)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0);
+  const double dus[3] = {1e-7, 0, 0};
+  b.at(2.0, dus, false);
+  EXPECT_EQ(b.h[H_FS], 0.0);
+  b.at(2.0, dus, true);
+  EXPECT_NEAR(b.h[H_FS], -b.p.ks * 1e-7, 1e-12 * b.p.ks * 1e-7);
+}
+
+TEST(Energy, ElasticEnergyFormula)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0);
+  const double fs[3] = {3.0, 4.0, 0.0};
+  EXPECT_NEAR(elastic_energy(b.p, 10.0, fs), 50.0 / b.p.kn + 12.5 / b.p.ks, 100 * EPS);
+  EXPECT_NEAR(critical_dt(4.0, 2.0, 2.0), std::sqrt(1.0 / 4.0), 4 * EPS);
+}
