@@ -1,0 +1,112 @@
+# BONDGRAN test helpers (run with Debian's /usr/bin/python3)
+# SPDX-License-Identifier: GPL-2.0-only
+"""Helpers for the LAMMPS-level tests: run decks through build/lmp_bondgran
+(serial or mpirun), or through Python's lammps module with bondgran.register,
+and read back thermo output, dumps and logs."""
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+
+BUILD = os.environ.get("BONDGRAN_BUILD") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "build")
+BUILD = os.path.abspath(BUILD)
+SOURCE = os.path.abspath(os.environ.get("BONDGRAN_SOURCE") or os.path.join(BUILD, ".."))
+LMP = os.path.join(BUILD, "lmp_bondgran")
+
+MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+          "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMP_NUM_THREADS": "1"}
+
+
+class Run:
+    def __init__(self, rc, out, err, cwd):
+        self.rc, self.out, self.err, self.cwd = rc, out, err, cwd
+
+    @property
+    def log(self):
+        p = os.path.join(self.cwd, "log.lammps")
+        return open(p).read() if os.path.exists(p) else ""
+
+    def thermo(self, which=-1):
+        """Thermo table number `which` (default: last run) as dict of column -> list."""
+        return parse_thermo(self.out, which)
+
+    def error_message(self):
+        m = re.findall(r"^ERROR.*$", self.out + self.err, re.M)
+        return m[-1] if m else ""
+
+
+def workdir(name):
+    base = os.path.join(BUILD, "tests-work")
+    os.makedirs(base, exist_ok=True)
+    d = tempfile.mkdtemp(prefix=name + "-", dir=base)
+    return d
+
+
+def run_lmp(deck, np=1, cwd=None, variables=None, extra_args=(), timeout=600, name="deck"):
+    """Write `deck` (text) to in.deck in a fresh work dir and run it."""
+    cwd = cwd or workdir(name)
+    with open(os.path.join(cwd, "in.deck"), "w") as f:
+        f.write(deck)
+    cmd = [LMP, "-in", "in.deck", "-echo", "none"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    cmd += list(extra_args)
+    if np > 1:
+        cmd = ["mpirun", "-np", str(np), "--oversubscribe", "--allow-run-as-root"] + cmd
+    env = dict(os.environ)
+    env.update(MPIENV)
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+    return Run(p.returncode, p.stdout, p.stderr, cwd)
+
+
+def parse_thermo(text, which=-1):
+    tables = []
+    lines = text.splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].split()[:1] == ["Step"]:
+            cols = lines[i].split()
+            rows = []
+            i += 1
+            while i < len(lines) and not lines[i].startswith("Loop time"):
+                parts = lines[i].split()
+                if len(parts) == len(cols):
+                    try:
+                        rows.append([float(x) for x in parts])
+                    except ValueError:
+                        pass
+                i += 1
+            tables.append({c: [r[k] for r in rows] for k, c in enumerate(cols)})
+        i += 1
+    if not tables:
+        raise AssertionError("no thermo output found")
+    return tables[which]
+
+
+def read_dump(path):
+    """Read a text dump (last frame wins per step) -> list of (step, cols, {id: row})."""
+    frames = []
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            cols = lines[i + 8].split()[2:]
+            rows = {}
+            for k in range(n):
+                vals = lines[i + 9 + k].split()
+                rows[int(vals[0])] = [float(v) for v in vals]
+            frames.append((step, cols, rows))
+            i += 9 + n
+        else:
+            i += 1
+    return frames
+
+
+def cleanup(d):
+    if os.environ.get("BONDGRAN_KEEP_TEST_WORK") != "1":
+        shutil.rmtree(d, ignore_errors=True)
