@@ -1,28 +1,246 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // bondgran-analyze fractures: statistics of bondgran/fracture event files.
-// Early skeleton: argument parsing only (full implementation follows).
+// Methods and outputs: doc/analysis_fractures_faults.md.
 #include "commands.h"
 #include "errors.h"
+#include "faults.h"
+#include "fractures.h"
+#include "plot.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace bga {
 
+namespace {
+
+const char* kFracturesHelp =
+    "usage: bondgran-analyze fractures [options] --out DIR FILE\n"
+    "\n"
+    "Statistics of a bondgran/fracture event file FILE.\n"
+    "  --out DIR            output directory (created)\n"
+    "  --interval STEPS     interval length (default: spacing of the strain dumps with\n"
+    "                       --strain, else 1/50 of the step range rounded to 1,2,2.5,5 x 10^k)\n"
+    "  --strain DIR         strain dumps of 'bondgran-analyze strain' (DIR/particles.*.dump,\n"
+    "                       or a file / '*' pattern): fracture-strain correlation per dump\n"
+    "  --strain-column C    per-particle strain measure to correlate (default shear)\n"
+    "  --cell H             x-z cell size of the correlation grid (default 4 x the median\n"
+    "                       particle diameter, or 1/100 of the x extent without radii)\n"
+    "  --peak-k K           peak threshold median + K * robust sigma (default 3)\n"
+    "  --peak-sep N         minimum separation of peaks in intervals (default 2)\n"
+    "  --no-plots           CSV only\n"
+    "outputs: fractures_per_interval.csv peaks.csv fracture_events.csv summary.txt\n"
+    "         fracture_strain_correlation.csv fracture_strain_cells.csv (with --strain), PNGs\n";
+
+std::ofstream open_out(const std::string& path)
+{
+    std::ofstream o(path);
+    if (!o) throw InputError("cannot write " + path);
+    return o;
+}
+
+} // namespace
+
 int cmd_fractures(int argc, char** argv)
 {
-    std::string out, file;
+    std::string out, file, strain, column = "shear";
+    int64_t interval = 0, peak_sep = 2;
+    double cell = 0, peak_k = 3.0;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        if (a == "--out" && i + 1 < argc) out = argv[++i];
-        else if ((a == "--interval" || a == "--strain") && i + 1 < argc) ++i;
-        else if (!a.empty() && a[0] == '-') throw UsageError("fractures: unknown option " + a);
+        auto val = [&]() -> std::string {
+            if (i + 1 >= argc) throw UsageError(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::fputs(kFracturesHelp, stdout);
+            return 0;
+        } else if (a == "--out") out = val();
+        else if (a == "--interval") {
+            interval = option_int(a, val());
+            if (interval <= 0) throw UsageError("--interval must be positive");
+        } else if (a == "--strain") strain = val();
+        else if (a == "--strain-column") column = val();
+        else if (a == "--cell") {
+            cell = option_double(a, val());
+            if (!(cell > 0)) throw UsageError("--cell must be positive");
+        } else if (a == "--peak-k") {
+            peak_k = option_double(a, val());
+            if (!(peak_k >= 0)) throw UsageError("--peak-k must be >= 0");
+        } else if (a == "--peak-sep") {
+            peak_sep = option_int(a, val());
+            if (peak_sep < 1) throw UsageError("--peak-sep must be >= 1");
+        } else if (!a.empty() && a[0] == '-' && a != "-") throw UsageError("unknown option " + a);
+        else if (!file.empty()) throw UsageError("more than one fracture file given");
         else file = a;
     }
-    if (out.empty() || file.empty())
-        throw UsageError("usage: bondgran-analyze fractures [--interval STEPS] [--strain DIR] --out DIR FILE");
-    std::cerr << "fractures: not implemented yet\n";
-    return 1;
+    if (out.empty()) throw UsageError("--out DIR is required");
+    if (file.empty()) throw UsageError("no fracture file given");
+
+    FractureReadInfo info;
+    std::vector<FractureEvent> ev = read_fractures(file, &info);
+    if (info.superseded > 0)
+        std::cerr << "fractures: note: " << info.superseded
+                  << " events superseded by a restarted block were dropped\n";
+
+    std::vector<StrainField> fields;
+    if (!strain.empty()) fields = read_strain_fields(strain, column);
+
+    // ---- intervals
+    std::vector<int64_t> dsteps;
+    for (const auto& f : fields) dsteps.push_back(f.step);
+    int64_t spacing = 0;
+    if (dsteps.size() >= 2) {
+        std::vector<double> d;
+        for (size_t k = 1; k < dsteps.size(); ++k) d.push_back(static_cast<double>(dsteps[k] - dsteps[k - 1]));
+        spacing = static_cast<int64_t>(std::llround(median(d)));
+    }
+    int64_t first = ev.empty() ? 0 : ev.front().step, last = ev.empty() ? 0 : ev.back().step;
+    IntervalGrid grid;
+    std::string interval_source;
+    if (interval > 0) {
+        interval_source = "given";
+    } else if (spacing > 0) {
+        interval = spacing;
+        interval_source = "strain dump spacing";
+    } else {
+        int64_t lo = first, hi = last;
+        if (!dsteps.empty()) { lo = std::min(lo, dsteps.front()); hi = std::max(hi, dsteps.back()); }
+        interval = nice_interval(static_cast<double>(hi - lo) / 50.0);
+        interval_source = "1/50 of the step range";
+    }
+    if (interval_source == "strain dump spacing") {
+        // intervals end at the dump steps
+        grid.interval = interval;
+        grid.origin = dsteps.front() - interval;
+        if (!ev.empty() && first < grid.origin)
+            grid.origin -= interval * ((grid.origin - first + interval - 1) / interval);
+        int64_t hi = std::max(last, dsteps.back());
+        grid.count = std::max<int64_t>(1, (hi - grid.origin + interval - 1) / interval);
+    } else {
+        int64_t lo = first, hi = last;
+        if (!dsteps.empty()) { lo = std::min(lo, dsteps.front() - interval); hi = std::max(hi, dsteps.back()); }
+        grid = make_interval_grid(lo, hi, interval);
+    }
+    std::vector<IntervalCount> counts = count_per_interval(ev, grid);
+    std::vector<double> series;
+    for (const auto& c : counts) series.push_back(static_cast<double>(c.total));
+    PeakResult pk = find_peaks(series, peak_k, peak_sep);
+
+    make_output_dir(out);
+    {
+        std::ofstream o = open_out(out + "/fractures_per_interval.csv");
+        o << "step_begin,step_end,total,tensile,shear,shear_share,energy,cumulative,peak\n";
+        int64_t cum = 0;
+        std::vector<int> peak_of(counts.size(), 0);
+        for (size_t p = 0; p < pk.peaks.size(); ++p)
+            peak_of[static_cast<size_t>(pk.peaks[p].index)] = static_cast<int>(p + 1);
+        for (size_t k = 0; k < counts.size(); ++k) {
+            const auto& c = counts[k];
+            cum += c.total;
+            o << c.step_begin << ',' << c.step_end << ',' << c.total << ',' << c.tensile << ','
+              << c.shear << ',' << csv_num(c.shear_share) << ',' << csv_num(c.energy) << ',' << cum
+              << ',' << peak_of[k] << '\n';
+        }
+    }
+    {
+        std::ofstream o = open_out(out + "/peaks.csv");
+        o << "peak,step_begin,step_end,total,shear_share,extent_begin,extent_end,extent_total,"
+             "threshold,median,sigma\n";
+        for (size_t p = 0; p < pk.peaks.size(); ++p) {
+            const Peak& q = pk.peaks[p];
+            const auto& c = counts[static_cast<size_t>(q.index)];
+            int64_t ext = 0;
+            for (int64_t k = q.first; k <= q.last; ++k) ext += counts[static_cast<size_t>(k)].total;
+            o << p + 1 << ',' << c.step_begin << ',' << c.step_end << ',' << c.total << ','
+              << csv_num(c.shear_share) << ',' << counts[static_cast<size_t>(q.first)].step_begin << ','
+              << counts[static_cast<size_t>(q.last)].step_end << ',' << ext << ','
+              << csv_num(pk.threshold) << ',' << csv_num(pk.median) << ',' << csv_num(pk.sigma) << '\n';
+        }
+    }
+    {
+        std::ofstream o = open_out(out + "/fracture_events.csv");
+        o << "step,interval,mode,x,y,z,energy\n";
+        for (const auto& e : ev)
+            o << e.step << ',' << grid.index(e.step) << ',' << e.mode << ',' << csv_num(e.x) << ','
+              << csv_num(e.y) << ',' << csv_num(e.z) << ',' << csv_num(e.energy) << '\n';
+    }
+
+    // ---- fracture / strain correlation
+    double pooled_p = std::numeric_limits<double>::quiet_NaN(), pooled_s = pooled_p;
+    if (!fields.empty()) {
+        double x0 = std::numeric_limits<double>::max(), z0 = x0, xmax = -x0;
+        for (const auto& f : fields)
+            for (size_t i = 0; i < f.x.size(); ++i) {
+                x0 = std::min(x0, f.x[i]);
+                xmax = std::max(xmax, f.x[i]);
+                z0 = std::min(z0, f.z[i]);
+            }
+        if (!(cell > 0)) {
+            double d = median_diameter(fields.front());
+            cell = std::isfinite(d) && d > 0 ? 4.0 * d : (xmax - x0) / 100.0;
+            if (!(cell > 0)) cell = 1.0;
+        }
+        std::ofstream o = open_out(out + "/fracture_strain_correlation.csv");
+        std::ofstream oc = open_out(out + "/fracture_strain_cells.csv");
+        o << "step_begin,step_end,n_cells,n_fractures,pearson,spearman\n";
+        oc << "step_end,count,mean_strain\n";
+        std::vector<double> all_c, all_s;
+        for (size_t k = 0; k < fields.size(); ++k) {
+            int64_t end = fields[k].step;
+            int64_t begin = k > 0 ? fields[k - 1].step : end - interval;
+            std::vector<FractureEvent> sel;
+            for (const auto& e : ev)
+                if (e.step > begin && e.step <= end) sel.push_back(e);
+            CellCorrelation cc = correlate_cells(fields[k], sel, cell, x0, z0);
+            o << begin << ',' << end << ',' << cc.n_cells << ',' << cc.n_fractures << ','
+              << csv_num(cc.pearson) << ',' << csv_num(cc.spearman) << '\n';
+            for (size_t j = 0; j < cc.counts.size(); ++j)
+                oc << end << ',' << csv_num(cc.counts[j]) << ',' << csv_num(cc.mean_strain[j]) << '\n';
+            all_c.insert(all_c.end(), cc.counts.begin(), cc.counts.end());
+            all_s.insert(all_s.end(), cc.mean_strain.begin(), cc.mean_strain.end());
+        }
+        pooled_p = pearson(all_c, all_s);
+        pooled_s = spearman(all_c, all_s);
+    }
+
+    {
+        std::ofstream o = open_out(out + "/summary.txt");
+        int64_t nt = 0, ns = 0;
+        for (const auto& e : ev) (e.mode == 2 ? ns : nt)++;
+        o << "fracture file: " << file << "\n"
+          << "header blocks: " << info.header_blocks << ", superseded events dropped: "
+          << info.superseded << "\n"
+          << "events: " << ev.size() << " (tensile " << nt << ", shear " << ns << ", shear share "
+          << csv_num(ev.empty() ? std::nan("") : static_cast<double>(ns) / ev.size()) << ")\n"
+          << "interval: " << grid.interval << " steps (" << interval_source << "), origin "
+          << grid.origin << ", " << grid.count << " intervals\n"
+          << "peak threshold: median " << csv_num(pk.median) << " + " << peak_k << " x sigma "
+          << csv_num(pk.sigma) << " = " << csv_num(pk.threshold) << ", min separation " << peak_sep
+          << " intervals\n";
+        for (size_t p = 0; p < pk.peaks.size(); ++p) {
+            const auto& c = counts[static_cast<size_t>(pk.peaks[p].index)];
+            o << "peak " << p + 1 << ": steps " << c.step_begin << "-" << c.step_end << ", "
+              << c.total << " fractures, shear share " << csv_num(c.shear_share) << "\n";
+        }
+        if (!fields.empty())
+            o << "fracture/strain (" << column << ") correlation, cell " << csv_num(cell)
+              << ", pooled over " << fields.size() << " strain increments: pearson "
+              << csv_num(pooled_p) << ", spearman " << csv_num(pooled_s) << "\n";
+    }
+    std::cout << "fractures: " << ev.size() << " events, " << counts.size() << " intervals of "
+              << grid.interval << " steps, " << pk.peaks.size() << " peaks";
+    if (!fields.empty()) std::cout << ", pooled spearman " << csv_num(pooled_s);
+    std::cout << " -> " << out << "\n";
+
+    run_plot("fractures.py", {out});
+    return 0;
 }
 
 } // namespace bga

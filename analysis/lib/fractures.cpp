@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-only
 #include "fractures.h"
 
+#include "dump_reader.h"
 #include "errors.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -359,6 +362,83 @@ CellCorrelation correlate_cells(const StrainField& f, const std::vector<Fracture
     c.pearson = pearson(c.counts, c.mean_strain);
     c.spearman = spearman(c.counts, c.mean_strain);
     return c;
+}
+
+} // namespace bga
+
+// ------------------------------------------------------------ shared I/O
+namespace bga {
+
+std::vector<StrainField> read_strain_fields(const std::string& dir_or_pattern,
+                                            const std::string& column)
+{
+    std::string pat = dir_or_pattern;
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir_or_pattern, ec)) pat = dir_or_pattern + "/particles.*.dump";
+    DumpReader rd({pat}, true);
+    std::vector<StrainField> out;
+    Frame f;
+    while (rd.next(f)) {
+        StrainField s;
+        s.step = f.step;
+        int cv = f.col(column);
+        if (cv < 0) throw InputError(f.where() + ": no column '" + column + "' (is this a strain dump?)");
+        int cr = f.col("radius");
+        int cval = f.col("valid");
+        std::vector<double> pos = f.positions();
+        const size_t n = f.natoms();
+        s.x.resize(n);
+        s.z.resize(n);
+        s.value.resize(n);
+        if (cr >= 0) s.r.resize(n);
+        if (cval >= 0) s.valid.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            s.x[i] = pos[3 * i];
+            s.z[i] = pos[3 * i + 2];
+            s.value[i] = f.get(i, cv);
+            if (cr >= 0) s.r[i] = f.get(i, cr);
+            if (cval >= 0) s.valid[i] = f.get(i, cval) != 0.0 && std::isfinite(s.value[i]);
+        }
+        if (!out.empty() && s.step <= out.back().step)
+            throw InputError(f.where() + ": strain dump steps are not increasing");
+        out.push_back(std::move(s));
+    }
+    if (out.empty()) throw InputError("no strain frames in " + dir_or_pattern);
+    return out;
+}
+
+std::string csv_num(double v)
+{
+    if (std::isnan(v)) return "nan";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+void make_output_dir(const std::string& dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw InputError("cannot create output directory " + dir + (ec ? ": " + ec.message() : ""));
+}
+
+} // namespace bga
+
+namespace bga {
+
+double option_double(const std::string& opt, const std::string& value)
+{
+    double v = 0;
+    if (!parse_double(value, v)) throw UsageError(opt + ": not a number: '" + value + "'");
+    return v;
+}
+
+int64_t option_int(const std::string& opt, const std::string& value)
+{
+    int64_t v = 0;
+    if (!parse_int(value, v)) throw UsageError(opt + ": not an integer: '" + value + "'");
+    return v;
 }
 
 } // namespace bga

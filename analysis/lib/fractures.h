@@ -126,4 +126,22 @@ struct CellCorrelation {
 CellCorrelation correlate_cells(const StrainField& f, const std::vector<FractureEvent>& ev,
                                 double cell, double x0, double z0);
 
+// ------------------------------------------------------------ shared I/O
+// Reads the per-particle strain dumps of `strain DIR`: DIR/particles.*.dump if
+// `dir_or_pattern` is a directory, else a file name or '*' pattern. Keeps x, z
+// (unwrapped positions), radius (if present), `column` (InputError if absent)
+// and valid (if present). Frames are returned in file (step) order.
+std::vector<StrainField> read_strain_fields(const std::string& dir_or_pattern,
+                                            const std::string& column);
+
+// Number formatting for CSV: %.10g, "nan" for NaN.
+std::string csv_num(double v);
+
+// Command-line number parsing: UsageError naming the option on bad input.
+double option_double(const std::string& opt, const std::string& value);
+int64_t option_int(const std::string& opt, const std::string& value);
+
+// Create directory (and parents); InputError on failure.
+void make_output_dir(const std::string& dir);
+
 } // namespace bga
