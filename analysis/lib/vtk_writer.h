@@ -33,6 +33,11 @@ class VtuWriter {
   void add_cell_data(const std::string& name, const float* v, int ncomp,
                      std::vector<std::string> comp_names = {});
   void add_cell_data(const std::string& name, const int32_t* v, int ncomp);
+  // Double arrays written as Float32 (converted in chunks while writing).
+  void add_point_data_f32(const std::string& name, const double* v, int ncomp,
+                          std::vector<std::string> comp_names = {});
+  void add_cell_data_f32(const std::string& name, const double* v, int ncomp,
+                         std::vector<std::string> comp_names = {});
   void add_cell_data(const std::string& name, const uint8_t* v, int ncomp);
   // Free text put in an XML comment at the top of the file.
   void set_comment(const std::string& c) { comment_ = c; }
@@ -45,6 +50,7 @@ class VtuWriter {
     size_t elem_size = 0;
     int ncomp = 1;
     std::vector<std::string> comp_names;
+    bool from_double = false;  // data are doubles, written as Float32
   };
 
  private:

@@ -1,0 +1,415 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// bondgran-analyze strain: Delaunay strain (increments or cumulative) between dump frames.
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "dump_reader.h"
+#include "dump_writer.h"
+#include "errors.h"
+#include "plot.h"
+#include "strain.h"
+#include "tessellation.h"
+#include "vtk_writer.h"
+
+namespace bga {
+
+namespace {
+
+const char* kStrainUsage =
+    "usage: bondgran-analyze strain [--increment | --cumulative] [--2d] [--exclude-types LIST]\n"
+    "                               [options] --out DIR DUMP...\n"
+    "\n"
+    "  DUMP...            LAMMPS dumps: text, .gz or .bin; several files or a '*' series\n"
+    "  --increment        strain between consecutive frames (default)\n"
+    "  --cumulative       strain of every frame relative to the reference frame\n"
+    "  --reference STEP   reference frame for --cumulative (default: the first frame)\n"
+    "  --2d               project on the x-z plane, triangles, plane strain\n"
+    "  --exclude-types L  exclude cells touching atoms of these types (comma list)\n"
+    "  --alpha F          exclude cells whose circumradius > F * mean vertex radius (default 3;\n"
+    "                     without a radius column the radius is half the mean nearest-neighbour\n"
+    "                     distance; 0 disables)\n"
+    "  --min-quality Q    cells with shape quality < Q are degenerate (default 1e-3; 1 = regular)\n"
+    "  --all-cells        write flagged cells to the .vtu too (with a 'flag' array)\n"
+    "  --no-vtu           do not write .vtu/.pvd files\n"
+    "  --bin-columns L    column names for old binary dumps without names (comma list)\n"
+    "  --every N          use every N-th frame only (default 1)\n"
+    "  --out DIR          output directory (created)\n"
+    "  --quiet            no progress or per-frame report on stderr\n"
+    "  --no-plots         do not make the PNG maps\n"
+    "\n"
+    "writes DIR/strain.pvd, DIR/strain.<step>.vtu, DIR/particles.<step>.dump,\n"
+    "DIR/strain_summary.csv and DIR/strain_map.<step>.png (<step>: the later frame).\n";
+
+const char* kDefinitions =
+    "bondgran-analyze strain. Small strain eps = (H + H^T)/2 and Green-Lagrange strain\n"
+    "E = (F^T F - I)/2 from the displacement gradient H = F - I of each Delaunay cell.\n"
+    "evol = tr(eps) = exx+eyy+ezz (the study's volumetric strain; NOTE: OVITO reports tr(E)/3).\n"
+    "j2 = dev:dev/2 with dev = eps - evol/3 I; shear = sqrt(j2). Tensor components, not\n"
+    "engineering shear strains. Positive evol = dilation.";
+
+double parse_num(const std::string& opt, const char* s) {
+  char* end = nullptr;
+  double v = std::strtod(s, &end);
+  if (!s[0] || *end || !std::isfinite(v)) throw UsageError("bad number '" + std::string(s) + "' for " + opt);
+  return v;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  size_t i = 0;
+  while (i <= s.size()) {
+    size_t j = s.find(',', i);
+    if (j == std::string::npos) j = s.size();
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j + 1;
+  }
+  return out;
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Options {
+  bool cumulative = false, two_d = false, all_cells = false, vtu = true, quiet = false;
+  bool have_reference = false;
+  int64_t reference = 0;
+  int every = 1;
+  StrainOptions so;
+  std::string out;
+  std::vector<std::string> dumps;
+  std::vector<std::string> bin_columns;
+};
+
+Options parse_args(int argc, char** argv, bool& help) {
+  Options o;
+  bool inc = false;
+  help = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto val = [&]() -> const char* {
+      if (i + 1 >= argc) throw UsageError("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      help = true;
+      return o;
+    } else if (a == "--increment") inc = true;
+    else if (a == "--cumulative") o.cumulative = true;
+    else if (a == "--2d") o.two_d = true;
+    else if (a == "--all-cells") o.all_cells = true;
+    else if (a == "--no-vtu") o.vtu = false;
+    else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (a == "--out") o.out = val();
+    else if (a == "--alpha") {
+      o.so.alpha = parse_num(a, val());
+      if (o.so.alpha < 0) throw UsageError("--alpha must be >= 0");
+    } else if (a == "--min-quality") {
+      o.so.min_quality = parse_num(a, val());
+      if (o.so.min_quality < 0 || o.so.min_quality >= 1) throw UsageError("--min-quality must be in [0,1)");
+    } else if (a == "--reference") {
+      double v = parse_num(a, val());
+      if (v != std::floor(v)) throw UsageError("--reference needs an integer step");
+      o.reference = static_cast<int64_t>(v);
+      o.have_reference = true;
+    } else if (a == "--every") {
+      double v = parse_num(a, val());
+      if (v < 1 || v != std::floor(v) || v > 1e9) throw UsageError("--every needs a positive integer");
+      o.every = static_cast<int>(v);
+    } else if (a == "--exclude-types") {
+      std::string s = val();
+      auto items = split_list(s);
+      if (items.empty()) throw UsageError("--exclude-types needs a list such as 3,4");
+      for (const auto& t : items) {
+        int v = 0;
+        auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+          throw UsageError("bad atom type '" + t + "' in --exclude-types");
+        o.so.exclude_types.push_back(v);
+      }
+    } else if (a == "--bin-columns") {
+      o.bin_columns = split_list(val());
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError("unknown option " + a);
+    } else {
+      o.dumps.push_back(a);
+    }
+  }
+  if (inc && o.cumulative) throw UsageError("--increment and --cumulative are exclusive");
+  if (o.have_reference && !o.cumulative) throw UsageError("--reference needs --cumulative");
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  if (o.dumps.empty()) throw UsageError("no dump file given");
+  return o;
+}
+
+// Data of one frame used by the strain computation
+struct State {
+  Frame frame;
+  std::vector<double> pos;
+  std::vector<double> radius;  // empty if no radius column
+  std::vector<int32_t> type;   // empty if no type column
+};
+
+void load_state(State& s, bool need_types) {
+  const Frame& f = s.frame;
+  s.pos = f.positions();
+  s.radius.clear();
+  s.type.clear();
+  int cr = f.col("radius"), cd = f.col("diameter"), ct = f.col("type");
+  if (cr >= 0 || cd >= 0) {
+    s.radius.resize(f.natoms());
+    for (size_t i = 0; i < f.natoms(); ++i) {
+      double r = cr >= 0 ? f.get(i, cr) : 0.5 * f.get(i, cd);
+      if (!std::isfinite(r) || r < 0) throw InputError(f.where() + ": bad radius of atom " + std::to_string(f.id[i]));
+      s.radius[i] = r;
+    }
+  }
+  if (ct >= 0) {
+    s.type.resize(f.natoms());
+    for (size_t i = 0; i < f.natoms(); ++i) s.type[i] = static_cast<int32_t>(f.get(i, ct));
+  } else if (need_types) {
+    throw InputError(f.where() + ": --exclude-types given but the dump has no 'type' column");
+  }
+  if (f.natoms() > static_cast<size_t>(INT32_MAX)) throw InputError(f.where() + ": too many atoms");
+}
+
+// VTK symmetric tensor order XX YY ZZ XY YZ XZ from ours xx yy zz xy xz yz
+inline void to_vtk_order(const double* t, double* o) {
+  o[0] = t[0]; o[1] = t[1]; o[2] = t[2]; o[3] = t[3]; o[4] = t[5]; o[5] = t[4];
+}
+
+void write_outputs(const Options& o, const State& ref, const State& cur, const Tessellation& tess,
+                   const StrainField& sf, const std::string& tag) {
+  const Frame& f = cur.frame;
+  const size_t n = f.natoms();
+  // ---- per-particle text dump
+  std::vector<double> pv(n * 7);  // evol j2 shear valid glvol glj2 glshear
+  for (size_t i = 0; i < n; ++i) {
+    const double* e = &sf.p_eps[6 * i];
+    const double* g = &sf.p_gl[6 * i];
+    double j2 = sym_j2(e), gj2 = sym_j2(g);
+    double* r = &pv[7 * i];
+    r[0] = sym_trace(e);
+    r[1] = j2;
+    r[2] = std::sqrt(j2);
+    r[3] = sf.p_valid[i];
+    r[4] = sym_trace(g);
+    r[5] = gj2;
+    r[6] = std::sqrt(gj2);
+  }
+  std::vector<DumpColumn> cols;
+  std::vector<double> typed;
+  if (!cur.type.empty()) {
+    typed.assign(cur.type.begin(), cur.type.end());
+    cols.push_back({"type", typed.data(), 1, true});
+  }
+  cols.push_back({"x", &cur.pos[0], 3, false});
+  cols.push_back({"y", &cur.pos[1], 3, false});
+  cols.push_back({"z", &cur.pos[2], 3, false});
+  if (!cur.radius.empty()) cols.push_back({"radius", cur.radius.data(), 1, false});
+  const char* en[6] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
+  for (int k = 0; k < 6; ++k) cols.push_back({en[k], &sf.p_eps[k], 6, false});
+  cols.push_back({"evol", &pv[0], 7, false});
+  cols.push_back({"j2", &pv[1], 7, false});
+  cols.push_back({"shear", &pv[2], 7, false});
+  cols.push_back({"valid", &pv[3], 7, true});
+  const char* gn[6] = {"glxx", "glyy", "glzz", "glxy", "glxz", "glyz"};
+  for (int k = 0; k < 6; ++k) cols.push_back({gn[k], &sf.p_gl[k], 6, false});
+  cols.push_back({"glvol", &pv[4], 7, false});
+  cols.push_back({"glj2", &pv[5], 7, false});
+  cols.push_back({"glshear", &pv[6], 7, false});
+  write_text_dump(o.out + "/particles." + tag + ".dump", f.step, f.box, f.id, cols);
+
+  if (!o.vtu) return;
+  // ---- VTU: selected cells (valid only unless --all-cells)
+  const int nv = tess.dim + 1;
+  const size_t nc = sf.ncells();
+  std::vector<size_t> sel;
+  sel.reserve(o.all_cells ? nc : sf.count[CELL_VALID]);
+  for (size_t c = 0; c < nc; ++c)
+    if (o.all_cells || sf.flag[c] == CELL_VALID) sel.push_back(c);
+  const size_t m = sel.size();
+  std::vector<int32_t> conn(m * nv);
+  std::vector<double> ceps(6 * m), cgl(6 * m), cscal(4 * m);
+  std::vector<uint8_t> cflag(m);
+  for (size_t i = 0; i < m; ++i) {
+    size_t c = sel[i];
+    for (int k = 0; k < nv; ++k) conn[i * nv + k] = tess.cells[c * nv + k];
+    to_vtk_order(&sf.eps[6 * c], &ceps[6 * i]);
+    to_vtk_order(&sf.gl[6 * c], &cgl[6 * i]);
+    double j2 = sym_j2(&sf.eps[6 * c]);
+    cscal[i] = sym_trace(&sf.eps[6 * c]);
+    cscal[m + i] = j2;
+    cscal[2 * m + i] = std::sqrt(j2);
+    cscal[3 * m + i] = sf.volume[c];
+    cflag[i] = sf.flag[c];
+  }
+  std::vector<double> pts(cur.pos);
+  if (o.two_d)
+    for (size_t i = 0; i < n; ++i) pts[3 * i + 1] = 0.0;
+  std::vector<double> disp(3 * n), peps(6 * n), pgl(6 * n);
+  for (size_t i = 0; i < 3 * n; ++i) disp[i] = cur.pos[i] - ref.pos[i];
+  for (size_t i = 0; i < n; ++i) {
+    to_vtk_order(&sf.p_eps[6 * i], &peps[6 * i]);
+    to_vtk_order(&sf.p_gl[6 * i], &pgl[6 * i]);
+  }
+  const std::vector<std::string> tn = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
+  VtuWriter w;
+  std::vector<double> ps(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    ps[i] = pv[7 * i];
+    ps[n + i] = pv[7 * i + 1];
+    ps[2 * n + i] = pv[7 * i + 2];
+  }
+  std::vector<uint8_t> pvalid(sf.p_valid);
+  w.set_comment(std::string(kDefinitions) + "\nstep " + std::to_string(f.step) + " relative to step " +
+                std::to_string(ref.frame.step) + "; points are the positions at step " + std::to_string(f.step) +
+                (o.two_d ? " projected on the x-z plane (y = 0)" : "") + ".\ncells: " + std::to_string(nc) +
+                ", valid " + std::to_string(sf.count[CELL_VALID]) + ", open (alpha) " +
+                std::to_string(sf.count[CELL_OPEN]) + ", degenerate " + std::to_string(sf.count[CELL_DEGENERATE]) +
+                ", excluded type " + std::to_string(sf.count[CELL_TYPE]) +
+                (o.all_cells ? "; all cells written (flag 0 valid, 1 open, 2 degenerate, 3 type)"
+                             : "; only valid cells written"));
+  w.set_points(pts.data(), n);
+  w.set_cells(conn.data(), m, nv, tess.dim == 3 ? VTK_TETRA : VTK_TRIANGLE);
+  w.add_point_data("id", f.id.data(), 1);
+  if (!cur.type.empty()) w.add_point_data("type", cur.type.data(), 1);
+  if (!cur.radius.empty()) w.add_point_data_f32("radius", cur.radius.data(), 1);
+  w.add_point_data_f32("displacement", disp.data(), 3);
+  w.add_point_data_f32("strain", peps.data(), 6, tn);
+  w.add_point_data_f32("green_lagrange", pgl.data(), 6, tn);
+  w.add_point_data_f32("evol", &ps[0], 1);
+  w.add_point_data_f32("j2", &ps[n], 1);
+  w.add_point_data_f32("shear", &ps[2 * n], 1);
+  w.add_point_data("valid", pvalid.data(), 1);
+  w.add_cell_data_f32("strain", ceps.data(), 6, tn);
+  w.add_cell_data_f32("green_lagrange", cgl.data(), 6, tn);
+  w.add_cell_data_f32("evol", &cscal[0], 1);
+  w.add_cell_data_f32("j2", &cscal[m], 1);
+  w.add_cell_data_f32("shear", &cscal[2 * m], 1);
+  w.add_cell_data_f32("volume", &cscal[3 * m], 1);
+  if (o.all_cells) w.add_cell_data("flag", cflag.data(), 1);
+  w.write(o.out + "/strain." + tag + ".vtu");
+}
+
+}  // namespace
+
+int cmd_strain(int argc, char** argv) {
+  bool help = false;
+  Options o = parse_args(argc, argv, help);
+  if (help) {
+    std::fputs(kStrainUsage, stdout);
+    return 0;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec || !std::filesystem::is_directory(o.out))
+    throw InputError("cannot create output directory " + o.out + (ec ? ": " + ec.message() : ""));
+
+  DumpReader reader(o.dumps, o.quiet);
+  if (!o.bin_columns.empty()) reader.set_binary_columns(o.bin_columns);
+  const bool need_types = !o.so.exclude_types.empty();
+
+  auto ref = std::make_unique<State>();
+  auto cur = std::make_unique<State>();
+  // first frame (or the requested reference)
+  bool got = false;
+  while ((got = reader.next(ref->frame))) {
+    if (!o.have_reference || ref->frame.step == o.reference) break;
+  }
+  if (!got) {
+    if (o.have_reference) throw InputError("reference step " + std::to_string(o.reference) + " not found in the dumps");
+    throw InputError("no frame in the dumps");
+  }
+  load_state(*ref, need_types);
+
+  auto build = [&](const State& s) {
+    return o.two_d ? delaunay_2d_xz(s.pos.data(), s.frame.natoms()) : delaunay_3d(s.pos.data(), s.frame.natoms());
+  };
+  Tessellation tess;
+  bool have_tess = false;
+  double t_tess = 0;
+  auto check_tess = [&](const State& s, const Tessellation& t) {
+    if (t.ncells() == 0)
+      throw InputError(s.frame.where() + ": no Delaunay cell (fewer than " + std::to_string(o.two_d ? 3 : 4) +
+                       " particles, or all " + (o.two_d ? "collinear in x-z" : "coplanar") + ")");
+  };
+
+  std::vector<std::pair<double, std::string>> pvd;
+  std::vector<std::string> dumps_out;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen((o.out + "/strain_summary.csv").c_str(), "w"),
+                                                      &std::fclose);
+  if (!csv) throw InputError("cannot write " + o.out + "/strain_summary.csv");
+  std::fprintf(csv.get(),
+               "step,ref_step,cells,valid,open,degenerate,excluded_type,particles,particles_valid,mean_evol,"
+               "mean_shear\n");
+  size_t pairs = 0, skip = 0;
+  while (reader.next(cur->frame)) {
+    if (++skip < static_cast<size_t>(o.every)) continue;
+    skip = 0;
+    check_same_ids(ref->frame, cur->frame);
+    load_state(*cur, need_types);
+    if (!have_tess) {
+      double t0 = now_s();
+      tess = build(*ref);
+      t_tess = now_s() - t0;
+      check_tess(*ref, tess);
+      have_tess = true;
+    }
+    double t1 = now_s();
+    StrainField sf = compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
+                                    ref->radius.empty() ? nullptr : ref->radius.data(),
+                                    ref->type.empty() ? nullptr : ref->type.data(), o.so);
+    double t2 = now_s();
+    std::string tag = std::to_string(cur->frame.step);
+    write_outputs(o, *ref, *cur, tess, sf, tag);
+    double t3 = now_s();
+    ++pairs;
+    // summary
+    double se = 0, ss = 0, sw = 0;
+    for (size_t c = 0; c < sf.ncells(); ++c) {
+      if (sf.flag[c] != CELL_VALID) continue;
+      se += sf.volume[c] * sym_trace(&sf.eps[6 * c]);
+      ss += sf.volume[c] * std::sqrt(sym_j2(&sf.eps[6 * c]));
+      sw += sf.volume[c];
+    }
+    std::fprintf(csv.get(), "%lld,%lld,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%.10g,%.10g\n",
+                 static_cast<long long>(cur->frame.step), static_cast<long long>(ref->frame.step), sf.ncells(),
+                 sf.count[CELL_VALID], sf.count[CELL_OPEN], sf.count[CELL_DEGENERATE], sf.count[CELL_TYPE],
+                 cur->frame.natoms(), sf.particles_valid, sw > 0 ? se / sw : 0.0, sw > 0 ? ss / sw : 0.0);
+    std::fflush(csv.get());
+    if (!o.quiet)
+      std::fprintf(stderr,
+                   "strain: step %lld vs %lld: %zu cells, %zu valid; excluded %zu open (alpha), %zu degenerate, "
+                   "%zu by type; %zu/%zu particles valid [tessellation %.2f s, strain %.2f s, output %.2f s]\n",
+                   static_cast<long long>(cur->frame.step), static_cast<long long>(ref->frame.step), sf.ncells(),
+                   sf.count[CELL_VALID], sf.count[CELL_OPEN], sf.count[CELL_DEGENERATE], sf.count[CELL_TYPE],
+                   sf.particles_valid, cur->frame.natoms(), t_tess, t2 - t1, t3 - t2);
+    if (o.vtu) {
+      pvd.emplace_back(static_cast<double>(cur->frame.step), "strain." + tag + ".vtu");
+      write_pvd(o.out + "/strain.pvd", pvd, kDefinitions);
+    }
+    dumps_out.push_back(o.out + "/particles." + tag + ".dump");
+    if (!o.cumulative) {
+      std::swap(ref, cur);
+      have_tess = false;
+    }
+  }
+  if (pairs == 0) throw InputError("need at least two frames (got one: " + ref->frame.where() + ")");
+  if (o.vtu && pvd.empty()) write_pvd(o.out + "/strain.pvd", pvd, kDefinitions);
+  std::vector<std::string> pargs{"--out", o.out};
+  if (o.two_d) pargs.push_back("--2d");
+  pargs.insert(pargs.end(), dumps_out.begin(), dumps_out.end());
+  run_plot("strain_map.py", pargs);
+  return 0;
+}
+
+}  // namespace bga

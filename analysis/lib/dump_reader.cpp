@@ -1,0 +1,751 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// Streaming LAMMPS dump reader (text, .gz, binary). See dump_reader.h.
+//
+// All files are opened through zlib's gzopen/gzread, which reads plain files
+// transparently, so text, gzip'ed text and (gzip'ed) binary share one byte source.
+// Text is parsed from a large buffer with std::from_chars (no iostreams).
+#include "dump_reader.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string_view>
+#include <system_error>
+
+#include "errors.h"
+
+namespace bga {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool ends_with(const std::string& s, const char* suf) {
+  size_t n = std::strlen(suf);
+  return s.size() >= n && s.compare(s.size() - n, n, suf) == 0;
+}
+
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split_ws(std::string_view s) {
+  std::vector<std::string_view> out;
+  size_t i = 0, n = s.size();
+  while (i < n) {
+    while (i < n && is_space(s[i])) ++i;
+    size_t j = i;
+    while (j < n && !is_space(s[j])) ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+std::string printable(std::string_view s, size_t maxlen = 60) {
+  std::string out;
+  for (char c : s.substr(0, maxlen)) out += (c >= 32 && c < 127) ? c : '?';
+  if (s.size() > maxlen) out += "...";
+  return out;
+}
+
+// Parses a double at p (after optional blanks); returns pointer past it or nullptr.
+inline const char* parse_double(const char* p, const char* e, double& v) {
+  if (p < e && *p == '+') ++p;
+  auto r = std::from_chars(p, e, v);
+  if (r.ec == std::errc::result_out_of_range) {
+    // denormal/overflow: fall back to strtod semantics (inf / 0) on a copy
+    std::string tmp(p, static_cast<size_t>(r.ptr - p));
+    v = std::strtod(tmp.c_str(), nullptr);
+    return r.ptr;
+  }
+  if (r.ec != std::errc()) return nullptr;
+  return r.ptr;
+}
+
+bool parse_int64(std::string_view s, int64_t& v) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size() && !s.empty();
+}
+
+const char* bflag_char(int b) {
+  switch (b) {
+    case 0: return "p";
+    case 1: return "f";
+    case 2: return "s";
+    case 3: return "m";
+    default: return nullptr;
+  }
+}
+
+// triclinic dumps give the bounding box; recover lo/hi of the parallelepiped
+void unbound_triclinic(Box& b) {
+  double xy = b.xy, xz = b.xz, yz = b.yz;
+  double xmin = std::min({0.0, xy, xz, xy + xz}), xmax = std::max({0.0, xy, xz, xy + xz});
+  b.lo[0] -= xmin;
+  b.hi[0] -= xmax;
+  b.lo[1] -= std::min(0.0, yz);
+  b.hi[1] -= std::max(0.0, yz);
+}
+
+bool is_coord_name(const std::string& c) {
+  static const char* names[] = {"x", "y", "z", "xs", "ys", "zs", "xu", "yu", "zu", "xsu", "ysu", "zsu"};
+  for (const char* n : names)
+    if (c == n) return true;
+  return false;
+}
+
+struct GzCloser {
+  void operator()(gzFile_s* g) const {
+    if (g) gzclose(g);
+  }
+};
+
+}  // namespace
+
+// ----------------------------------------------------------------------- Frame
+
+int Frame::col(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string Frame::where() const {
+  return "file " + source + ", frame " + std::to_string(index) + " (step " + std::to_string(step) + ")";
+}
+
+std::vector<double> Frame::positions() const {
+  const size_t n = id.size(), nc = columns.size();
+  const double lx = box.hi[0] - box.lo[0], ly = box.hi[1] - box.lo[1], lz = box.hi[2] - box.lo[2];
+  const double xy = box.xy, xz = box.xz, yz = box.yz;
+  std::vector<double> p(3 * n);
+  auto triplet = [&](const char* a, const char* b, const char* c, int out[3]) {
+    out[0] = col(a);
+    out[1] = col(b);
+    out[2] = col(c);
+    return out[0] >= 0 && out[1] >= 0 && out[2] >= 0;
+  };
+  int c[3], im[3];
+  bool have_image = triplet("ix", "iy", "iz", im);
+  if (triplet("xu", "yu", "zu", c)) {
+    for (size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) p[3 * i + k] = data[i * nc + c[k]];
+  } else if (triplet("x", "y", "z", c)) {
+    for (size_t i = 0; i < n; ++i) {
+      const double* r = &data[i * nc];
+      double x = r[c[0]], y = r[c[1]], z = r[c[2]];
+      if (have_image) {
+        double ix = r[im[0]], iy = r[im[1]], iz = r[im[2]];
+        x += ix * lx + iy * xy + iz * xz;
+        y += iy * ly + iz * yz;
+        z += iz * lz;
+      }
+      p[3 * i] = x;
+      p[3 * i + 1] = y;
+      p[3 * i + 2] = z;
+    }
+  } else {
+    bool unwrapped = triplet("xsu", "ysu", "zsu", c);
+    if (!unwrapped && !triplet("xs", "ys", "zs", c))
+      throw InputError(where() + ": missing coordinate columns (need x y z, xu yu zu, xs ys zs or xsu ysu zsu)");
+    for (size_t i = 0; i < n; ++i) {
+      const double* r = &data[i * nc];
+      double s0 = r[c[0]], s1 = r[c[1]], s2 = r[c[2]];
+      if (!unwrapped && have_image) {
+        s0 += r[im[0]];
+        s1 += r[im[1]];
+        s2 += r[im[2]];
+      }
+      p[3 * i] = box.lo[0] + s0 * lx + s1 * xy + s2 * xz;
+      p[3 * i + 1] = box.lo[1] + s1 * ly + s2 * yz;
+      p[3 * i + 2] = box.lo[2] + s2 * lz;
+    }
+  }
+  return p;
+}
+
+// ---------------------------------------------------------------------- Source
+
+struct DumpReader::Source {
+  std::string path;
+  bool binary = false;
+  std::unique_ptr<gzFile_s, GzCloser> gz;
+  std::vector<char> buf;
+  size_t pos = 0, end = 0;
+  bool eof = false;
+  uint64_t consumed = 0;  // bytes consumed before buf[0]
+  size_t line = 0;        // number of the last line returned
+  size_t last_start = 0;
+  size_t frame_index = 0;
+  std::vector<double> scratch;
+  std::vector<int64_t> ids_raw;
+  std::vector<size_t> perm;
+
+  explicit Source(const std::string& p) : path(p) {
+    gzFile g = gzopen(p.c_str(), "rb");
+    if (!g) throw InputError("cannot open file " + p + ": " + std::strerror(errno));
+    gz.reset(g);
+    gzbuffer(g, 1 << 20);
+    buf.resize(size_t(4) << 20);
+    std::string base = ends_with(p, ".gz") ? p.substr(0, p.size() - 3) : p;
+    binary = ends_with(base, ".bin");
+    if (!binary) {
+      // sniff the magic header of a binary dump written without the .bin suffix
+      fill();
+      if (end - pos >= 18) {
+        int64_t m;
+        std::memcpy(&m, buf.data() + pos, 8);
+        if (m == -10 && std::memcmp(buf.data() + pos + 8, "DUMPCUSTOM", 10) == 0) binary = true;
+        if (m == -8 && std::memcmp(buf.data() + pos + 8, "DUMPATOM", 8) == 0) binary = true;
+      }
+    }
+  }
+
+  uint64_t compressed_offset() const {
+    z_off_t o = gzoffset(gz.get());
+    return o < 0 ? 0 : static_cast<uint64_t>(o);
+  }
+
+  // Reads more bytes into the buffer (after compacting). Returns bytes added.
+  size_t fill() {
+    if (eof) return 0;
+    if (pos > 0) {
+      std::memmove(buf.data(), buf.data() + pos, end - pos);
+      consumed += pos;
+      end -= pos;
+      last_start = last_start >= pos ? last_start - pos : 0;
+      pos = 0;
+    }
+    if (end == buf.size()) buf.resize(buf.size() * 2);
+    size_t want = buf.size() - end;
+    unsigned chunk = static_cast<unsigned>(std::min<size_t>(want, size_t(1) << 30));
+    int got = gzread(gz.get(), buf.data() + end, chunk);
+    if (got < 0) {
+      int errnum = 0;
+      const char* msg = gzerror(gz.get(), &errnum);
+      throw InputError("file " + path + ": read error: " + (msg ? msg : "unknown") +
+                       " (corrupt or truncated gzip stream?)");
+    }
+    if (got == 0) eof = true;
+    end += static_cast<size_t>(got);
+    return static_cast<size_t>(got);
+  }
+
+  bool getline(std::string_view& out) {
+    for (;;) {
+      const char* b = buf.data() + pos;
+      const void* nl = std::memchr(b, '\n', end - pos);
+      if (nl) {
+        const char* e = static_cast<const char*>(nl);
+        size_t len = static_cast<size_t>(e - b);
+        if (len > 0 && b[len - 1] == '\r') --len;
+        out = std::string_view(b, len);
+        last_start = pos;
+        pos = static_cast<size_t>(e - buf.data()) + 1;
+        ++line;
+        return true;
+      }
+      if (eof || fill() == 0) {
+        if (pos < end) {
+          out = std::string_view(buf.data() + pos, end - pos);
+          last_start = pos;
+          pos = end;
+          ++line;
+          return true;
+        }
+        return false;
+      }
+    }
+  }
+  void unget() {
+    pos = last_start;
+    --line;
+  }
+
+  // binary: exact read of n bytes; false if nothing at all was available (clean EOF
+  // only allowed when allow_eof), throws on a partial read.
+  bool read_exact(void* dst, size_t n, bool allow_eof, const std::string& ctx) {
+    char* d = static_cast<char*>(dst);
+    size_t done = 0;
+    while (done < n) {
+      if (pos == end && fill() == 0) {
+        if (done == 0 && allow_eof) return false;
+        throw InputError(ctx + ": truncated binary dump (unexpected end of file at byte " +
+                         std::to_string(offset()) + ")");
+      }
+      size_t k = std::min(n - done, end - pos);
+      std::memcpy(d + done, buf.data() + pos, k);
+      pos += k;
+      done += k;
+    }
+    return true;
+  }
+  uint64_t offset() const { return consumed + pos; }
+
+  [[noreturn]] void fail(const Frame& f, const std::string& msg) const {
+    std::string s = "file " + path + ", frame " + std::to_string(frame_index);
+    if (f.step != std::numeric_limits<int64_t>::min()) s += " (step " + std::to_string(f.step) + ")";
+    if (binary) s += ", byte " + std::to_string(offset());
+    else s += ", line " + std::to_string(line);
+    throw InputError(s + ": " + msg);
+  }
+
+  bool next_text(Frame& f);
+  bool next_binary(Frame& f, const std::vector<std::string>& default_cols);
+  void finish_rows(Frame& f, size_t first_row_line);
+};
+
+// Sorts the rows held in ids_raw/scratch by id into f.id/f.data; rejects duplicates.
+void DumpReader::Source::finish_rows(Frame& f, size_t first_row_line) {
+  const size_t n = ids_raw.size(), nc = f.columns.size();
+  bool sorted = true;
+  for (size_t i = 1; i < n && sorted; ++i) sorted = ids_raw[i - 1] < ids_raw[i];
+  if (sorted) {
+    f.id.swap(ids_raw);
+    f.data.swap(scratch);
+    return;
+  }
+  auto dup = [&](size_t a, size_t b) {
+    if (a > b) std::swap(a, b);
+    std::string where = binary ? "rows " + std::to_string(a) + " and " + std::to_string(b)
+                               : "lines " + std::to_string(first_row_line + a) + " and " +
+                                     std::to_string(first_row_line + b);
+    line = first_row_line + b;
+    fail(f, "duplicate atom id " + std::to_string(ids_raw[a]) + " (" + where + ")");
+  };
+  int64_t mn = *std::min_element(ids_raw.begin(), ids_raw.end());
+  int64_t mx = *std::max_element(ids_raw.begin(), ids_raw.end());
+  perm.clear();
+  if (static_cast<uint64_t>(mx - mn) < 4 * static_cast<uint64_t>(n) + 16) {
+    // dense ids: place rows by id
+    const size_t range = static_cast<size_t>(mx - mn) + 1;
+    std::vector<size_t> slot(range, SIZE_MAX);
+    for (size_t i = 0; i < n; ++i) {
+      size_t s = static_cast<size_t>(ids_raw[i] - mn);
+      if (slot[s] != SIZE_MAX) dup(slot[s], i);
+      slot[s] = i;
+    }
+    perm.reserve(n);
+    for (size_t s = 0; s < range; ++s)
+      if (slot[s] != SIZE_MAX) perm.push_back(slot[s]);
+  } else {
+    perm.resize(n);
+    for (size_t i = 0; i < n; ++i) perm[i] = i;
+    std::sort(perm.begin(), perm.end(), [&](size_t a, size_t b) { return ids_raw[a] < ids_raw[b]; });
+    for (size_t i = 1; i < n; ++i)
+      if (ids_raw[perm[i - 1]] == ids_raw[perm[i]]) dup(perm[i - 1], perm[i]);
+  }
+  f.id.resize(n);
+  f.data.resize(n * nc);
+  for (size_t i = 0; i < n; ++i) {
+    size_t r = perm[i];
+    f.id[i] = ids_raw[r];
+    std::memcpy(&f.data[i * nc], &scratch[r * nc], nc * sizeof(double));
+  }
+}
+
+bool DumpReader::Source::next_text(Frame& f) {
+  std::string_view ln;
+  do {
+    if (!getline(ln)) return false;
+  } while (trim(ln).empty());
+  f.step = std::numeric_limits<int64_t>::min();
+  f.source = path;
+  f.index = frame_index;
+  f.line = line;
+  f.box = Box();
+  f.columns.clear();
+  bool have_step = false, have_box = false;
+  int64_t natoms = -1;
+  for (;;) {
+    std::string_view t = trim(ln);
+    if (t.substr(0, 5) != "ITEM:") fail(f, "expected an 'ITEM:' line, found '" + printable(t) + "'");
+    std::string_view item = trim(t.substr(5));
+    if (item == "TIMESTEP") {
+      if (!getline(ln) || !parse_int64(ln, f.step)) fail(f, "bad or missing TIMESTEP value");
+      have_step = true;
+    } else if (item == "NUMBER OF ATOMS") {
+      if (!getline(ln) || !parse_int64(ln, natoms) || natoms < 0)
+        fail(f, "bad or missing NUMBER OF ATOMS value");
+    } else if (item.substr(0, 10) == "BOX BOUNDS") {
+      auto tok = split_ws(item.substr(10));
+      std::vector<std::string_view> flags;
+      for (auto s : tok) {
+        if (s == "xy" || s == "xz" || s == "yz") f.box.triclinic = true;
+        else flags.push_back(s);
+      }
+      if (!flags.empty() && flags.size() != 3) fail(f, "BOX BOUNDS needs 3 boundary flags");
+      for (size_t k = 0; k < flags.size(); ++k) f.box.bflags[k] = std::string(flags[k]);
+      double tilt[3] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k) {
+        if (!getline(ln)) fail(f, "truncated BOX BOUNDS");
+        auto v = split_ws(ln);
+        size_t need = f.box.triclinic ? 3 : 2;
+        if (v.size() != need) fail(f, "BOX BOUNDS line needs " + std::to_string(need) + " numbers");
+        double d[3];
+        for (size_t j = 0; j < need; ++j) {
+          const char* e = v[j].data() + v[j].size();
+          const char* p = parse_double(v[j].data(), e, d[j]);
+          if (p != e || !std::isfinite(d[j])) fail(f, "bad number '" + printable(v[j]) + "' in BOX BOUNDS");
+        }
+        f.box.lo[k] = d[0];
+        f.box.hi[k] = d[1];
+        if (f.box.triclinic) tilt[k] = d[2];
+      }
+      if (f.box.triclinic) {
+        f.box.xy = tilt[0];
+        f.box.xz = tilt[1];
+        f.box.yz = tilt[2];
+        unbound_triclinic(f.box);
+      }
+      have_box = true;
+    } else if (item.substr(0, 5) == "ATOMS") {
+      for (auto s : split_ws(item.substr(5))) f.columns.emplace_back(s);
+      break;
+    } else {
+      // UNITS, TIME or any other section: skip its value lines
+      while (getline(ln)) {
+        if (trim(ln).substr(0, 5) == "ITEM:") {
+          unget();
+          break;
+        }
+      }
+    }
+    if (!getline(ln)) fail(f, "truncated frame header (end of file before ITEM: ATOMS)");
+  }
+  if (!have_step) fail(f, "frame without ITEM: TIMESTEP");
+  if (natoms < 0) fail(f, "frame without ITEM: NUMBER OF ATOMS");
+  if (!have_box) fail(f, "frame without ITEM: BOX BOUNDS");
+  const size_t nc = f.columns.size();
+  if (nc == 0) fail(f, "ITEM: ATOMS without column names");
+  int cid = f.col("id");
+  if (cid < 0) fail(f, "missing column 'id'");
+  for (size_t i = 0; i < nc; ++i)
+    for (size_t j = i + 1; j < nc; ++j)
+      if (f.columns[i] == f.columns[j]) fail(f, "duplicate column '" + f.columns[i] + "'");
+  std::vector<char> coord(nc, 0);
+  for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]);
+
+  const size_t n = static_cast<size_t>(natoms);
+  const size_t first_row_line = line + 1;
+  ids_raw.resize(n);
+  scratch.resize(n * nc);
+  double* out = scratch.data();
+  for (size_t r = 0; r < n; ++r) {
+    if (!getline(ln))
+      fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
+    const char* p = ln.data();
+    const char* e = p + ln.size();
+    for (size_t c = 0; c < nc; ++c) {
+      while (p < e && is_space(*p)) ++p;
+      if (p == e) {
+        if (c == 0 && ln.substr(0, 5) == "ITEM:")
+          fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
+        fail(f, "atom row has " + std::to_string(c) + " values, expected " + std::to_string(nc));
+      }
+      const char* q;
+      if (static_cast<int>(c) == cid) {
+        int64_t v;
+        auto res = std::from_chars(p, e, v);
+        q = res.ec == std::errc() ? res.ptr : nullptr;
+        if (q && q < e && !is_space(*q)) {
+          // "12.0"-style ids are accepted if integral
+          double d;
+          q = parse_double(p, e, d);
+          if (q && d == std::floor(d) && std::fabs(d) < 9e15) v = static_cast<int64_t>(d);
+          else q = nullptr;
+        }
+        ids_raw[r] = v;
+        out[c] = static_cast<double>(v);
+      } else {
+        q = parse_double(p, e, out[c]);
+        if (q && coord[c] && !std::isfinite(out[c]))
+          fail(f, "non-finite coordinate '" + printable(std::string_view(p, q - p)) + "' in column " +
+                      f.columns[c]);
+      }
+      if (!q || (q < e && !is_space(*q))) {
+        const char* te = p;
+        while (te < e && !is_space(*te)) ++te;
+        fail(f, "bad number '" + printable(std::string_view(p, te - p)) + "' in column " + f.columns[c]);
+      }
+      p = q;
+    }
+    while (p < e && is_space(*p)) ++p;
+    if (p != e) fail(f, "atom row has more than " + std::to_string(nc) + " values");
+    out += nc;
+  }
+  finish_rows(f, first_row_line);
+  ++frame_index;
+  return true;
+}
+
+bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& default_cols) {
+  f.step = std::numeric_limits<int64_t>::min();
+  f.source = path;
+  f.index = frame_index;
+  f.line = offset();
+  f.box = Box();
+  f.columns.clear();
+  std::string ctx = "file " + path + ", frame " + std::to_string(frame_index);
+  int64_t first;
+  if (!read_exact(&first, 8, true, ctx)) return false;
+  int revision = 0;
+  if (first < 0) {
+    if (first < -64) fail(f, "bad binary header (magic string length " + std::to_string(-first) + ")");
+    std::string magic(static_cast<size_t>(-first), '\0');
+    read_exact(magic.data(), magic.size(), false, ctx);
+    if (magic != "DUMPCUSTOM" && magic != "DUMPATOM")
+      fail(f, "wrong magic string '" + printable(magic) + "' (expected DUMPCUSTOM)");
+    int endian = 0;
+    read_exact(&endian, 4, false, ctx);
+    if (endian != 1) fail(f, "unsupported byte order in binary dump (endian flag " + std::to_string(endian) + ")");
+    read_exact(&revision, 4, false, ctx);
+    if (revision < 1 || revision > 2) fail(f, "unknown binary dump revision " + std::to_string(revision));
+    read_exact(&f.step, 8, false, ctx);
+  } else {
+    f.step = first;
+  }
+  int64_t natoms;
+  read_exact(&natoms, 8, false, ctx);
+  if (natoms < 0 || natoms > (int64_t(1) << 40)) fail(f, "bad number of atoms " + std::to_string(natoms));
+  int tri;
+  read_exact(&tri, 4, false, ctx);
+  if (tri != 0 && tri != 1) fail(f, "bad triclinic flag " + std::to_string(tri));
+  int bnd[6];
+  read_exact(bnd, sizeof bnd, false, ctx);
+  for (int k = 0; k < 3; ++k) {
+    const char* a = bflag_char(bnd[2 * k]);
+    const char* b = bflag_char(bnd[2 * k + 1]);
+    if (!a || !b) fail(f, "bad boundary flags in binary header");
+    f.box.bflags[k] = std::string(a) + b;
+  }
+  double bx[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  read_exact(bx, (tri ? 9 : 6) * sizeof(double), false, ctx);
+  for (int k = 0; k < (tri ? 9 : 6); ++k)
+    if (!std::isfinite(bx[k])) fail(f, "non-finite box bounds");
+  for (int k = 0; k < 3; ++k) {
+    f.box.lo[k] = bx[2 * k];
+    f.box.hi[k] = bx[2 * k + 1];
+  }
+  if (tri) {
+    f.box.triclinic = true;
+    f.box.xy = bx[6];
+    f.box.xz = bx[7];
+    f.box.yz = bx[8];
+    unbound_triclinic(f.box);
+  }
+  int size_one;
+  read_exact(&size_one, 4, false, ctx);
+  if (size_one <= 0 || size_one > 4096) fail(f, "bad number of columns " + std::to_string(size_one));
+  if (revision >= 2) {
+    int len;
+    read_exact(&len, 4, false, ctx);
+    if (len < 0 || len > 4096) fail(f, "bad unit style length");
+    std::string units(static_cast<size_t>(len), '\0');
+    read_exact(units.data(), units.size(), false, ctx);
+    char tflag;
+    read_exact(&tflag, 1, false, ctx);
+    if (tflag) {
+      double t;
+      read_exact(&t, 8, false, ctx);
+    }
+    read_exact(&len, 4, false, ctx);
+    if (len < 0 || len > 65536) fail(f, "bad column string length");
+    std::string cols(static_cast<size_t>(len), '\0');
+    read_exact(cols.data(), cols.size(), false, ctx);
+    for (auto s : split_ws(cols)) f.columns.emplace_back(s);
+    if (f.columns.size() != static_cast<size_t>(size_one))
+      fail(f, "binary header lists " + std::to_string(f.columns.size()) + " column names for " +
+                  std::to_string(size_one) + " columns");
+  } else if (!default_cols.empty()) {
+    if (default_cols.size() != static_cast<size_t>(size_one))
+      fail(f, "given column names do not match the " + std::to_string(size_one) + " columns of the file");
+    f.columns = default_cols;
+  } else if (size_one == 5) {
+    f.columns = {"id", "type", "xs", "ys", "zs"};
+  } else if (size_one == 8) {
+    f.columns = {"id", "type", "xs", "ys", "zs", "ix", "iy", "iz"};
+  } else {
+    fail(f, "binary dump without column names (old revision) and " + std::to_string(size_one) +
+                " columns: column names must be given");
+  }
+  int cid = f.col("id");
+  if (cid < 0) fail(f, "missing column 'id'");
+  int nchunk;
+  read_exact(&nchunk, 4, false, ctx);
+  if (nchunk < 0 || nchunk > (1 << 24)) fail(f, "bad chunk count " + std::to_string(nchunk));
+  const size_t nc = static_cast<size_t>(size_one), n = static_cast<size_t>(natoms);
+  scratch.resize(n * nc);
+  size_t rows = 0;
+  for (int ch = 0; ch < nchunk; ++ch) {
+    int m;
+    read_exact(&m, 4, false, ctx);
+    if (m < 0 || m % size_one != 0 || rows + static_cast<size_t>(m) / nc > n)
+      fail(f, "bad chunk size " + std::to_string(m) + " in chunk " + std::to_string(ch));
+    read_exact(scratch.data() + rows * nc, static_cast<size_t>(m) * sizeof(double), false, ctx);
+    rows += static_cast<size_t>(m) / nc;
+  }
+  if (rows != n)
+    fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(rows));
+  ids_raw.resize(n);
+  std::vector<char> coord(nc, 0);
+  for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]);
+  for (size_t r = 0; r < n; ++r) {
+    double d = scratch[r * nc + cid];
+    if (!(d == std::floor(d)) || std::fabs(d) > 9e15) fail(f, "non-integer atom id in row " + std::to_string(r));
+    ids_raw[r] = static_cast<int64_t>(d);
+    for (size_t c = 0; c < nc; ++c)
+      if (coord[c] && !std::isfinite(scratch[r * nc + c]))
+        fail(f, "non-finite coordinate in column " + f.columns[c] + " of row " + std::to_string(r));
+  }
+  finish_rows(f, 0);
+  ++frame_index;
+  return true;
+}
+
+// ------------------------------------------------------------------ DumpReader
+
+std::vector<std::string> expand_dump_paths(const std::vector<std::string>& in) {
+  std::vector<std::string> out;
+  for (const auto& p : in) {
+    fs::path path(p);
+    std::string name = path.filename().string();
+    size_t star = name.find('*');
+    if (star == std::string::npos) {
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec)) throw InputError("cannot open file " + p + ": no such file");
+      out.push_back(p);
+      continue;
+    }
+    if (path.parent_path().string().find('*') != std::string::npos)
+      throw InputError("pattern " + p + ": '*' is only allowed in the file name");
+    if (name.find('*', star + 1) != std::string::npos)
+      throw InputError("pattern " + p + ": only one '*' is allowed");
+    std::string pre = name.substr(0, star), suf = name.substr(star + 1);
+    fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    std::vector<std::pair<std::string, std::string>> hits;  // (middle, path)
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      std::string fn = it->path().filename().string();
+      if (fn.size() < pre.size() + suf.size()) continue;
+      if (fn.compare(0, pre.size(), pre) != 0) continue;
+      if (fn.compare(fn.size() - suf.size(), suf.size(), suf) != 0) continue;
+      std::string mid = fn.substr(pre.size(), fn.size() - pre.size() - suf.size());
+      if (!it->is_regular_file()) continue;
+      std::string full = path.parent_path().empty() ? fn : (path.parent_path() / fn).string();
+      hits.emplace_back(mid, full);
+    }
+    if (hits.empty()) throw InputError("pattern " + p + " matches no file");
+    bool numeric = std::all_of(hits.begin(), hits.end(), [](const auto& h) {
+      return !h.first.empty() && h.first.size() < 19 &&
+             std::all_of(h.first.begin(), h.first.end(), [](char c) { return c >= '0' && c <= '9'; });
+    });
+    std::sort(hits.begin(), hits.end(), [&](const auto& a, const auto& b) {
+      if (numeric) return std::stoll(a.first) < std::stoll(b.first);
+      return a.first < b.first;
+    });
+    for (auto& h : hits) out.push_back(h.second);
+  }
+  return out;
+}
+
+DumpReader::DumpReader(const std::vector<std::string>& paths, bool quiet) : quiet_(quiet) {
+  if (paths.empty()) throw InputError("no dump file given");
+  files_ = expand_dump_paths(paths);
+  for (const auto& f : files_) {
+    std::error_code ec;
+    uint64_t s = fs::file_size(f, ec);
+    sizes_.push_back(ec ? 0 : s);
+    total_bytes_ += sizes_.back();
+  }
+  t_start_ = t_last_report_ = now_s();
+}
+
+DumpReader::~DumpReader() = default;
+
+bool DumpReader::open_next_file() {
+  if (src_) {
+    done_bytes_ += sizes_[file_idx_ - 1];
+    src_.reset();
+  }
+  if (file_idx_ >= files_.size()) return false;
+  src_ = std::make_unique<Source>(files_[file_idx_]);
+  ++file_idx_;
+  return true;
+}
+
+void DumpReader::report_progress(bool final) {
+  if (quiet_) return;
+  double t = now_s();
+  if (!final && (frames_read_ < 2 || t - t_last_report_ < 1.0)) return;
+  if (final && t_last_report_ == t_start_) return;  // nothing was printed: stay silent
+  t_last_report_ = t;
+  double el = t - t_start_;
+  double rate = el > 0 ? frames_read_ / el : 0;
+  uint64_t done = done_bytes_ + (src_ ? src_->compressed_offset() : 0);
+  double frac = total_bytes_ > 0 ? std::min(1.0, double(done) / double(total_bytes_)) : 0;
+  if (final) {
+    std::fprintf(stderr, "[read] %zu frames in %.1f s (%.2f frames/s)\n", frames_read_, el, rate);
+    return;
+  }
+  double eta = frac > 0 ? el * (1 - frac) / frac : 0;
+  int e = static_cast<int>(eta + 0.5);
+  std::fprintf(stderr, "[read] %zu frames, %.2f frames/s, %.0f%% of input, ETA %d:%02d:%02d\n",
+               frames_read_, rate, 100 * frac, e / 3600, (e / 60) % 60, e % 60);
+}
+
+bool DumpReader::next(Frame& f) {
+  for (;;) {
+    if (!src_ && !open_next_file()) {
+      report_progress(true);
+      return false;
+    }
+    bool ok = src_->binary ? src_->next_binary(f, bin_columns_) : src_->next_text(f);
+    if (ok) {
+      ++frames_read_;
+      report_progress(false);
+      return true;
+    }
+    if (src_->frame_index == 0) throw InputError("file " + src_->path + ": no frame in file (empty?)");
+    if (!open_next_file()) {
+      report_progress(true);
+      return false;
+    }
+  }
+}
+
+void check_same_ids(const Frame& ref, const Frame& cur) {
+  if (ref.id == cur.id) return;
+  size_t i = 0, j = 0;
+  while (i < ref.id.size() && j < cur.id.size() && ref.id[i] == cur.id[j]) {
+    ++i;
+    ++j;
+  }
+  if (i < ref.id.size() && (j >= cur.id.size() || ref.id[i] < cur.id[j]))
+    throw InputError(cur.where() + ": atom id " + std::to_string(ref.id[i]) +
+                     " of the reference frame (" + ref.where() + ") is missing (" +
+                     std::to_string(cur.id.size()) + " atoms vs " + std::to_string(ref.id.size()) + ")");
+  throw InputError(cur.where() + ": atom id " + std::to_string(cur.id[j]) +
+                   " is not in the reference frame (" + ref.where() + ") (" +
+                   std::to_string(cur.id.size()) + " atoms vs " + std::to_string(ref.id.size()) + ")");
+}
+
+}  // namespace bga

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// Writer of LAMMPS-style text dumps (readable by OVITO, LAMMPS tools and DumpReader).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dump_reader.h"
+
+namespace bga {
+
+struct DumpColumn {
+  std::string name;
+  const double* data = nullptr;  // value of row i at data[i * stride]
+  size_t stride = 1;
+  bool integer = false;          // print as an integer
+};
+
+// Writes one frame "ITEM: TIMESTEP ... ITEM: ATOMS id <columns>" (ids first).
+// Throws InputError (naming the path) if the file cannot be written.
+void write_text_dump(const std::string& path, int64_t step, const Box& box,
+                     const std::vector<int64_t>& ids, const std::vector<DumpColumn>& cols);
+
+}  // namespace bga
