@@ -1,0 +1,314 @@
+/* ----------------------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+
+   fix damping/cundall: local non-viscous damping (Cundall 1987) of the
+   force and torque on finite-size particles.
+
+     fix ID group damping/cundall gamma_l gamma_a [scale type ratio]... | [scale v_name]
+
+   Per Cartesian component k of every atom in the group, after all other
+   forces of the step:
+     F_k <- F_k (1 - g_l sign(F_k v_k)),   T_k <- T_k (1 - g_a sign(T_k w_k))
+   with sign(0) = 0, g_l = gamma_l s_i, g_a = gamma_a s_i and s_i the
+   per-type ratio or the value of the atom-style variable (default 1).
+------------------------------------------------------------------------- */
+
+#include "fix_damping_cundall.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+#include "variable.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+// whole-string floating point conversion; false for junk, overflow or non-finite
+bool parse_real(const char *s, double &out)
+{
+  if (s == nullptr || *s == '\0') return false;
+  char *end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parse_int(const char *s, long &out)
+{
+  if (s == nullptr || *s == '\0') return false;
+  char *end = nullptr;
+  errno = 0;
+  const long v = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || errno == ERANGE) return false;
+  out = v;
+  return true;
+}
+
+// factor applied to a component: 1 - g sign(a*b), sign(0) = 0
+inline double cundall_factor(double g, double a, double b)
+{
+  const double p = a * b;
+  return (p > 0.0) ? 1.0 - g : ((p < 0.0) ? 1.0 + g : 1.0);
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), gamma_lin(0.0), gamma_ang(0.0), have_type_scale(false), ivar(-1),
+    var_scale(nullptr), maxatom(0)
+{
+  dynamic_group_allow = 1;
+
+  if (narg < 5)
+    error->all(FLERR,
+               "Illegal fix damping/cundall command: fix ID group damping/cundall gamma_l "
+               "gamma_a [scale type ratio | scale v_name] (got {} arguments)",
+               narg);
+
+  if (!atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Fix damping/cundall requires an atom style with omega and torque (e.g. atom_style "
+               "sphere); atom style '{}' has none",
+               atom->atom_style);
+
+  const char *names[2] = {"gamma_l", "gamma_a"};
+  double g[2];
+  for (int k = 0; k < 2; k++) {
+    if (!parse_real(arg[3 + k], g[k]))
+      error->all(FLERR, "Fix damping/cundall: {} must be a number (got '{}')", names[k],
+                 arg[3 + k]);
+    if (g[k] < 0.0 || g[k] >= 1.0)
+      error->all(FLERR, "Fix damping/cundall: {} must be in [0, 1) (got {})", names[k],
+                 arg[3 + k]);
+  }
+  gamma_lin = g[0];
+  gamma_ang = g[1];
+  const double gmax = MAX(gamma_lin, gamma_ang);
+
+  type_scale.assign(atom->ntypes + 1, 1.0);
+
+  int iarg = 5;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "scale") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Fix damping/cundall: keyword scale needs 'type ratio' or 'v_name'");
+      if (utils::strmatch(arg[iarg + 1], "^v_")) {
+        if (!varname.empty())
+          error->all(FLERR, "Fix damping/cundall: scale v_name may be given only once (got '{}')",
+                     arg[iarg + 1]);
+        if (have_type_scale)
+          error->all(FLERR,
+                     "Fix damping/cundall: scale '{}' cannot be combined with per-type scale "
+                     "factors",
+                     arg[iarg + 1]);
+        varname = arg[iarg + 1] + 2;
+        if (varname.empty())
+          error->all(FLERR, "Fix damping/cundall: scale '{}' names no variable", arg[iarg + 1]);
+        iarg += 2;
+      } else {
+        if (iarg + 3 > narg)
+          error->all(FLERR, "Fix damping/cundall: keyword scale needs 'type ratio' (got '{}' only)",
+                     arg[iarg + 1]);
+        if (!varname.empty())
+          error->all(FLERR,
+                     "Fix damping/cundall: per-type scale cannot be combined with scale v_{}",
+                     varname);
+        long itype = 0;
+        if (!parse_int(arg[iarg + 1], itype) || itype < 1 || itype > atom->ntypes)
+          error->all(FLERR, "Fix damping/cundall: scale type must be an integer in 1..{} (got '{}')",
+                     atom->ntypes, arg[iarg + 1]);
+        double ratio = 0.0;
+        if (!parse_real(arg[iarg + 2], ratio))
+          error->all(FLERR, "Fix damping/cundall: scale ratio must be a number (got '{}')",
+                     arg[iarg + 2]);
+        if (ratio < 0.0)
+          error->all(FLERR, "Fix damping/cundall: scale ratio must be >= 0 (got {})",
+                     arg[iarg + 2]);
+        if (gmax * ratio >= 1.0)
+          error->all(FLERR,
+                     "Fix damping/cundall: scale ratio {} for type {} makes a damping "
+                     "coefficient {} >= 1",
+                     arg[iarg + 2], itype, gmax * ratio);
+        type_scale[itype] = ratio;
+        have_type_scale = true;
+        iarg += 3;
+      }
+    } else {
+      error->all(FLERR, "Fix damping/cundall: unknown keyword '{}'", arg[iarg]);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixDampingCundall::~FixDampingCundall()
+{
+  memory->destroy(var_scale);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDampingCundall::setmask()
+{
+  int mask = 0;
+  mask |= POST_FORCE;
+  mask |= MIN_POST_FORCE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDampingCundall::init()
+{
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR,
+               "Fix damping/cundall does not support run_style respa (it needs the total force)");
+
+  if (!varname.empty()) {
+    ivar = input->variable->find(varname.c_str());
+    if (ivar < 0)
+      error->all(FLERR, "Fix damping/cundall: variable '{}' for scale does not exist", varname);
+    if (!input->variable->atomstyle(ivar))
+      error->all(FLERR, "Fix damping/cundall: variable '{}' for scale is not atom-style", varname);
+  }
+
+  check_later_fixes();
+}
+
+/* ----------------------------------------------------------------------
+   forces added by fixes after this one in the fix list bypass the damping
+------------------------------------------------------------------------- */
+
+void FixDampingCundall::check_later_fixes()
+{
+  int bit = 0;
+  if (update->whichflag == 1)
+    bit = POST_FORCE;
+  else if (update->whichflag == 2)
+    bit = MIN_POST_FORCE;
+  else
+    return;    // init outside run/minimize (e.g. from another command)
+
+  int me_index = -1;
+  for (int i = 0; i < modify->nfix; i++)
+    if (modify->fix[i] == this) me_index = i;
+  if (me_index < 0) return;
+
+  std::string late;
+  for (int i = me_index + 1; i < modify->nfix; i++)
+    if (modify->fmask[i] & bit) {
+      if (!late.empty()) late += ", ";
+      late += fmt::format("{} ({})", modify->fix[i]->id, modify->fix[i]->style);
+    }
+
+  if (!late.empty() && late != warned_late && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix damping/cundall {}: fix(es) {} defined after it add forces that are not "
+                   "damped; define fix damping/cundall last",
+                   id, late);
+  warned_late = late;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDampingCundall::setup(int /*vflag*/)
+{
+  apply();
+}
+
+void FixDampingCundall::min_setup(int /*vflag*/)
+{
+  apply();
+}
+
+void FixDampingCundall::post_force(int /*vflag*/)
+{
+  apply();
+}
+
+void FixDampingCundall::min_post_force(int /*vflag*/)
+{
+  apply();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDampingCundall::evaluate_variable()
+{
+  if (atom->nmax > maxatom) {
+    maxatom = atom->nmax;
+    memory->destroy(var_scale);
+    memory->create(var_scale, maxatom, "damping/cundall:var_scale");
+  }
+  modify->clearstep_compute();
+  input->variable->compute_atom(ivar, igroup, var_scale, 1, 0);
+  modify->addstep_compute(update->ntimestep + 1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDampingCundall::apply()
+{
+  // both coefficients zero: every factor would be 1; leave the forces untouched
+  if (gamma_lin == 0.0 && gamma_ang == 0.0) return;
+
+  const bool use_var = !varname.empty();
+
+  if (use_var) evaluate_variable();
+
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double *tscale = type_scale.data();
+  const double gmax = MAX(gamma_lin, gamma_ang);
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double s;
+    if (use_var) {
+      s = var_scale[i];
+      if (!(s >= 0.0) || !std::isfinite(s) || gmax * s >= 1.0)
+        error->one(FLERR,
+                   "Fix damping/cundall: variable {} gives atom {} the scale {}; it must be "
+                   "finite, >= 0 and keep the damping coefficients below 1",
+                   varname, tag[i], s);
+    } else {
+      s = tscale[type[i]];
+    }
+    const double gl = gamma_lin * s;
+    const double ga = gamma_ang * s;
+    for (int k = 0; k < 3; k++) {
+      f[i][k] *= cundall_factor(gl, f[i][k], v[i][k]);
+      torque[i][k] *= cundall_factor(ga, torque[i][k], omega[i][k]);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixDampingCundall::memory_usage()
+{
+  return (double) maxatom * sizeof(double);
+}

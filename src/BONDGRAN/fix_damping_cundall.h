@@ -1,0 +1,55 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(damping/cundall,FixDampingCundall);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_DAMPING_CUNDALL_H
+#define LMP_FIX_DAMPING_CUNDALL_H
+
+#include "fix.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Local non-viscous (Cundall) damping of the total force and torque of
+// finite-size particles: per component, F_k *= 1 - gamma_l sign(F_k v_k),
+// T_k *= 1 - gamma_a sign(T_k omega_k).
+class FixDampingCundall : public Fix {
+ public:
+  FixDampingCundall(class LAMMPS *, int, char **);
+  ~FixDampingCundall() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double memory_usage() override;
+
+ protected:
+  double gamma_lin, gamma_ang;    // coefficients as given
+  std::vector<double> type_scale;    // per-type factor, index 1..ntypes
+  bool have_type_scale;
+  std::string varname;    // atom-style variable for the per-atom factor ("" = none)
+  int ivar;
+  double *var_scale;    // per-atom factor from the variable, grown with atom->nmax
+  int maxatom;
+  std::string warned_late;    // IDs of later post-force fixes already warned about
+
+  void check_later_fixes();
+  void apply();
+  void evaluate_variable();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
