@@ -17,6 +17,7 @@
 #include "utils.h"
 
 #include "BONDGRAN/bondgran_create.h"
+#include "BONDGRAN/fix_bondgran_history.h"
 #include "BONDGRAN/pair_bondgran.h"
 #if __has_include("BONDGRAN/fix_bondgran_fracture.h")
 #include "BONDGRAN/fix_bondgran_fracture.h"
@@ -51,6 +52,7 @@ extern "C" int bondgran_register(void *handle)
   int registered_damping = 0;
 
   (*lmp->force->pair_map)["bondgran"] = &pair_creator<PairBondgran>;
+  (*lmp->modify->fix_map)["NEIGH_HISTORY/BONDGRAN"] = &fix_creator<FixBondgranHistory>;
   (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;
 #ifdef BONDGRAN_HAVE_FRACTURE
   (*lmp->modify->fix_map)["bondgran/fracture"] = &fix_creator<FixBondgranFracture>;

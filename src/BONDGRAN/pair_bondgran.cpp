@@ -215,7 +215,7 @@ void PairBondgran::init_style()
   dt = update->dt;
 
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("NEIGH_HISTORY_BG{} all NEIGH_HISTORY {}", instance_me, (int) H_SIZE);
+    auto cmd = fmt::format("NEIGH_HISTORY_BG{} all NEIGH_HISTORY/BONDGRAN {}", instance_me, (int) H_SIZE);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
@@ -595,6 +595,17 @@ void PairBondgran::unpack_reverse_comm(int n, int *list_, double *buf)
 {
   int m = 0;
   for (int i = 0; i < n; i++) nbond_atom[list_[i]] += buf[m++];
+}
+
+/* ----------------------------------------------------------------------
+   history of pair (j,i) from that of (i,j): the same bond, the shear force
+   seen from the other particle
+------------------------------------------------------------------------- */
+
+void PairBondgran::transfer_history(double *source, double *target)
+{
+  for (int k = 0; k < H_SIZE; k++) target[k] = source[k];
+  for (int k = 0; k < 3; k++) target[H_FS + k] = -source[H_FS + k];
 }
 
 /* ----------------------------------------------------------------------

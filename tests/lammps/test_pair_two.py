@@ -1,0 +1,293 @@
+#!/usr/bin/python3
+# BONDGRAN - two- and three-particle decks against analytic values,
+# through the launcher and through the Python hook.
+# SPDX-License-Identifier: GPL-2.0-only
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bgtest  # noqa: E402
+
+E = 5.0e9
+RATIO = 1.0 / 3.0
+T = 4.5e6
+C = 5.0e6
+PHIB = 18.0
+PHIR = 10.0
+DT = 1.0e-6
+
+HEAD = """
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -10 10 -10 10 -10 10
+create_box {ntypes} box
+"""
+
+PAIR = """
+pair_style bondgran
+pair_coeff * * {E} {ratio} {t} {c} {phib} {phir}
+"""
+
+
+def kn_of(E1, R1, E2, R2):
+    return 2 * E1 * R1 * E2 * R2 / (E1 * R1 + E2 * R2)
+
+
+def two_particle_deck(d0, R, motion, nsteps, thermo=100, gamma=1.01, skin=0.05):
+    return (HEAD.format(ntypes=1) + f"""
+create_atoms 1 single 0 0 0
+create_atoms 1 single {d0} 0 0
+set atom * diameter {2 * R}
+set atom * density 2650
+""" + PAIR.format(E=E, ratio=RATIO, t=T, c=C, phib=PHIB, phir=PHIR) + f"""
+neighbor {skin} bin
+neigh_modify every 1 delay 0 check yes
+bondgran/create all gamma {gamma}
+group a id 1
+group b id 2
+# a integrates (held by freeze); b is driven by fix move only (its spin is not
+# integrated, so the imposed kinematics are exact)
+fix 1 a nve/sphere
+fix fa a freeze
+fix mb b move {motion}
+compute tq b property/atom tqx tqy tqz
+compute tqb b reduce sum c_tq[1] c_tq[2] c_tq[3]
+compute xb b reduce sum x y z
+timestep {DT}
+thermo_style custom step epair f_fa[1] f_fa[2] f_fa[3] c_tqb[1] c_tqb[2] c_tqb[3] c_xb[1] c_xb[2]
+thermo_modify format float %.17g
+thermo {thermo}
+run {nsteps}
+""")
+
+
+class TwoParticles(unittest.TestCase):
+    def test_tension_force_energy_and_break_step(self):
+        R = 1.0
+        d0 = 2.01 * R
+        v = 0.5
+        kn = kn_of(E, R, E, R)
+        A = math.pi * R * R
+        d_el = T * A / kn
+        nbreak = math.floor(d_el / (v * DT)) + 1   # first step with opening > d_el
+        nsteps = nbreak + 200
+        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", nsteps), name="tension")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        self.assertIn("1 bonds created", run.out)
+        th = run.thermo()
+        for k, step in enumerate(th["Step"]):
+            u = th["c_xb[1]"][k] - 0.0 - d0      # opening from positions
+            fx = th["f_fa[1]"][k]                   # force on a (pulled toward b: +x)
+            if step < nbreak:
+                self.assertAlmostEqual(u, v * step * DT, delta=1e-12)
+                self.assertLess(abs(fx - kn * u), 1e-9 * max(kn * u, 1.0), f"step {step}")
+                self.assertLess(abs(th["E_pair"][k] - (kn * u) ** 2 / (2 * kn)),
+                                1e-8 * max((kn * u) ** 2 / (2 * kn), 1e-6))
+                self.assertEqual(th["f_fa[2]"][k], 0.0)
+            else:
+                self.assertEqual(fx, 0.0, f"force after break at step {step}")
+                self.assertEqual(th["E_pair"][k], 0.0)
+        # the break happens at exactly the analytic step: run to nbreak-1 and nbreak
+        for n, bonded in ((nbreak - 1, True), (nbreak, False)):
+            r = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", n, thermo=n),
+                               name="tension-step")
+            f = r.thermo()["f_fa[1]"][-1]
+            if bonded:
+                self.assertGreater(f, 0.999 * T * A)
+                self.assertLessEqual(f, T * A * (1 + 1e-12))
+            else:
+                self.assertEqual(f, 0.0)
+        bgtest.cleanup(run.cwd)
+
+    def test_compression(self):
+        R = 0.8
+        d0 = 2 * R
+        v = -0.3
+        kn = kn_of(E, R, E, R)
+        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", 1000), name="compress")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        th = run.thermo()
+        for k, step in enumerate(th["Step"]):
+            un = d0 - th["c_xb[1]"][k]
+            self.assertLess(abs(-th["f_fa[1]"][k] - kn * un), 1e-9 * max(kn * un, 1.0))
+        bgtest.cleanup(run.cwd)
+
+    def test_shear_force_and_torque(self):
+        # b slides along +y at speed v past the fixed a: Fs on a = ks*v*t along +y,
+        # torque on b = rb * Fs along +z (contact point at -rb x from b)
+        R = 1.0
+        d0 = 2.0
+        v = 0.02
+        n = 2000
+        kn = kn_of(E, R, E, R)
+        ks = RATIO * kn
+        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear 0 {v} 0", n), name="shear")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        th = run.thermo()
+        for k, step in enumerate(th["Step"]):
+            if step == 0:
+                continue
+            s = v * step * DT
+            D = math.hypot(d0, s)
+            # small rotation of the normal: relative corrections O((s/d0)^2)
+            tol = 1e-6 * ks * s + 2 * (s / d0) ** 2 * ks * s
+            self.assertLess(abs(th["f_fa[2]"][k] - ks * s), tol, f"step {step}")
+            rb = D * R / (2 * R)
+            self.assertLess(abs(th["c_tqb[3]"][k] - rb * ks * s), rb * tol + 1e-9)
+            # normal force from the tension D - d0 (tiny)
+            self.assertLess(abs(th["f_fa[1]"][k] - kn * (D - d0)), 1e-3 * ks * s + 1e-6)
+        bgtest.cleanup(run.cwd)
+
+    def test_spin_slip(self):
+        # b spins in place about z at angular velocity w: its contact point moves
+        # at -rb w y, so Fs on a = -ks rb w t along y
+        R = 1.0
+        d0 = 2.0
+        period = 1000.0
+        w = 2 * math.pi / period
+        n = 1000
+        kn = kn_of(E, R, E, R)
+        ks = RATIO * kn
+        deck = two_particle_deck(d0, R, f"rotate {d0} 0 0 0 0 1 {period}", n)
+        run = bgtest.run_lmp(deck, name="spin")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        th = run.thermo()
+        rb = d0 * R / (2 * R)
+        for k, step in enumerate(th["Step"]):
+            expect = -ks * rb * w * step * DT
+            self.assertLess(abs(th["f_fa[2]"][k] - expect), 1e-9 * abs(expect) + 1e-9, f"step {step}")
+        bgtest.cleanup(run.cwd)
+
+    def test_gamma_15_bond_is_kept_and_evaluated(self):
+        # bonded at 1.49 (Ra+Rb): far beyond contact; with a tiny skin the list is
+        # rebuilt often, and the bond must keep acting until its analytic break
+        R = 0.5
+        d0 = 1.49 * 2 * R
+        v = 0.2
+        kn = kn_of(E, R, E, R)
+        d_el = T * math.pi * R * R / kn
+        nbreak = math.floor(d_el / (v * DT)) + 1
+        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", nbreak + 100,
+                                               gamma=1.5, skin=1e-4), name="gamma15")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        self.assertIn("1 bonds created", run.out)
+        th = run.thermo()
+        nchecked = 0
+        for k, step in enumerate(th["Step"]):
+            u = th["c_xb[1]"][k] - d0
+            if 0 < step < nbreak:
+                self.assertLess(abs(th["f_fa[1]"][k] - kn * u), 1e-9 * kn * u)
+                nchecked += 1
+            elif step >= nbreak:
+                self.assertEqual(th["f_fa[1]"][k], 0.0)
+        self.assertGreater(nchecked, 5)
+        # neighbour lists were rebuilt many times meanwhile
+        m = [int(x) for x in __import__("re").findall(r"Neighbor list builds = (\d+)", run.out)]
+        self.assertGreater(m[-1], 10)
+        bgtest.cleanup(run.cwd)
+
+
+class ThreeParticles(unittest.TestCase):
+    def test_weak_link_breaks_first_with_mixed_stiffness(self):
+        # a(type 1) - b(type 2, frozen) - c(type 3): a and c pulled outward at v.
+        # Mixing: kn_ab = 2 E1 R1 E2 R2/(E1 R1 + E2 R2), tensile = min -> the a-b
+        # link (type 1 is weak in tension) breaks at t1*A while b-c stays intact.
+        R1, R2, R3 = 0.6, 0.8, 0.7
+        E1, E2, E3 = 4e9, 8e9, 6e9
+        t1, t2, t3 = 1e6, 6e6, 6e6
+        v = 0.4
+        dab, dbc = 1.005 * (R1 + R2), 1.005 * (R2 + R3)
+        kab, kbc = kn_of(E1, R1, E2, R2), kn_of(E2, R2, E3, R3)
+        Aab, Abc = math.pi * min(R1, R2) ** 2, math.pi * min(R2, R3) ** 2
+        nbreak = math.floor(t1 * Aab / kab / (v * DT)) + 1
+        nsteps = nbreak + 300
+        deck = HEAD.format(ntypes=3) + f"""
+create_atoms 1 single {-dab} 0 0
+create_atoms 2 single 0 0 0
+create_atoms 3 single {dbc} 0 0
+set type 1 diameter {2 * R1}
+set type 2 diameter {2 * R2}
+set type 3 diameter {2 * R3}
+set atom * density 2650
+pair_style bondgran
+pair_coeff 1 1 {E1} {RATIO} {t1} {C} {PHIB} {PHIR}
+pair_coeff 2 2 {E2} {RATIO} {t2} {C} {PHIB} {PHIR}
+pair_coeff 3 3 {E3} {RATIO} {t3} {C} {PHIB} {PHIR}
+neighbor 0.05 bin
+bondgran/create all gamma 1.01
+group a type 1
+group b type 2
+group c type 3
+fix 1 all nve/sphere
+fix fb b freeze
+fix ma a move linear {-v} 0 0
+fix mc c move linear {v} 0 0
+compute fa a reduce sum fx
+compute fc c reduce sum fx
+compute xs all reduce sum x
+timestep {DT}
+thermo_style custom step epair c_fa c_fc f_fb[1]
+thermo_modify format float %.17g
+thermo 50
+run {nsteps}
+"""
+        run = bgtest.run_lmp(deck, name="three")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        self.assertIn("2 bonds created", run.out)
+        th = run.thermo()
+        for k, step in enumerate(th["Step"]):
+            u = v * step * DT
+            fbc = kbc * u
+            self.assertLess(abs(-th["c_fc"][k] - fbc), 1e-8 * max(fbc, 1.0))
+            if step < nbreak:
+                fab = kab * u
+                self.assertLess(abs(th["c_fa"][k] - fab), 1e-8 * max(fab, 1.0))
+                eng = fab ** 2 / (2 * kab) + fbc ** 2 / (2 * kbc)
+                self.assertLess(abs(th["E_pair"][k] - eng), 1e-7 * max(eng, 1e-6))
+            else:
+                self.assertEqual(th["c_fa"][k], 0.0)
+        bgtest.cleanup(run.cwd)
+
+
+class PythonHook(unittest.TestCase):
+    def test_register_and_run_same_numbers(self):
+        from lammps import lammps
+        sys.path.insert(0, os.path.join(bgtest.SOURCE, "python"))
+        import bondgran
+        R = 1.0
+        d0 = 2.01
+        v = 0.5
+        n = 1500
+        deck = two_particle_deck(d0, R, f"linear {v} 0 0", n)
+        d = bgtest.workdir("pyhook")
+        path = os.path.join(d, "in.deck")
+        with open(path, "w") as f:
+            f.write(deck)
+        cwd = os.getcwd()
+        os.chdir(d)
+        try:
+            lmp = lammps(cmdargs=["-screen", "none", "-log", "log.lammps"])
+            bondgran.register(lmp)
+            lmp.file(path)
+            fx = lmp.extract_fix("fa", 0, 1, 0)
+            nlocal = lmp.get_natoms()
+            lmp.close()
+        finally:
+            os.chdir(cwd)
+        self.assertEqual(nlocal, 2)
+        kn = kn_of(E, R, E, R)
+        self.assertLess(abs(fx - kn * v * n * DT), 1e-9 * kn * v * n * DT)
+        # the launcher gives the same number
+        run = bgtest.run_lmp(deck, name="pyhook-cmp")
+        self.assertEqual(run.thermo()["f_fa[1]"][-1], fx)
+        bgtest.cleanup(d)
+        bgtest.cleanup(run.cwd)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
