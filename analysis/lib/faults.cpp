@@ -71,6 +71,8 @@ Grid rasterise(const StrainField& f, double h)
     double zmax = *std::max_element(f.z.begin(), f.z.end());
     g.x0 = xmin;
     g.z0 = zmin;
+    g.x1 = xmax;
+    g.z1 = zmax;
     double nxd = std::floor((xmax - xmin) / h) + 1, nzd = std::floor((zmax - zmin) / h) + 1;
     if (nxd * nzd > 5e7) throw UsageError("grid too fine: use a larger --cell");
     g.nx = static_cast<int>(nxd);
@@ -177,6 +179,35 @@ CellPts cell_points(const Grid& g, const std::vector<int>& cells, double base)
     return p;
 }
 
+const double kSteepDip = 20.0; // regress x on z at or above this dip
+
+// Extent of line L over `cells`: the cells' range in z (steep lines) or x
+// (flat lines), cell edges included, clipped to the particle centres' range,
+// mapped onto the line. (The projection of the cells on the line would
+// overshoot each end by about half the band width times cot(dip).)
+void set_extent(const Grid& g, const std::vector<int>& cells, FaultLine& L)
+{
+    const bool steep = L.dip_deg() >= kSteepDip;
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for (int c : cells) {
+        double v = steep ? g.cz(c / g.nx) : g.cx(c % g.nx);
+        lo = std::min(lo, v - 0.5 * g.h);
+        hi = std::max(hi, v + 0.5 * g.h);
+    }
+    if (steep) {
+        lo = std::max(lo, g.z0);
+        hi = std::min(hi, g.z1);
+        L.tmin = (lo - L.z_floor) / L.uz;
+        L.tmax = (hi - L.z_floor) / L.uz;
+    } else {
+        lo = std::max(lo, g.x0);
+        hi = std::min(hi, g.x1);
+        double t0 = (lo - L.x_floor) / L.ux, t1 = (hi - L.x_floor) / L.ux;
+        L.tmin = std::min(t0, t1);
+        L.tmax = std::max(t0, t1);
+    }
+}
+
 // Fit a segment to cells: choose the regression by the current dip estimate.
 bool fit_cells(const Grid& g, const std::vector<int>& cells, double base, double z_floor,
                bool steep, FaultSegment& seg)
@@ -184,23 +215,13 @@ bool fit_cells(const Grid& g, const std::vector<int>& cells, double base, double
     CellPts p = cell_points(g, cells, base);
     FaultLine L;
     if (!fit_line(p.x, p.z, p.w, steep, z_floor, L)) return false;
-    double tmin = std::numeric_limits<double>::max(), tmax = -tmin, wsum = 0;
-    for (size_t i = 0; i < p.x.size(); ++i) {
-        double t = L.along(p.x[i], p.z[i]);
-        tmin = std::min(tmin, t);
-        tmax = std::max(tmax, t);
-        wsum += p.w[i];
-    }
-    L.tmin = tmin - 0.5 * g.h;
-    L.tmax = tmax + 0.5 * g.h;
+    set_extent(g, cells, L);
     seg.line = L;
     seg.cells = cells;
     seg.ncells = static_cast<int>(cells.size());
-    seg.weight = wsum;
+    seg.weight = std::accumulate(p.w.begin(), p.w.end(), 0.0);
     return true;
 }
-
-const double kSteepDip = 20.0; // regress x on z at or above this dip
 
 // Iterated fit: start from a line, take cells within hw, refit, repeat.
 bool refine(const Grid& g, const std::vector<int>& pool, double base, double z_floor, double hw,
@@ -281,7 +302,8 @@ FrameFaults detect_faults(const Grid& g, double z_floor, const FaultParams& p)
     out.components = static_cast<int>(comps.size());
     const double base = out.median;
     std::vector<FaultSegment> segs;
-    for (auto& cells : comps) {
+    for (size_t ci = 0; ci < comps.size(); ++ci) {
+        const std::vector<int>& cells = comps[ci];
         if (static_cast<int>(cells.size()) < p.min_cells) continue;
         std::vector<int> pool = cells;
         for (int s = 0; s < p.max_segments && static_cast<int>(pool.size()) >= p.min_cells; ++s) {
@@ -307,13 +329,28 @@ FrameFaults detect_faults(const Grid& g, double z_floor, const FaultParams& p)
                 start.x_floor = px + (z_floor - pz) / uz * ux;
                 ok = refine(g, pool, base, z_floor, p.halfwidth, start, seg);
             }
-            // remove the strip's cells from the pool (the Hough strip if the fit failed)
+            // Remove the strip's cells from the pool (the Hough strip if the fit
+            // failed). After a fit, also the band's fringe: cells within 2 hw of
+            // the line alongside the segment, so that a band wider than the strip
+            // does not leave slivers that would be fitted as spurious faults.
+            // (Not for flat segments: a detachment's fringe holds the feet of
+            // its ramps.)
             std::vector<int> rest;
             if (ok) {
-                std::vector<int> used = seg.cells;
-                std::sort(used.begin(), used.end());
-                for (int c : pool)
-                    if (!std::binary_search(used.begin(), used.end(), c)) rest.push_back(c);
+                const FaultLine& L = seg.line;
+                const double fw = L.dip_deg() >= p.min_dip ? 2 * p.halfwidth : p.halfwidth;
+                for (int c : pool) {
+                    double x = g.cx(c % g.nx), z = g.cz(c / g.nx), t = L.along(x, z);
+                    bool fringe = std::abs(L.distance(x, z)) <= fw &&
+                                  t >= L.tmin - p.halfwidth && t <= L.tmax + p.halfwidth;
+                    if (!fringe) rest.push_back(c);
+                }
+                // the extent from all of the component's cells on the line (the
+                // foot of a ramp may have been taken by a flat detachment strip)
+                std::vector<int> on;
+                for (int c : cells)
+                    if (std::abs(L.distance(g.cx(c % g.nx), g.cz(c / g.nx))) <= p.halfwidth) on.push_back(c);
+                set_extent(g, on, seg.line);
             } else {
                 for (size_t i = 0; i < pool.size(); ++i) {
                     double r = pts.x[i] * std::cos(th) + pts.z[i] * std::sin(th);
@@ -330,7 +367,7 @@ FrameFaults detect_faults(const Grid& g, double z_floor, const FaultParams& p)
                 ++out.rejected_flat;
                 continue;
             }
-            if (seg.ncells < p.min_cells || seg.line.length() < p.min_length) continue;
+            seg.component = static_cast<int>(ci);
             segs.push_back(std::move(seg));
         }
     }
@@ -352,8 +389,11 @@ FrameFaults detect_faults(const Grid& g, double z_floor, const FaultParams& p)
                 double bx, bz, ax, az;
                 mid(B, bx, bz);
                 mid(A, ax, az);
-                if (std::abs(A.distance(bx, bz)) > p.halfwidth) continue;
-                if (std::abs(B.distance(ax, az)) > p.halfwidth) continue;
+                // parallel strips of one connected band may sit side by side
+                // (band wider than a strip); separate components must be collinear
+                double off = segs[a].component == segs[b].component ? 2 * p.halfwidth : p.halfwidth;
+                if (std::abs(A.distance(bx, bz)) > off) continue;
+                if (std::abs(B.distance(ax, az)) > off) continue;
                 // along-line gap on A's axis
                 double b0 = A.along(B.x_floor + B.tmin * B.ux, B.z_floor + B.tmin * B.uz);
                 double b1 = A.along(B.x_floor + B.tmax * B.ux, B.z_floor + B.tmax * B.uz);
@@ -364,11 +404,19 @@ FrameFaults detect_faults(const Grid& g, double z_floor, const FaultParams& p)
                 cells.insert(cells.end(), segs[b].cells.begin(), segs[b].cells.end());
                 FaultSegment m;
                 if (!fit_cells(g, cells, base, z_floor, A.dip_deg() >= kSteepDip, m)) continue;
+                m.component = segs[a].component == segs[b].component ? segs[a].component : -1;
                 segs[a] = std::move(m);
                 segs.erase(segs.begin() + static_cast<long>(b));
                 merged = true;
             }
     }
+    // size filters after merging (pieces of one fault may be small)
+    segs.erase(std::remove_if(segs.begin(), segs.end(),
+                              [&](const FaultSegment& s) {
+                                  return s.ncells < p.min_cells || s.line.length() < p.min_length ||
+                                         s.line.dip_deg() < p.min_dip;
+                              }),
+               segs.end());
     std::sort(segs.begin(), segs.end(), [](const FaultSegment& a, const FaultSegment& b) {
         return a.line.x_floor < b.line.x_floor;
     });

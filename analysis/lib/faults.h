@@ -32,6 +32,7 @@ struct FaultParams {
 // Regular x-z grid of per-cell mean values (NaN = no valid particle).
 struct Grid {
     double x0 = 0, z0 = 0, h = 1;
+    double x1 = 0, z1 = 0;     // maximum x and z of the particle centres
     int nx = 0, nz = 0;
     std::vector<double> value; // nz rows of nx, value[iz * nx + ix]
     std::vector<int> n;        // particles per cell
@@ -63,6 +64,7 @@ struct FaultSegment {
     FaultLine line;
     double weight = 0.0;   // sum of cell excess (value - median) of its cells
     int ncells = 0;
+    int component = -1;     // connected component of hot cells it came from
     std::vector<int> cells; // cell indices (iz * nx + ix)
 };
 

@@ -6,6 +6,7 @@
 #include "faults.h"
 #include "fractures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
