@@ -192,6 +192,26 @@ class TwoParticles(unittest.TestCase):
         bgtest.cleanup(run.cwd)
 
 
+class CriticalStep(unittest.TestCase):
+    def test_estimate_and_warning(self):
+        import re
+        R = 1.0
+        m = 2650 * 4.0 / 3.0 * math.pi * R ** 3
+        expect = math.sqrt((m / 2) / kn_of(E, R, E, R))
+        deck = two_particle_deck(2.0, R, "linear 0 0 0", 10)
+        run = bgtest.run_lmp(deck, name="dtcrit")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        got = float(re.search(r"min sqrt\(m_eff/kn\) = ([0-9.eE+-]+)", run.out).group(1))
+        self.assertLess(abs(got - expect), 1e-5 * expect)   # printed with 6 digits
+        self.assertNotIn("WARNING: Pair bondgran: timestep", run.out)
+        big = deck.replace(f"timestep {DT}", f"timestep {0.5 * expect}")
+        run2 = bgtest.run_lmp(big, name="dtcrit-warn")
+        self.assertEqual(run2.rc, 0, run2.out[-2000:])
+        self.assertIn("WARNING: Pair bondgran: timestep", run2.out)
+        bgtest.cleanup(run.cwd)
+        bgtest.cleanup(run2.cwd)
+
+
 class ThreeParticles(unittest.TestCase):
     def test_weak_link_breaks_first_with_mixed_stiffness(self):
         # a(type 1) - b(type 2, frozen) - c(type 3): a and c pulled outward at v.
