@@ -249,7 +249,9 @@ struct DumpReader::Source {
     return static_cast<size_t>(got);
   }
 
+  bool last_unterminated = false;  // the last line returned had no '\n' (end of file)
   bool getline(std::string_view& out) {
+    last_unterminated = false;
     for (;;) {
       const char* b = buf.data() + pos;
       const void* nl = std::memchr(b, '\n', end - pos);
@@ -265,6 +267,7 @@ struct DumpReader::Source {
       }
       if (eof || fill() == 0) {
         if (pos < end) {
+          last_unterminated = true;
           out = std::string_view(buf.data() + pos, end - pos);
           last_start = pos;
           pos = end;
@@ -452,6 +455,8 @@ bool DumpReader::Source::next_text(Frame& f) {
   for (size_t r = 0; r < n; ++r) {
     if (!getline(ln))
       fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
+    if (last_unterminated)
+      fail(f, "truncated atom row at end of file (no newline): expected " + std::to_string(n) + " atoms");
     const char* p = ln.data();
     const char* e = p + ln.size();
     for (size_t c = 0; c < nc; ++c) {

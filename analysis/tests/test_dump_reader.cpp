@@ -263,7 +263,7 @@ TEST(DumpErrors, TruncatedFrame) {
   // a row cut in the middle
   std::string s = text_frame(0, kRows);
   write_file(d + "/r.txt", s.substr(0, s.size() - 6));
-  expect_error({d + "/r.txt"}, {"r.txt", "frame 0", "line 13", "values, expected 5"});
+  expect_error({d + "/r.txt"}, {"r.txt", "frame 0", "line 13", "truncated atom row"});
   // a truncated gzip stream
   std::string gzpath = d + "/g.txt.gz";
   {
