@@ -1,0 +1,582 @@
+/* ----------------------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+
+   fix ID group-ID bondgran/fracture N file [append yes|no] [header yes|no]
+
+   Logs every bond rupture of pair_style bondgran that involves an atom of
+   the group: the pair style reports ruptures of each force evaluation on
+   the rank that evaluated the pair; this fix copies them every step into a
+   local buffer, gathers them from all ranks every N steps (and at the end
+   of a run and before a restart file is written), writes them sorted from
+   rank 0 in one block and flushes the file.  It also keeps global rupture
+   counters and per-atom broken-bond counts and damage.
+------------------------------------------------------------------------- */
+
+#include "fix_bondgran_fracture.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "update.h"
+#include "utils.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <unordered_map>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+// per-atom columns
+constexpr int COL_INTACT = 0, COL_TENSILE = 1, COL_SHEAR = 2, COL_DAMAGE = 3, NCOLS = 4;
+// layout version of the global restart record
+constexpr double RESTART_VERSION = 1.0;
+constexpr int NRESTART = 11;
+
+bool parse_yes_no(const char *kw, const char *val, Error *error)
+{
+  if (strcmp(val, "yes") == 0) return true;
+  if (strcmp(val, "no") == 0) return false;
+  error->all(FLERR, "Illegal fix bondgran/fracture command: {} must be yes or no (got '{}')", kw,
+             val);
+  return false;
+}
+
+bool event_less(const BondgranEvent &a, const BondgranEvent &b)
+{
+  if (a.step != b.step) return a.step < b.step;
+  if (a.id1 != b.id1) return a.id1 < b.id1;
+  return a.id2 < b.id2;
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr), nsync(0), fp(nullptr), append_flag(0), header_flag(1),
+    ntotal(0), ntensile(0), nshear(0), ninterval(0), ninterval_shear(0), naccum(0),
+    naccum_shear(0), last_sync_step(-1), run_start_total(0), intact_step(-1), intact_cached(0),
+    time_offset(0.0), restart_time(0.0), offset_pending(0), array(nullptr)
+{
+  if (narg < 5)
+    error->all(FLERR,
+               "Illegal fix bondgran/fracture command: fix ID group-ID bondgran/fracture N file "
+               "[append yes|no] [header yes|no]");
+
+  nsync = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nsync <= 0)
+    error->all(FLERR, "Illegal fix bondgran/fracture command: N must be > 0 (got {})", arg[3]);
+  filename = arg[4];
+
+  int iarg = 5;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "append") == 0 || strcmp(arg[iarg], "header") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Illegal fix bondgran/fracture command: keyword {} needs a value (yes or no)",
+                   arg[iarg]);
+      const bool v = parse_yes_no(arg[iarg], arg[iarg + 1], error);
+      if (arg[iarg][0] == 'a')
+        append_flag = v ? 1 : 0;
+      else
+        header_flag = v ? 1 : 0;
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Illegal fix bondgran/fracture command: unknown keyword '{}'", arg[iarg]);
+    }
+  }
+
+  pair = find_pair();
+  if (pair == nullptr) error->all(FLERR, "fix bondgran/fracture requires pair_style bondgran");
+  pair->record_events++;
+
+  nevery = 1;    // copy the pair's events after every step
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = NCOLS;
+  peratom_freq = nsync;
+  maxexchange = NCOLS;
+
+  // per-atom storage, migrating with the atoms and stored in restart files
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+
+  pending.reserve(64);
+
+  // event file: rank 0 opens it; the outcome is shared so all ranks stop together
+  int ok = 1;
+  std::string why;
+  if (comm->me == 0) {
+    // when appending, the header is written again: it marks where a continued
+    // run starts (readers treat '#' lines as comments)
+    fp = fopen(filename.c_str(), append_flag ? "a" : "w");
+    if (fp == nullptr) {
+      ok = 0;
+      why = utils::getsyserror();
+    } else if (header_flag) {
+      const std::string head = fmt::format(
+          "# bondgran/fracture events, fix {} group {}, units {}\n"
+          "# columns: step time id1 id2 mode x y z nx ny nz fn fs d0 energy\n"
+          "# mode 1 = tensile, 2 = shear; (x,y,z) contact point; (nx,ny,nz) unit contact "
+          "normal from id2 to id1; fn, fs normal and tangential force magnitudes just before "
+          "rupture; d0 bond reference distance; energy elastic energy released\n",
+          id, group->names[igroup], update->unit_style);
+      if (fwrite(head.data(), 1, head.size(), fp) != head.size() || fflush(fp) != 0) {
+        ok = 0;
+        why = utils::getsyserror();
+      }
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) error->all(FLERR, "fix bondgran/fracture: cannot open file {}: {}", filename, why);
+
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "fix bondgran/fracture {}: bond ruptures of group {} to {} every {} steps{}\n",
+                   id, group->names[igroup], filename, nsync, append_flag ? " (append)" : "");
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixBondgranFracture::~FixBondgranFracture()
+{
+  if (copymode) return;
+  // at LAMMPS' exit force is deleted before modify (and nulled)
+  if (force && pair && find_pair() == pair) pair->record_events--;
+  if (fp) fclose(fp);
+  if (atom) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
+  memory->destroy(array);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixBondgranFracture::setmask()
+{
+  return END_OF_STEP | POST_RUN | MIN_POST_FORCE;
+}
+
+PairBondgran *FixBondgranFracture::find_pair() const
+{
+  return dynamic_cast<PairBondgran *>(force->pair_match("bondgran", 1));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBondgranFracture::init()
+{
+  PairBondgran *p = find_pair();
+  if (p == nullptr) error->all(FLERR, "fix bondgran/fracture requires pair_style bondgran");
+  if (p != pair) {
+    // the pair style was re-defined: the old instance is gone
+    pair = p;
+    pair->record_events++;
+  }
+  intact_step = -1;
+}
+
+void FixBondgranFracture::setup(int /*vflag*/)
+{
+  intact_step = -1;
+  run_start_total = ntotal;
+  // LAMMPS does not keep the elapsed time in restart files: continue the
+  // event times from the value stored by this fix at the restart step
+  if (offset_pending) {
+    if (update->ntimestep == last_sync_step) time_offset = restart_time - elapsed_time(0.0);
+    offset_pending = 0;
+  }
+  refresh_peratom();
+}
+
+void FixBondgranFracture::min_setup(int vflag)
+{
+  setup(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   every step: keep this rank's events of the group; every N steps: sync
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::end_of_step()
+{
+  if (!pair->events.empty()) collect();
+  if (update->ntimestep % nsync == 0) sync(true);
+}
+
+// minimisation has no end_of_step: take the events after each force evaluation
+void FixBondgranFracture::min_post_force(int /*vflag*/)
+{
+  if (!pair->events.empty()) collect();
+}
+
+void FixBondgranFracture::collect()
+{
+  for (const BondgranEvent &e : pair->events)
+    if ((e.mask1 | e.mask2) & groupbit) {
+      pending.push_back(e);
+      pending.back().time += time_offset;
+    }
+}
+
+void FixBondgranFracture::post_run()
+{
+  sync(false);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "fix bondgran/fracture {}: {} bond ruptures in this run, {} in total ({} "
+                   "tensile, {} shear)\n",
+                   id, ntotal - run_start_total, ntotal, ntensile, nshear);
+}
+
+/* ----------------------------------------------------------------------
+   gather the events of all ranks, update counters and per-atom counts,
+   write them from rank 0 (collective)
+   interval_end: the step closes an N-step interval (global vector [5],[6])
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::sync(bool interval_end)
+{
+  const bigint nmine = (bigint) pending.size();
+  bigint nall = 0;
+  MPI_Allreduce(&nmine, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+
+  if (nall > 0) {
+    const bigint bytes_all = nall * (bigint) sizeof(BondgranEvent);
+    if (bytes_all > INT_MAX)
+      error->all(FLERR,
+                 "fix bondgran/fracture: {} events in one interval are too many to gather; use a "
+                 "smaller N",
+                 nall);
+    const int nprocs = comm->nprocs;
+    const int mybytes = (int) (nmine * (bigint) sizeof(BondgranEvent));
+    recvcounts.resize(nprocs);
+    displs.resize(nprocs);
+    MPI_Allgather(&mybytes, 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);
+    displs[0] = 0;
+    for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + recvcounts[p - 1];
+    gathered.resize((size_t) nall);
+    MPI_Allgatherv(pending.data(), mybytes, MPI_BYTE, gathered.data(), recvcounts.data(),
+                   displs.data(), MPI_BYTE, world);
+    pending.clear();
+
+    // identical order whatever the decomposition
+    std::sort(gathered.begin(), gathered.end(), event_less);
+
+    // per-atom broken counts of owned group atoms
+    double **arr = array;
+    const int nlocal = atom->nlocal;
+    const int *mask = atom->mask;
+    std::unordered_map<tagint, int> hash;
+    const bool use_map = atom->map_style != Atom::MAP_NONE;
+    if (!use_map) {
+      hash.reserve((size_t) nlocal);
+      for (int i = 0; i < nlocal; i++) hash[atom->tag[i]] = i;
+    }
+    auto local_index = [&](tagint tag) -> int {
+      if (use_map) return atom->map(tag);
+      auto it = hash.find(tag);
+      return it == hash.end() ? -1 : it->second;
+    };
+
+    bigint nt = 0, ns = 0;
+    for (const BondgranEvent &e : gathered) {
+      const int col = (e.mode == 2) ? COL_SHEAR : COL_TENSILE;
+      if (e.mode == 2)
+        ns++;
+      else
+        nt++;
+      for (tagint t : {e.id1, e.id2}) {
+        const int i = local_index(t);
+        if (i >= 0 && i < nlocal && (mask[i] & groupbit)) arr[i][col] += 1.0;
+      }
+    }
+    ntotal += nall;
+    ntensile += nt;
+    nshear += ns;
+    naccum += nall;
+    naccum_shear += ns;
+
+    if (comm->me == 0) write_block(gathered.data(), gathered.size());
+
+    // intact counts need the pair's current neighbour list: only inside a run
+    // (between runs, setup() of the next run refreshes them)
+    if (update->whichflag != 0) refresh_peratom();
+  }
+
+  if (interval_end) {
+    ninterval = naccum;
+    ninterval_shear = naccum_shear;
+    naccum = naccum_shear = 0;
+  }
+  last_sync_step = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   format all lines into one buffer, one fwrite, then flush (rank 0)
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::write_block(const BondgranEvent *ev, size_t n)
+{
+  if (fp == nullptr || n == 0) return;
+  block.clear();
+  block.reserve(n * 220);
+  auto out = std::back_inserter(block);
+  for (size_t k = 0; k < n; k++) {
+    const BondgranEvent &e = ev[k];
+    fmt::format_to(out,
+                   "{} {:.12g} {} {} {} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} "
+                   "{:.12g} {:.12g} {:.12g}\n",
+                   e.step, e.time, e.id1, e.id2, e.mode, e.x[0], e.x[1], e.x[2], e.n[0], e.n[1],
+                   e.n[2], e.fn, e.fs, e.d0, e.energy);
+  }
+  if (fwrite(block.data(), 1, block.size(), fp) != block.size() || fflush(fp) != 0)
+    error->one(FLERR, "fix bondgran/fracture: error writing file {}: {}", filename,
+               utils::getsyserror());
+}
+
+/* ----------------------------------------------------------------------
+   per-atom intact bonds (collective) and damage
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::refresh_peratom()
+{
+  const int nlocal = atom->nlocal;
+  scratch.resize((size_t) (nlocal > 0 ? nlocal : 1));
+  pair->count_bonds_per_atom(scratch.data());
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++) {
+    double *a = array[i];
+    a[COL_INTACT] = (mask[i] & groupbit) ? scratch[i] : 0.0;
+    const double broken = a[COL_TENSILE] + a[COL_SHEAR];
+    const double all = a[COL_INTACT] + broken;
+    a[COL_DAMAGE] = (all > 0.0) ? broken / all : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   global vector: [1] total, [2] tensile, [3] shear (including events not yet
+   written), [4] intact bonds, [5] last N-step interval, [6] of which shear.
+   Collective for [1]-[4]: called on all ranks (thermo, variables, fixes).
+------------------------------------------------------------------------- */
+
+double FixBondgranFracture::compute_vector(int n)
+{
+  if (n <= 2) {
+    bigint loc[3] = {(bigint) pending.size(), 0, 0}, all[3];
+    for (const BondgranEvent &e : pending) loc[(e.mode == 2) ? 2 : 1]++;
+    MPI_Allreduce(loc, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (n == 0) return (double) (ntotal + all[0]);
+    if (n == 1) return (double) (ntensile + all[1]);
+    return (double) (nshear + all[2]);
+  }
+  if (n == 3) {
+    if (intact_step != update->ntimestep) {
+      intact_cached = pair->count_intact_bonds();
+      intact_step = update->ntimestep;
+    }
+    return (double) intact_cached;
+  }
+  if (n == 4) return (double) ninterval;
+  if (n == 5) return (double) ninterval_shear;
+  return 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   global restart: counters; events are synced (and written) first
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::write_restart(FILE *fpr)
+{
+  sync(false);
+  if (comm->me == 0) {
+    double list[NRESTART] = {RESTART_VERSION,       (double) ntotal,       (double) ntensile,
+                             (double) nshear,       (double) ninterval,    (double) ninterval_shear,
+                             (double) naccum,       (double) naccum_shear, (double) last_sync_step,
+                             (double) nsync,        elapsed_time(time_offset)};
+    int size = NRESTART * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fpr);
+    fwrite(list, sizeof(double), NRESTART, fpr);
+  }
+}
+
+void FixBondgranFracture::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  if (list[0] != RESTART_VERSION)
+    error->all(FLERR, "fix bondgran/fracture {}: restart data of an unknown layout", id);
+  ntotal = (bigint) list[1];
+  ntensile = (bigint) list[2];
+  nshear = (bigint) list[3];
+  ninterval = (bigint) list[4];
+  ninterval_shear = (bigint) list[5];
+  naccum = (bigint) list[6];
+  naccum_shear = (bigint) list[7];
+  last_sync_step = (bigint) list[8];
+  restart_time = list[10];
+  offset_pending = 1;
+  if (append_flag && comm->me == 0) truncate_file_after(last_sync_step);
+}
+
+double FixBondgranFracture::elapsed_time(double offset) const
+{
+  return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt + offset;
+}
+
+/* ----------------------------------------------------------------------
+   continuing a file after a restart: drop event lines later than the
+   restart step (written by a run that went on past its restart file and was
+   then killed) and any incomplete last line, so no rupture appears twice
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::truncate_file_after(bigint step)
+{
+  if (fp == nullptr) return;
+  FILE *in = fopen(filename.c_str(), "r");
+  if (in == nullptr) return;
+  std::string kept, line;
+  bigint dropped = 0;
+  bool changed = false;
+  char chunk[4096];
+  bool eof = false;
+  while (!eof) {
+    line.clear();
+    bool complete = false;
+    while (fgets(chunk, sizeof(chunk), in)) {
+      line += chunk;
+      if (!line.empty() && line.back() == '\n') {
+        complete = true;
+        break;
+      }
+    }
+    if (!complete) {
+      eof = true;
+      if (!line.empty()) changed = true;    // partial last line: drop it
+      break;
+    }
+    if (line[0] != '#' && line[0] != '\n') {
+      char *end = nullptr;
+      errno = 0;
+      const long long s = strtoll(line.c_str(), &end, 10);
+      if (end != line.c_str() && errno == 0 && s > step) {
+        dropped++;
+        changed = true;
+        continue;
+      }
+    }
+    kept += line;
+  }
+  fclose(in);
+  if (!changed) return;
+
+  fclose(fp);
+  fp = nullptr;
+  const std::string tmp = filename + ".tmp";
+  FILE *outf = fopen(tmp.c_str(), "w");
+  if (outf == nullptr)
+    error->one(FLERR, "fix bondgran/fracture: cannot open file {}: {}", tmp, utils::getsyserror());
+  if (fwrite(kept.data(), 1, kept.size(), outf) != kept.size() || fclose(outf) != 0)
+    error->one(FLERR, "fix bondgran/fracture: error writing file {}: {}", tmp,
+               utils::getsyserror());
+  if (rename(tmp.c_str(), filename.c_str()) != 0)
+    error->one(FLERR, "fix bondgran/fracture: cannot replace file {}: {}", filename,
+               utils::getsyserror());
+  fp = fopen(filename.c_str(), "a");
+  if (fp == nullptr)
+    error->one(FLERR, "fix bondgran/fracture: cannot open file {}: {}", filename,
+               utils::getsyserror());
+  utils::logmesg(lmp,
+                 "fix bondgran/fracture {}: removed {} event lines after restart step {} from {}\n",
+                 id, dropped, step, filename);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom arrays
+------------------------------------------------------------------------- */
+
+void FixBondgranFracture::grow_arrays(int nmax)
+{
+  memory->grow(array, nmax, NCOLS, "bondgran/fracture:array");
+  array_atom = array;
+}
+
+void FixBondgranFracture::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NCOLS; k++) array[j][k] = array[i][k];
+}
+
+void FixBondgranFracture::set_arrays(int i)
+{
+  for (int k = 0; k < NCOLS; k++) array[i][k] = 0.0;
+}
+
+int FixBondgranFracture::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NCOLS; k++) buf[k] = array[i][k];
+  return NCOLS;
+}
+
+int FixBondgranFracture::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NCOLS; k++) array[nlocal][k] = buf[k];
+  return NCOLS;
+}
+
+// restart: the broken counts (intact counts and damage are refreshed at setup)
+int FixBondgranFracture::pack_restart(int i, double *buf)
+{
+  buf[0] = 3;    // count first: other fixes skip past it
+  buf[1] = array[i][COL_TENSILE];
+  buf[2] = array[i][COL_SHEAR];
+  return 3;
+}
+
+void FixBondgranFracture::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  array[nlocal][COL_INTACT] = 0.0;
+  array[nlocal][COL_TENSILE] = extra[nlocal][m++];
+  array[nlocal][COL_SHEAR] = extra[nlocal][m++];
+  array[nlocal][COL_DAMAGE] = 0.0;
+}
+
+int FixBondgranFracture::size_restart(int /*nlocal*/)
+{
+  return 3;
+}
+
+int FixBondgranFracture::maxsize_restart()
+{
+  return 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixBondgranFracture::memory_usage()
+{
+  double bytes = (double) atom->nmax * NCOLS * sizeof(double);
+  bytes += (double) (pending.capacity() + gathered.capacity()) * sizeof(BondgranEvent);
+  bytes += (double) block.capacity();
+  return bytes;
+}

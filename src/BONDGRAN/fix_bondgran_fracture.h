@@ -1,0 +1,92 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(bondgran/fracture,FixBondgranFracture);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_BONDGRAN_FRACTURE_H
+#define LMP_FIX_BONDGRAN_FRACTURE_H
+
+#include "fix.h"
+#include "pair_bondgran.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixBondgranFracture : public Fix {
+ public:
+  FixBondgranFracture(class LAMMPS *, int, char **);
+  ~FixBondgranFracture() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void end_of_step() override;
+  void min_post_force(int) override;
+  void post_run() override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+ private:
+  PairBondgran *pair;
+  int nsync;                  // N: write/gather interval in steps
+  std::string filename;
+  FILE *fp;                   // event file (rank 0 only)
+  int append_flag, header_flag;
+
+  std::vector<BondgranEvent> pending;    // this rank's events since the last sync
+  std::vector<BondgranEvent> gathered;   // all ranks' events of one sync (scratch)
+  std::vector<int> recvcounts, displs;   // Allgatherv scratch (bytes)
+  std::string block;                     // formatted lines of one write (rank 0)
+
+  // global counters (identical on all ranks), events synced so far
+  bigint ntotal, ntensile, nshear;
+  bigint ninterval, ninterval_shear;     // the last complete N-step interval
+  bigint naccum, naccum_shear;           // synced in the current interval so far
+  bigint last_sync_step;
+  bigint run_start_total;
+
+  bigint intact_step;                    // step of the cached intact-bond count
+  bigint intact_cached;
+
+  double time_offset;                    // added to event times after a restart
+  double restart_time;                   // elapsed time stored in the restart file
+  int offset_pending;
+
+  double **array;                        // per-atom: intact, tensile, shear, damage
+  std::vector<double> scratch;
+
+  PairBondgran *find_pair() const;
+  void collect();
+  void sync(bool interval_end);
+  void write_block(const BondgranEvent *, size_t);
+  void refresh_peratom();
+  void truncate_file_after(bigint step);
+  double elapsed_time(double offset) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
