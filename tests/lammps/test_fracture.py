@@ -1,5 +1,5 @@
 # BONDGRAN: fix bondgran/fracture, events against the analytic packing of
-# fracture_decks.py, decomposition/newton independence, restart, kill safety
+# test_fracture_decks.py, decomposition/newton independence, restart, kill safety
 # SPDX-License-Identifier: GPL-2.0-only
 import math
 import os
@@ -11,7 +11,7 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bgtest  # noqa: E402
-import fracture_decks as fd  # noqa: E402
+import test_fracture_decks as fd  # noqa: E402
 
 FIX = "fix fr all bondgran/fracture {n} events.txt {kw}"
 DUMP_LINKS = ("group links id {ids}\n"

@@ -160,3 +160,36 @@ def read_events(path):
         rows.append((int(p[0]), float(p[1]), int(p[2]), int(p[3]), int(p[4]))
                     + tuple(float(x) for x in p[5:]))
     return head, rows, text
+
+
+# ---------------------------------------------------------------------------
+# The expectations of test_fracture.py rest on these properties of the design.
+if __name__ == "__main__":
+    import unittest
+
+    class DeckDesign(unittest.TestCase):
+        def test_only_neighbours_bond(self):
+            atoms, _ = chain_layout()
+            for a in atoms:
+                for b in atoms:
+                    if a[0] >= b[0]:
+                        continue
+                    d = math.hypot(a[3] - b[3], a[4] - b[4])
+                    bonded = d < 1.01 * (a[2] + b[2])
+                    neighbours = abs(a[0] - b[0]) == 1 and a[4] == b[4]
+                    self.assertEqual(bonded, neighbours, (a, b))
+
+        def test_ruptures_inside_run_and_both_halves(self):
+            _, expect = chain_layout()
+            steps = [e["step"] for e in expect if e["kind"] == "chain"]
+            self.assertTrue(all(0 < s < 0.9 * STEPS for s in steps))
+            self.assertTrue(any(s < STEPS / 2 for s in steps))
+            self.assertTrue(any(s > STEPS / 2 for s in steps))
+            tanphi = math.tan(math.radians(PHI))
+            for e in (x for x in expect if x["kind"] == "shear"):
+                t = C * e["A"] / (e["ks"] * VS + e["sign"] * e["kn"] * VN * tanphi)
+                self.assertLess(t / DT, STEPS)
+                # the opening pair stays below the tensile limit until it shears
+                self.assertLess(e["kn"] * VN * t, T * e["A"])
+
+    unittest.main(verbosity=2)
