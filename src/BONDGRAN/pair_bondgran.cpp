@@ -209,8 +209,12 @@ void PairBondgran::init_style()
   // a plain (cutoff-based) half list: every pair within the largest bond length
   // plus skin is listed, so intact bonds longer than the contact range are never
   // dropped; unbonded far pairs are skipped cheaply in compute()
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+#else
   int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->history = 1;
+#endif
 
   dt = update->dt;
 
@@ -221,9 +225,15 @@ void PairBondgran::init_style()
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
+#if LAMMPS_VERSION_NUMBER >= 20220915
+  fix_history = dynamic_cast<FixNeighHistory *>(
+      modify->get_fix_by_id("NEIGH_HISTORY_BG" + std::to_string(instance_me)));
+  if (!fix_history) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
+#else
   int ifix = modify->find_fix("NEIGH_HISTORY_BG" + std::to_string(instance_me));
   if (ifix < 0) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
   fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
+#endif
 
   // largest radius per type (for the contact range)
   int ntypes = atom->ntypes;
@@ -356,7 +366,11 @@ void PairBondgran::compute(int eflag, int vflag)
       // far unbonded pairs: nothing to do (history cleared unless it was a broken bond)
       if (h[H_FLAG] != FLAG_BONDED && rsq >= radsum * radsum) {
         if (h[H_FLAG] == FLAG_NONE) {
-          touch[jj] = 0;
+          // a contact that just separated: its shear history is cleared
+          if (touch[jj]) {
+            touch[jj] = 0;
+            h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+          }
         } else if (update_history) {
           h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
         }
@@ -580,7 +594,11 @@ void PairBondgran::count_bonds_per_atom(double *out)
       }
     }
   }
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  if (newton_pair) comm->reverse_comm(this);
+#else
   if (newton_pair) comm->reverse_comm_pair(this);
+#endif
   for (int i = 0; i < nlocal; i++) out[i] = nbond_atom[i];
 }
 
@@ -602,7 +620,11 @@ void PairBondgran::unpack_reverse_comm(int n, int *list_, double *buf)
    seen from the other particle
 ------------------------------------------------------------------------- */
 
+#if LAMMPS_VERSION_NUMBER >= 20230328
+void PairBondgran::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
+#else
 void PairBondgran::transfer_history(double *source, double *target)
+#endif
 {
   for (int k = 0; k < H_SIZE; k++) target[k] = source[k];
   for (int k = 0; k < 3; k++) target[H_FS + k] = -source[H_FS + k];
