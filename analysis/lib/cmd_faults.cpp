@@ -187,6 +187,12 @@ int cmd_faults(int argc, char** argv)
     for (size_t k = 0; k < fields.size(); ++k) {
         double best = -1;
         size_t bt = 0;
+        // events of the increment (begin, end]; ev is sorted by step
+        auto by_step = [](const FractureEvent& e, int64_t s) { return e.step <= s; };
+        const size_t ev_lo = static_cast<size_t>(
+            std::lower_bound(ev.begin(), ev.end(), begin[k], by_step) - ev.begin());
+        const size_t ev_hi = static_cast<size_t>(
+            std::lower_bound(ev.begin(), ev.end(), fields[k].step, by_step) - ev.begin());
         for (size_t t = 0; t < nt; ++t) {
             Row& r = rows[k][t];
             r.L = geometry(k, t, r.detected);
@@ -194,8 +200,8 @@ int cmd_faults(int argc, char** argv)
             r.conc = r.sh.vol_share > 0 ? r.sh.share / r.sh.vol_share : std::nan("");
             r.active = r.conc >= p.active_ratio;
             if (r.sh.share > best) { best = r.sh.share; bt = t; }
-            for (const auto& e : ev) {
-                if (e.step <= begin[k] || e.step > fields[k].step) continue;
+            for (size_t j = ev_lo; j < ev_hi; ++j) {
+                const FractureEvent& e = ev[j];
                 double d = r.L.distance(e.x, e.z), a = r.L.along(e.x, e.z);
                 if (std::abs(d) <= p.halfwidth && a >= r.L.tmin - 0.5 * h && a <= r.L.tmax + 0.5 * h) ++r.nfrac;
             }
