@@ -5,6 +5,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.0 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 file(GLOB BGA_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
 add_library(bga STATIC ${BGA_LIB_SOURCES})
@@ -13,7 +14,7 @@ target_compile_features(bga PUBLIC cxx_std_17)
 target_compile_definitions(bga PUBLIC
   BGA_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
   BGA_VERSION="${PROJECT_VERSION}")
-target_link_libraries(bga PUBLIC CGAL::CGAL Eigen3::Eigen ZLIB::ZLIB)
+target_link_libraries(bga PUBLIC CGAL::CGAL Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
 
 add_executable(bondgran-analyze ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 target_link_libraries(bondgran-analyze PRIVATE bga)

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -39,6 +42,8 @@ const char* kStrainUsage =
     "  --min-quality Q    cells with shape quality < Q are degenerate (default 1e-3; 1 = regular)\n"
     "  --all-cells        write flagged cells to the .vtu too (with a 'flag' array)\n"
     "  --no-vtu           do not write .vtu/.pvd files\n"
+    "  --green-lagrange   also write the Green-Lagrange tensor (dump columns glxx..glyz glj2,\n"
+    "                     .vtu arrays green_lagrange); glvol = tr(E) and glshear are always written\n"
     "  --bin-columns L    column names for old binary dumps without names (comma list)\n"
     "  --every N          use every N-th frame only (default 1)\n"
     "  --out DIR          output directory (created)\n"
@@ -80,6 +85,7 @@ double now_s() {
 
 struct Options {
   bool cumulative = false, two_d = false, all_cells = false, vtu = true, quiet = false;
+  bool green_lagrange = false;
   bool have_reference = false;
   int64_t reference = 0;
   int every = 1;
@@ -107,6 +113,7 @@ Options parse_args(int argc, char** argv, bool& help) {
     else if (a == "--2d") o.two_d = true;
     else if (a == "--all-cells") o.all_cells = true;
     else if (a == "--no-vtu") o.vtu = false;
+    else if (a == "--green-lagrange") o.green_lagrange = true;
     else if (a == "--quiet" || a == "-q") o.quiet = true;
     else if (a == "--out") o.out = val();
     else if (a == "--alpha") {
@@ -182,28 +189,31 @@ void load_state(State& s, bool need_types) {
 }
 
 // VTK symmetric tensor order XX YY ZZ XY YZ XZ from ours xx yy zz xy xz yz
-inline void to_vtk_order(const double* t, double* o) {
-  o[0] = t[0]; o[1] = t[1]; o[2] = t[2]; o[3] = t[3]; o[4] = t[5]; o[5] = t[4];
+template <class T>
+inline void to_vtk_order(const double* t, T* o) {
+  o[0] = static_cast<T>(t[0]); o[1] = static_cast<T>(t[1]); o[2] = static_cast<T>(t[2]);
+  o[3] = static_cast<T>(t[3]); o[4] = static_cast<T>(t[5]); o[5] = static_cast<T>(t[4]);
 }
 
 void write_outputs(const Options& o, const State& ref, const State& cur, const Tessellation& tess,
                    const StrainField& sf, const std::string& tag) {
   const Frame& f = cur.frame;
   const size_t n = f.natoms();
-  // ---- per-particle text dump
-  std::vector<double> pv(n * 7);  // evol j2 shear valid glvol glj2 glshear
+  const bool gl = o.green_lagrange;
+  // ---- per-particle scalars (contiguous arrays: evol j2 shear valid glvol glj2 glshear)
+  std::vector<double> ps(7 * n);
+  double *evol = &ps[0], *j2 = &ps[n], *shear = &ps[2 * n], *valid = &ps[3 * n];
+  double *glvol = &ps[4 * n], *glj2 = &ps[5 * n], *glshear = &ps[6 * n];
   for (size_t i = 0; i < n; ++i) {
     const double* e = &sf.p_eps[6 * i];
     const double* g = &sf.p_gl[6 * i];
-    double j2 = sym_j2(e), gj2 = sym_j2(g);
-    double* r = &pv[7 * i];
-    r[0] = sym_trace(e);
-    r[1] = j2;
-    r[2] = std::sqrt(j2);
-    r[3] = sf.p_valid[i];
-    r[4] = sym_trace(g);
-    r[5] = gj2;
-    r[6] = std::sqrt(gj2);
+    evol[i] = sym_trace(e);
+    j2[i] = sym_j2(e);
+    shear[i] = std::sqrt(j2[i]);
+    valid[i] = sf.p_valid[i];
+    glvol[i] = sym_trace(g);
+    glj2[i] = sym_j2(g);
+    glshear[i] = std::sqrt(glj2[i]);
   }
   std::vector<DumpColumn> cols;
   std::vector<double> typed;
@@ -215,89 +225,108 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
   cols.push_back({"y", &cur.pos[1], 3, false});
   cols.push_back({"z", &cur.pos[2], 3, false});
   if (!cur.radius.empty()) cols.push_back({"radius", cur.radius.data(), 1, false});
+  const int D = 9;  // digits of strain values: relative 1e-9 is far below any physical signal
   const char* en[6] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
-  for (int k = 0; k < 6; ++k) cols.push_back({en[k], &sf.p_eps[k], 6, false});
-  cols.push_back({"evol", &pv[0], 7, false});
-  cols.push_back({"j2", &pv[1], 7, false});
-  cols.push_back({"shear", &pv[2], 7, false});
-  cols.push_back({"valid", &pv[3], 7, true});
-  const char* gn[6] = {"glxx", "glyy", "glzz", "glxy", "glxz", "glyz"};
-  for (int k = 0; k < 6; ++k) cols.push_back({gn[k], &sf.p_gl[k], 6, false});
-  cols.push_back({"glvol", &pv[4], 7, false});
-  cols.push_back({"glj2", &pv[5], 7, false});
-  cols.push_back({"glshear", &pv[6], 7, false});
-  write_text_dump(o.out + "/particles." + tag + ".dump", f.step, f.box, f.id, cols);
+  for (int k = 0; k < 6; ++k) cols.push_back({en[k], &sf.p_eps[k], 6, false, D});
+  cols.push_back({"evol", evol, 1, false, D});
+  cols.push_back({"j2", j2, 1, false, D});
+  cols.push_back({"shear", shear, 1, false, D});
+  cols.push_back({"valid", valid, 1, true});
+  if (gl) {
+    const char* gn[6] = {"glxx", "glyy", "glzz", "glxy", "glxz", "glyz"};
+    for (int k = 0; k < 6; ++k) cols.push_back({gn[k], &sf.p_gl[k], 6, false, D});
+  }
+  cols.push_back({"glvol", glvol, 1, false, D});
+  if (gl) cols.push_back({"glj2", glj2, 1, false, D});
+  cols.push_back({"glshear", glshear, 1, false, D});
+  // the text dump is written by a second thread while the .vtu is assembled
+  std::string dump_path = o.out + "/particles." + tag + ".dump";
+  std::exception_ptr dump_error;
+  std::thread dump_thread([&] {
+    try {
+      write_text_dump(dump_path, f.step, f.box, f.id, cols);
+    } catch (...) {
+      dump_error = std::current_exception();
+    }
+  });
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{dump_thread};
 
-  if (!o.vtu) return;
-  // ---- VTU: selected cells (valid only unless --all-cells)
-  const int nv = tess.dim + 1;
-  const size_t nc = sf.ncells();
-  std::vector<size_t> sel;
-  sel.reserve(o.all_cells ? nc : sf.count[CELL_VALID]);
-  for (size_t c = 0; c < nc; ++c)
-    if (o.all_cells || sf.flag[c] == CELL_VALID) sel.push_back(c);
-  const size_t m = sel.size();
-  std::vector<int32_t> conn(m * nv);
-  std::vector<double> ceps(6 * m), cgl(6 * m), cscal(4 * m);
-  std::vector<uint8_t> cflag(m);
-  for (size_t i = 0; i < m; ++i) {
-    size_t c = sel[i];
-    for (int k = 0; k < nv; ++k) conn[i * nv + k] = tess.cells[c * nv + k];
-    to_vtk_order(&sf.eps[6 * c], &ceps[6 * i]);
-    to_vtk_order(&sf.gl[6 * c], &cgl[6 * i]);
-    double j2 = sym_j2(&sf.eps[6 * c]);
-    cscal[i] = sym_trace(&sf.eps[6 * c]);
-    cscal[m + i] = j2;
-    cscal[2 * m + i] = std::sqrt(j2);
-    cscal[3 * m + i] = sf.volume[c];
-    cflag[i] = sf.flag[c];
+  if (o.vtu) {
+    // ---- VTU: selected cells (valid only unless --all-cells), Float32 data
+    const int nv = tess.dim + 1;
+    const size_t nc = sf.ncells();
+    const size_t m = o.all_cells ? nc : sf.count[CELL_VALID];
+    std::vector<int32_t> conn_sel;
+    const int32_t* conn = tess.cells.data();
+    if (!o.all_cells) conn_sel.resize(m * nv);
+    std::vector<float> ceps(6 * m), cscal(3 * m), cgl(gl ? 6 * m : 0);
+    std::vector<uint8_t> cflag(o.all_cells ? m : 0);
+    size_t i = 0;
+    for (size_t c = 0; c < nc; ++c) {
+      if (!o.all_cells && sf.flag[c] != CELL_VALID) continue;
+      if (!o.all_cells)
+        for (int k = 0; k < nv; ++k) conn_sel[i * nv + k] = tess.cells[c * nv + k];
+      const double* e = &sf.eps[6 * c];
+      to_vtk_order(e, &ceps[6 * i]);
+      if (gl) to_vtk_order(&sf.gl[6 * c], &cgl[6 * i]);
+      double cj2 = sym_j2(e);
+      cscal[i] = static_cast<float>(sym_trace(e));
+      cscal[m + i] = static_cast<float>(std::sqrt(cj2));
+      cscal[2 * m + i] = static_cast<float>(sf.volume[c]);
+      if (o.all_cells) cflag[i] = sf.flag[c];
+      ++i;
+    }
+    if (!o.all_cells) conn = conn_sel.data();
+    std::vector<double> pts2d;
+    const double* pts = cur.pos.data();
+    if (o.two_d) {
+      pts2d = cur.pos;
+      for (size_t k = 0; k < n; ++k) pts2d[3 * k + 1] = 0.0;
+      pts = pts2d.data();
+    }
+    std::vector<float> disp(3 * n), peps(6 * n), pgl(gl ? 6 * n : 0);
+    for (size_t k = 0; k < 3 * n; ++k) disp[k] = static_cast<float>(cur.pos[k] - ref.pos[k]);
+    for (size_t k = 0; k < n; ++k) {
+      to_vtk_order(&sf.p_eps[6 * k], &peps[6 * k]);
+      if (gl) to_vtk_order(&sf.p_gl[6 * k], &pgl[6 * k]);
+    }
+    const std::vector<std::string> tn = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
+    VtuWriter w;
+    w.set_comment(std::string(kDefinitions) + "\nstep " + std::to_string(f.step) + " relative to step " +
+                  std::to_string(ref.frame.step) + "; points are the positions at step " + std::to_string(f.step) +
+                  (o.two_d ? " projected on the x-z plane (y = 0)" : "") + ".\ncells: " + std::to_string(nc) +
+                  ", valid " + std::to_string(sf.count[CELL_VALID]) + ", open (alpha) " +
+                  std::to_string(sf.count[CELL_OPEN]) + ", degenerate " +
+                  std::to_string(sf.count[CELL_DEGENERATE]) + ", excluded type " +
+                  std::to_string(sf.count[CELL_TYPE]) +
+                  (o.all_cells ? "; all cells written (flag 0 valid, 1 open, 2 degenerate, 3 type)"
+                               : "; only valid cells written"));
+    w.set_points(pts, n);
+    w.set_cells(conn, m, nv, tess.dim == 3 ? VTK_TETRA : VTK_TRIANGLE);
+    w.add_point_data("id", f.id.data(), 1);
+    if (!cur.type.empty()) w.add_point_data("type", cur.type.data(), 1);
+    if (!cur.radius.empty()) w.add_point_data_f32("radius", cur.radius.data(), 1);
+    w.add_point_data("displacement", disp.data(), 3);
+    w.add_point_data("strain", peps.data(), 6, tn);
+    if (gl) w.add_point_data("green_lagrange", pgl.data(), 6, tn);
+    w.add_point_data_f32("evol", evol, 1);
+    w.add_point_data_f32("shear", shear, 1);
+    w.add_point_data(std::string("valid"), sf.p_valid.data(), 1);
+    w.add_cell_data("strain", ceps.data(), 6, tn);
+    if (gl) w.add_cell_data("green_lagrange", cgl.data(), 6, tn);
+    w.add_cell_data("evol", &cscal[0], 1);
+    w.add_cell_data("shear", &cscal[m], 1);
+    w.add_cell_data("volume", &cscal[2 * m], 1);
+    if (o.all_cells) w.add_cell_data("flag", cflag.data(), 1);
+    w.write(o.out + "/strain." + tag + ".vtu");
   }
-  std::vector<double> pts(cur.pos);
-  if (o.two_d)
-    for (size_t i = 0; i < n; ++i) pts[3 * i + 1] = 0.0;
-  std::vector<double> disp(3 * n), peps(6 * n), pgl(6 * n);
-  for (size_t i = 0; i < 3 * n; ++i) disp[i] = cur.pos[i] - ref.pos[i];
-  for (size_t i = 0; i < n; ++i) {
-    to_vtk_order(&sf.p_eps[6 * i], &peps[6 * i]);
-    to_vtk_order(&sf.p_gl[6 * i], &pgl[6 * i]);
-  }
-  const std::vector<std::string> tn = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
-  VtuWriter w;
-  std::vector<double> ps(3 * n);
-  for (size_t i = 0; i < n; ++i) {
-    ps[i] = pv[7 * i];
-    ps[n + i] = pv[7 * i + 1];
-    ps[2 * n + i] = pv[7 * i + 2];
-  }
-  std::vector<uint8_t> pvalid(sf.p_valid);
-  w.set_comment(std::string(kDefinitions) + "\nstep " + std::to_string(f.step) + " relative to step " +
-                std::to_string(ref.frame.step) + "; points are the positions at step " + std::to_string(f.step) +
-                (o.two_d ? " projected on the x-z plane (y = 0)" : "") + ".\ncells: " + std::to_string(nc) +
-                ", valid " + std::to_string(sf.count[CELL_VALID]) + ", open (alpha) " +
-                std::to_string(sf.count[CELL_OPEN]) + ", degenerate " + std::to_string(sf.count[CELL_DEGENERATE]) +
-                ", excluded type " + std::to_string(sf.count[CELL_TYPE]) +
-                (o.all_cells ? "; all cells written (flag 0 valid, 1 open, 2 degenerate, 3 type)"
-                             : "; only valid cells written"));
-  w.set_points(pts.data(), n);
-  w.set_cells(conn.data(), m, nv, tess.dim == 3 ? VTK_TETRA : VTK_TRIANGLE);
-  w.add_point_data("id", f.id.data(), 1);
-  if (!cur.type.empty()) w.add_point_data("type", cur.type.data(), 1);
-  if (!cur.radius.empty()) w.add_point_data_f32("radius", cur.radius.data(), 1);
-  w.add_point_data_f32("displacement", disp.data(), 3);
-  w.add_point_data_f32("strain", peps.data(), 6, tn);
-  w.add_point_data_f32("green_lagrange", pgl.data(), 6, tn);
-  w.add_point_data_f32("evol", &ps[0], 1);
-  w.add_point_data_f32("j2", &ps[n], 1);
-  w.add_point_data_f32("shear", &ps[2 * n], 1);
-  w.add_point_data("valid", pvalid.data(), 1);
-  w.add_cell_data_f32("strain", ceps.data(), 6, tn);
-  w.add_cell_data_f32("green_lagrange", cgl.data(), 6, tn);
-  w.add_cell_data_f32("evol", &cscal[0], 1);
-  w.add_cell_data_f32("j2", &cscal[m], 1);
-  w.add_cell_data_f32("shear", &cscal[2 * m], 1);
-  w.add_cell_data_f32("volume", &cscal[3 * m], 1);
-  if (o.all_cells) w.add_cell_data("flag", cflag.data(), 1);
-  w.write(o.out + "/strain." + tag + ".vtu");
+  dump_thread.join();
+  if (dump_error) std::rethrow_exception(dump_error);
 }
 
 }  // namespace
@@ -351,23 +380,37 @@ int cmd_strain(int argc, char** argv) {
   std::fprintf(csv.get(),
                "step,ref_step,cells,valid,open,degenerate,excluded_type,particles,particles_valid,mean_evol,"
                "mean_shear\n");
-  size_t pairs = 0, skip = 0;
-  while (reader.next(cur->frame)) {
-    if (++skip < static_cast<size_t>(o.every)) continue;
-    skip = 0;
-    check_same_ids(ref->frame, cur->frame);
-    load_state(*cur, need_types);
+  StrainOptions so = o.so;
+  so.keep_cell_green_lagrange = o.green_lagrange;
+  size_t pairs = 0;
+  // reads the next used frame (honouring --every) into s; runs in a second thread
+  // while the reference frame is tessellated
+  auto read_next = [&](State* s) -> bool {
+    for (int k = 0; k < o.every; ++k)
+      if (!reader.next(s->frame)) return false;
+    load_state(*s, need_types);
+    return true;
+  };
+  for (;;) {
+    std::future<bool> next = std::async(std::launch::async, read_next, cur.get());
     if (!have_tess) {
       double t0 = now_s();
-      tess = build(*ref);
+      try {
+        tess = build(*ref);
+      } catch (...) {
+        next.wait();
+        throw;
+      }
       t_tess = now_s() - t0;
-      check_tess(*ref, tess);
       have_tess = true;
     }
+    if (!next.get()) break;
+    check_tess(*ref, tess);
+    check_same_ids(ref->frame, cur->frame);
     double t1 = now_s();
     StrainField sf = compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
                                     ref->radius.empty() ? nullptr : ref->radius.data(),
-                                    ref->type.empty() ? nullptr : ref->type.data(), o.so);
+                                    ref->type.empty() ? nullptr : ref->type.data(), so);
     double t2 = now_s();
     std::string tag = std::to_string(cur->frame.step);
     write_outputs(o, *ref, *cur, tess, sf, tag);

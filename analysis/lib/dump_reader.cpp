@@ -20,6 +20,7 @@
 #include <system_error>
 
 #include "errors.h"
+#include "memory_util.h"
 
 namespace bga {
 
@@ -196,6 +197,7 @@ struct DumpReader::Source {
   size_t last_start = 0;
   size_t frame_index = 0;
   std::vector<double> scratch;
+  std::vector<double> rowbuf;
   std::vector<int64_t> ids_raw;
   std::vector<size_t> perm;
 
@@ -356,6 +358,8 @@ void DumpReader::Source::finish_rows(Frame& f, size_t first_row_line) {
     for (size_t i = 1; i < n; ++i)
       if (ids_raw[perm[i - 1]] == ids_raw[perm[i]]) dup(perm[i - 1], perm[i]);
   }
+  reserve_big(f.id, n);
+  reserve_big(f.data, n * nc);
   f.id.resize(n);
   f.data.resize(n * nc);
   for (size_t i = 0; i < n; ++i) {
@@ -449,9 +453,13 @@ bool DumpReader::Source::next_text(Frame& f) {
 
   const size_t n = static_cast<size_t>(natoms);
   const size_t first_row_line = line + 1;
-  ids_raw.resize(n);
-  scratch.resize(n * nc);
-  double* out = scratch.data();
+  // rows are appended to reserved storage: no zero-filling of the big arrays
+  ids_raw.clear();
+  scratch.clear();
+  reserve_big(ids_raw, n);
+  reserve_big(scratch, n * nc);
+  rowbuf.resize(nc);
+  double* out = rowbuf.data();
   for (size_t r = 0; r < n; ++r) {
     if (!getline(ln))
       fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
@@ -478,7 +486,7 @@ bool DumpReader::Source::next_text(Frame& f) {
           if (q && d == std::floor(d) && std::fabs(d) < 9e15) v = static_cast<int64_t>(d);
           else q = nullptr;
         }
-        ids_raw[r] = v;
+        ids_raw.push_back(v);
         out[c] = static_cast<double>(v);
       } else {
         q = parse_double(p, e, out[c]);
@@ -495,7 +503,7 @@ bool DumpReader::Source::next_text(Frame& f) {
     }
     while (p < e && is_space(*p)) ++p;
     if (p != e) fail(f, "atom row has more than " + std::to_string(nc) + " values");
-    out += nc;
+    scratch.insert(scratch.end(), out, out + nc);
   }
   finish_rows(f, first_row_line);
   ++frame_index;
@@ -598,6 +606,7 @@ bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& d
   read_exact(&nchunk, 4, false, ctx);
   if (nchunk < 0 || nchunk > (1 << 24)) fail(f, "bad chunk count " + std::to_string(nchunk));
   const size_t nc = static_cast<size_t>(size_one), n = static_cast<size_t>(natoms);
+  reserve_big(scratch, n * nc);
   scratch.resize(n * nc);
   size_t rows = 0;
   for (int ch = 0; ch < nchunk; ++ch) {
@@ -610,6 +619,7 @@ bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& d
   }
   if (rows != n)
     fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(rows));
+  reserve_big(ids_raw, n);
   ids_raw.resize(n);
   std::vector<char> coord(nc, 0);
   for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]);

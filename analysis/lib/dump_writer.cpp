@@ -61,7 +61,7 @@ void write_text_dump(const std::string& path, int64_t step, const Box& box,
       *p++ = ' ';
       double v = c.data[i * c.stride];
       if (c.integer && std::fabs(v) < 9e18) p = std::to_chars(p, e, static_cast<int64_t>(std::llround(v))).ptr;
-      else p = std::to_chars(p, e, v, std::chars_format::general, 10).ptr;
+      else p = std::to_chars(p, e, v, std::chars_format::general, c.digits).ptr;
     }
     *p++ = '\n';
     len = static_cast<size_t>(p - buf.data());

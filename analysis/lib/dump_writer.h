@@ -14,6 +14,7 @@ struct DumpColumn {
   const double* data = nullptr;  // value of row i at data[i * stride]
   size_t stride = 1;
   bool integer = false;          // print as an integer
+  int digits = 10;               // significant digits of non-integer values
 };
 
 // Writes one frame "ITEM: TIMESTEP ... ITEM: ATOMS id <columns>" (ids first).

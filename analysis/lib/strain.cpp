@@ -4,6 +4,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <limits>
+#include <thread>
+
+#include "memory_util.h"
 
 namespace bga {
 
@@ -133,18 +136,24 @@ StrainField compute_strain(const Tessellation& tess, const double* ref, const do
   sf.tess = &tess;
   const int nv = tess.dim + 1;
   const size_t nc = tess.ncells();
-  sf.flag.assign(nc, CELL_VALID);
-  sf.volume.assign(nc, 0.0);
-  sf.eps.assign(6 * nc, 0.0);
-  sf.gl.assign(6 * nc, 0.0);
+  assign_big(sf.flag, nc, uint8_t(CELL_VALID));
+  assign_big(sf.volume, nc, 0.0);
+  assign_big(sf.eps, 6 * nc, 0.0);
+  const bool keep_gl = opt.keep_cell_green_lagrange;
+  if (keep_gl) assign_big(sf.gl, 6 * nc, 0.0);
+  // per-particle accumulation needs the Green-Lagrange tensor of each valid cell; when
+  // it is not kept it is recomputed from the strain pass below (cheap)
+
   if (!radius && opt.alpha > 0) sf.length_scale = 0.5 * mean_nearest_neighbour_distance(tess, ref, n);
   const bool use_types = type && !opt.exclude_types.empty();
 
-  for (size_t c = 0; c < nc; ++c) {
+  auto cell_range = [&](size_t c0, size_t c1) {
+  for (size_t c = c0; c < c1; ++c) {
     const int32_t* v = &tess.cells[c * nv];
     double vol = 0, rc = 0;
     double* e = &sf.eps[6 * c];
-    double* g = &sf.gl[6 * c];
+    double gtmp[6];
+    double* g = keep_gl ? &sf.gl[6 * c] : gtmp;
     uint8_t fl = tess.dim == 3 ? cell3(ref, cur, v, opt.min_quality, vol, rc, e, g)
                                : cell2(ref, cur, v, opt.min_quality, vol, rc, e, g);
     sf.volume[c] = vol;
@@ -167,20 +176,37 @@ StrainField compute_strain(const Tessellation& tess, const double* ref, const do
       std::fill(g, g + 6, 0.0);
     }
     sf.flag[c] = fl;
-    ++sf.count[fl];
   }
+  };
+  // cells are independent: two threads for large tessellations
+  if (nc > 200000) {
+    std::thread t(cell_range, nc / 2, nc);
+    cell_range(0, nc / 2);
+    t.join();
+  } else {
+    cell_range(0, nc);
+  }
+  for (size_t c = 0; c < nc; ++c) ++sf.count[sf.flag[c]];
 
   // per-particle volume-weighted averages
-  sf.p_eps.assign(6 * n, 0.0);
-  sf.p_gl.assign(6 * n, 0.0);
-  sf.p_valid.assign(n, 0);
+  assign_big(sf.p_eps, 6 * n, 0.0);
+  assign_big(sf.p_gl, 6 * n, 0.0);
+  assign_big(sf.p_valid, n, uint8_t(0));
   std::vector<double> w(n, 0.0);
   for (size_t c = 0; c < nc; ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
     const int32_t* v = &tess.cells[c * nv];
     const double vol = sf.volume[c];
     const double* e = &sf.eps[6 * c];
-    const double* g = &sf.gl[6 * c];
+    double gtmp[6], etmp[6], vtmp, rtmp;
+    const double* g = gtmp;
+    if (keep_gl) {
+      g = &sf.gl[6 * c];
+    } else if (tess.dim == 3) {
+      cell3(ref, cur, v, 0.0, vtmp, rtmp, etmp, gtmp);
+    } else {
+      cell2(ref, cur, v, 0.0, vtmp, rtmp, etmp, gtmp);
+    }
     for (int k = 0; k < nv; ++k) {
       size_t p = static_cast<size_t>(v[k]);
       w[p] += vol;

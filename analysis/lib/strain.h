@@ -31,6 +31,7 @@ struct StrainOptions {
   double alpha = 3.0;          // <= 0 disables the alpha criterion
   double min_quality = 1e-3;   // 1 for a regular tetrahedron/triangle, 0 for a flat one
   std::vector<int> exclude_types;
+  bool keep_cell_green_lagrange = true;  // false: StrainField::gl stays empty (saves memory)
 };
 
 struct StrainField {
@@ -39,7 +40,7 @@ struct StrainField {
   std::vector<uint8_t> flag;     // per cell
   std::vector<double> volume;    // per cell, reference volume (area in 2D)
   std::vector<double> eps;       // 6 per cell; zero for invalid cells
-  std::vector<double> gl;        // 6 per cell; zero for invalid cells
+  std::vector<double> gl;        // 6 per cell; zero for invalid cells (empty if not kept)
   size_t count[4] = {0, 0, 0, 0};  // cells per CellFlag
   double length_scale = 0;       // radius used by the alpha criterion when no radii
   std::vector<double> p_eps, p_gl;  // 6 per particle: volume-weighted average of valid cells
