@@ -212,8 +212,12 @@ void PairBondgran::init_style()
 #if LAMMPS_VERSION_NUMBER >= 20220324
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
 #else
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+#else
   int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->history = 1;
+#endif
 #endif
 
   dt = update->dt;
@@ -230,9 +234,15 @@ void PairBondgran::init_style()
       modify->get_fix_by_id("NEIGH_HISTORY_BG" + std::to_string(instance_me)));
   if (!fix_history) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
 #else
+#if LAMMPS_VERSION_NUMBER >= 20220915
+  fix_history = dynamic_cast<FixNeighHistory *>(
+      modify->get_fix_by_id("NEIGH_HISTORY_BG" + std::to_string(instance_me)));
+  if (!fix_history) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
+#else
   int ifix = modify->find_fix("NEIGH_HISTORY_BG" + std::to_string(instance_me));
   if (ifix < 0) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
   fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
+#endif
 #endif
 
   // largest radius per type (for the contact range)
@@ -597,7 +607,11 @@ void PairBondgran::count_bonds_per_atom(double *out)
 #if LAMMPS_VERSION_NUMBER >= 20220324
   if (newton_pair) comm->reverse_comm(this);
 #else
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  if (newton_pair) comm->reverse_comm(this);
+#else
   if (newton_pair) comm->reverse_comm_pair(this);
+#endif
 #endif
   for (int i = 0; i < nlocal; i++) out[i] = nbond_atom[i];
 }
@@ -623,7 +637,11 @@ void PairBondgran::unpack_reverse_comm(int n, int *list_, double *buf)
 #if LAMMPS_VERSION_NUMBER >= 20230328
 void PairBondgran::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
 #else
+#if LAMMPS_VERSION_NUMBER >= 20230328
+void PairBondgran::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
+#else
 void PairBondgran::transfer_history(double *source, double *target)
+#endif
 #endif
 {
   for (int k = 0; k < H_SIZE; k++) target[k] = source[k];

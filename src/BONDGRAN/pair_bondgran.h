@@ -13,6 +13,7 @@ PairStyle(bondgran,PairBondgran);
 #define LMP_PAIR_BONDGRAN_H
 
 #include "bondgran_law.h"
+#include "bondgran_version.h"
 #include "pair.h"
 
 #include <vector>
@@ -48,7 +49,11 @@ class PairBondgran : public Pair {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
+#if LAMMPS_VERSION_NUMBER >= 20230328
+  void transfer_history(double *, double *, int, int) override;
+#else
   void transfer_history(double *, double *) override;
+#endif
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
