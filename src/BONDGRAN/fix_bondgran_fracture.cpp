@@ -197,6 +197,8 @@ void FixBondgranFracture::init()
 void FixBondgranFracture::setup(int /*vflag*/)
 {
   intact_step = -1;
+  // bonds found beyond their rupture length at the setup list build
+  if (!pair->events.empty()) collect();
   run_start_total = ntotal;
   // LAMMPS does not keep the elapsed time in restart files: continue the
   // event times from the value stored by this fix at the restart step

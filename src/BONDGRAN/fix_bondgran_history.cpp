@@ -5,7 +5,9 @@
 
 #include "fix_bondgran_history.h"
 
+#include "atom.h"
 #include "comm.h"
+#include "pair_bondgran.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -19,4 +21,11 @@ void FixBondgranHistory::write_restart(FILE *fp)
     int size = 0;
     fwrite(&size, sizeof(int), 1, fp);
   }
+}
+
+void FixBondgranHistory::post_neighbor()
+{
+  FixNeighHistory::post_neighbor();
+  auto *bp = dynamic_cast<PairBondgran *>(pair);
+  if (bp) bp->break_lost_bonds(atom->nlocal, npartner, partner, valuepartner);
 }

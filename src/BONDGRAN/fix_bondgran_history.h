@@ -21,10 +21,15 @@ namespace LAMMPS_NS {
 // atoms and rebuilt ghosts, so the last neighbour list no longer matches the
 // atom indices; the per-atom partner arrays are already current (post_run or
 // bondgran/create filled them) and are written as they are.
+// After each neighbour list build it also lets the pair style break, in
+// tension, the intact bonds found beyond their rupture length (moved there
+// between force evaluations: displace_atoms between runs, a minimiser's line
+// search), which the new list no longer holds.
 class FixBondgranHistory : public FixNeighHistory {
  public:
   FixBondgranHistory(class LAMMPS *lmp, int narg, char **arg) : FixNeighHistory(lmp, narg, arg) {}
   void write_restart(FILE *) override;
+  void post_neighbor() override;
 };
 
 }    // namespace LAMMPS_NS

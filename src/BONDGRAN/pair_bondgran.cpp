@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
@@ -212,12 +213,8 @@ void PairBondgran::init_style()
 #if LAMMPS_VERSION_NUMBER >= 20220324
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
 #else
-#if LAMMPS_VERSION_NUMBER >= 20220324
-  neighbor->add_request(this, NeighConst::REQ_HISTORY);
-#else
   int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->history = 1;
-#endif
 #endif
 
   dt = update->dt;
@@ -234,15 +231,9 @@ void PairBondgran::init_style()
       modify->get_fix_by_id("NEIGH_HISTORY_BG" + std::to_string(instance_me)));
   if (!fix_history) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
 #else
-#if LAMMPS_VERSION_NUMBER >= 20220915
-  fix_history = dynamic_cast<FixNeighHistory *>(
-      modify->get_fix_by_id("NEIGH_HISTORY_BG" + std::to_string(instance_me)));
-  if (!fix_history) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
-#else
   int ifix = modify->find_fix("NEIGH_HISTORY_BG" + std::to_string(instance_me));
   if (ifix < 0) error->all(FLERR, "Could not find pair bondgran neighbour history fix");
   fix_history = dynamic_cast<FixNeighHistory *>(modify->fix[ifix]);
-#endif
 #endif
 
   // largest radius per type (for the contact range)
@@ -255,8 +246,8 @@ void PairBondgran::init_style()
 
   dt_report_pending = 1;
   dtcrit_local = 0.0;
-  nbond_last = -1;
-  nbreak_local = 0;
+  // nbond_last and nbreak_local carry over from the previous run, so that bonds
+  // lost between runs are reported at the next setup
 }
 
 /* ---------------------------------------------------------------------- */
@@ -325,6 +316,10 @@ void PairBondgran::compute(int eflag, int vflag)
   const bool update_history = (update->setupflag == 0);
   const bool want_events = update_history && record_events > 0;
   if (!events.empty()) events.clear();
+  if (!lost_events.empty()) {
+    events.swap(lost_events);
+    lost_events.clear();
+  }
 
   if (neighbor->ago == 0) check_bond_count();
 
@@ -492,6 +487,69 @@ void PairBondgran::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
+   bonds that moved beyond their rupture length between force evaluations
+   (the list no longer holds them) break in tension at the list rebuild
+------------------------------------------------------------------------- */
+
+void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **partner,
+                                    double **valuepartner)
+{
+  if (atom->map_style == Atom::MAP_NONE) return;    // checked by the bond count instead
+  double **x = atom->x;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++) {
+    for (int m = 0; m < npartner[i]; m++) {
+      double *v = &valuepartner[i][H_SIZE * m];
+      if (v[H_FLAG] != FLAG_BONDED) continue;
+      const tagint t = partner[i][m];
+      int j = atom->map(t);
+      double D = 0.0, n[3] = {0.0, 0.0, 0.0};
+      PairParams p;
+      if (j >= 0) {
+        j = domain->closest_image(i, j);
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        D = std::sqrt(dx * dx + dy * dy + dz * dz);
+        p = params(i, j);
+        if (D <= max_bond_distance(p, v[H_D0])) continue;    // in range: the list has it
+        if (D > 0.0) {
+          n[0] = dx / D;
+          n[1] = dy / D;
+          n[2] = dz / D;
+        }
+      } else {
+        p = params(i, i);    // partner far beyond the ghost cutoff
+      }
+      v[H_FLAG] = FLAG_BROKEN;
+      // both atoms hold the bond in their partner arrays: count it once
+      if (tag[i] > t) continue;
+      nbreak_local++;
+      if (record_events <= 0) continue;
+      BondgranEvent e;
+      e.step = update->ntimestep;
+      e.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+      e.id1 = tag[i];
+      e.id2 = t;
+      e.mode = static_cast<int>(Break::TENSILE);
+      e.mask1 = mask[i];
+      e.mask2 = (j >= 0) ? mask[j] : 0;
+      const double ra = (j >= 0) ? D * radius[i] / (radius[i] + radius[j]) : radius[i];
+      for (int k = 0; k < 3; k++) {
+        e.n[k] = n[k];
+        e.x[k] = x[i][k] - ra * n[k];
+      }
+      e.fn = 0.0;
+      const double *fs = &v[H_FS];
+      e.fs = std::sqrt(dot3(fs, fs));
+      e.d0 = v[H_D0];
+      e.energy = (p.ks > 0.0) ? 0.5 * dot3(fs, fs) / p.ks : 0.0;
+      lost_events.push_back(e);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
    print the critical time step estimate once per run (collective)
 ------------------------------------------------------------------------- */
 
@@ -544,6 +602,12 @@ void PairBondgran::check_bond_count()
     }
   }
   MPI_Allreduce(loc, glob, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbond_last >= 0 && update->setupflag != 0 && glob[0] < nbond_last - glob[1] &&
+      comm->me == 0)
+    error->warning(FLERR,
+                   "Pair bondgran: {} intact bonds were lost since the last run (atoms deleted, "
+                   "or moved beyond the bond range with no atom map to detect it)",
+                   nbond_last - glob[1] - glob[0]);
   if (nbond_last >= 0 && update->setupflag == 0) {
     const bigint expected = nbond_last - glob[1];
     if (glob[0] != expected)
@@ -607,11 +671,7 @@ void PairBondgran::count_bonds_per_atom(double *out)
 #if LAMMPS_VERSION_NUMBER >= 20220324
   if (newton_pair) comm->reverse_comm(this);
 #else
-#if LAMMPS_VERSION_NUMBER >= 20220324
-  if (newton_pair) comm->reverse_comm(this);
-#else
   if (newton_pair) comm->reverse_comm_pair(this);
-#endif
 #endif
   for (int i = 0; i < nlocal; i++) out[i] = nbond_atom[i];
 }
@@ -637,11 +697,7 @@ void PairBondgran::unpack_reverse_comm(int n, int *list_, double *buf)
 #if LAMMPS_VERSION_NUMBER >= 20230328
 void PairBondgran::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
 #else
-#if LAMMPS_VERSION_NUMBER >= 20230328
-void PairBondgran::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
-#else
 void PairBondgran::transfer_history(double *source, double *target)
-#endif
 #endif
 {
   for (int k = 0; k < H_SIZE; k++) target[k] = source[k];

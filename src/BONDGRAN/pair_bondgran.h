@@ -73,8 +73,14 @@ class PairBondgran : public Pair {
   // intact bonds of each owned atom into out[0..nlocal) (collective)
   void count_bonds_per_atom(double *out);
 
-  // ruptures of the last force evaluation; filled only when record_events > 0
+  // intact bonds of owned atoms (per-atom partner arrays of the history fix)
+  // that are beyond their rupture length after a list rebuild: broken in tension
+  void break_lost_bonds(int nlocal, const int *npartner, tagint **partner, double **valuepartner);
+
+  // ruptures of the last force evaluation (and of the list rebuild before it);
+  // filled only when record_events > 0
   std::vector<BondgranEvent> events;
+  std::vector<BondgranEvent> lost_events;
   int record_events;
 
  protected:

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+# BONDGRAN - bonds moved beyond their rupture length outside a force evaluation
+# (displace_atoms between runs) break in tension at the next list build and are
+# logged; without an atom map the loss is reported as a warning.
+# SPDX-License-Identifier: GPL-2.0-only
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bgtest  # noqa: E402
+
+DECK = """
+units si
+atom_style sphere
+{mapline}
+boundary f f f
+comm_modify vel yes
+region box block -10 10 -10 10 -10 10
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 2.01 0 0
+create_atoms 1 single -2.01 0 0
+set atom * diameter 2.0
+set atom * density 2650
+pair_style bondgran
+pair_coeff * * 5e9 0.333 4.5e6 5e6 18 10
+neighbor 0.05 bin
+bondgran/create all gamma 1.01
+group b id 2
+fix 1 all nve/sphere
+{fracfix}
+thermo_style custom step epair {thermo}
+timestep 1e-5
+run 10
+displace_atoms b move 0.5 0 0
+run 10
+"""
+
+
+class LostBonds(unittest.TestCase):
+    def test_displaced_bond_breaks_in_tension_and_is_logged(self):
+        deck = DECK.format(mapline="atom_modify map array",
+                           fracfix="fix fr all bondgran/fracture 5 frac.txt",
+                           thermo="f_fr[1] f_fr[2] f_fr[4]")
+        run = bgtest.run_lmp(deck, name="lost")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        self.assertIn("2 bonds created", run.out)
+        th = run.thermo()
+        self.assertEqual(th["f_fr[1]"][-1], 1.0)    # one rupture in all
+        self.assertEqual(th["f_fr[2]"][-1], 1.0)    # tensile
+        self.assertEqual(th["f_fr[4]"][-1], 1.0)    # the other bond is intact
+        with open(os.path.join(run.cwd, "frac.txt")) as f:
+            lines = [l.split() for l in f if not l.startswith("#")]
+        self.assertEqual(len(lines), 1)
+        step, _, id1, id2, mode = lines[0][:5]
+        self.assertEqual((int(step), int(id1), int(id2), int(mode)), (10, 1, 2, 1))
+        self.assertNotIn("WARNING: Pair bondgran", run.out)
+        bgtest.cleanup(run.cwd)
+
+    def test_without_atom_map_the_loss_is_a_warning(self):
+        deck = DECK.format(mapline="", fracfix="", thermo="")
+        run = bgtest.run_lmp(deck, name="lost-nomap")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        self.assertIn("WARNING: Pair bondgran: 1 intact bonds were lost since the last run", run.out)
+        bgtest.cleanup(run.cwd)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
