@@ -201,12 +201,28 @@ struct DumpReader::Source {
   std::vector<int64_t> ids_raw;
   std::vector<size_t> perm;
 
+  uint64_t file_bytes = 0;
+  bool gzipped = false;
+  // Upper bound of the rows the rest of the input can hold (to cap reservations made
+  // from header counts, which may be corrupt): >= 2 bytes per text value, 8 per binary
+  // value, and a generous 1:64 ratio for gzip.
+  size_t max_rows(size_t nc) const {
+    uint64_t bytes = file_bytes * (gzipped ? 64 : 1) + 4096;
+    return static_cast<size_t>(bytes / ((binary ? 8 : 2) * std::max<size_t>(nc, 1))) + 1;
+  }
+
   explicit Source(const std::string& p) : path(p) {
+    std::error_code fec;
+    file_bytes = fs::file_size(p, fec);
+    if (fec) file_bytes = 0;
     gzFile g = gzopen(p.c_str(), "rb");
     if (!g) throw InputError("cannot open file " + p + ": " + std::strerror(errno));
     gz.reset(g);
     gzbuffer(g, 1 << 20);
-    buf.resize(size_t(4) << 20);
+    gzipped = gzdirect(g) == 0;
+    // 4 MB buffer for big files; small files (series, tests, fuzzing) get less
+    uint64_t want = gzipped ? file_bytes * 8 : file_bytes + 16;
+    buf.resize(static_cast<size_t>(std::clamp<uint64_t>(want, 4096, uint64_t(4) << 20)));
     std::string base = ends_with(p, ".gz") ? p.substr(0, p.size() - 3) : p;
     binary = ends_with(base, ".bin");
     if (!binary) {
@@ -456,8 +472,9 @@ bool DumpReader::Source::next_text(Frame& f) {
   // rows are appended to reserved storage: no zero-filling of the big arrays
   ids_raw.clear();
   scratch.clear();
-  reserve_big(ids_raw, n);
-  reserve_big(scratch, n * nc);
+  const size_t cap = std::min(n, max_rows(nc));
+  reserve_big(ids_raw, cap);
+  reserve_big(scratch, cap * nc);
   rowbuf.resize(nc);
   double* out = rowbuf.data();
   for (size_t r = 0; r < n; ++r) {
@@ -606,20 +623,28 @@ bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& d
   read_exact(&nchunk, 4, false, ctx);
   if (nchunk < 0 || nchunk > (1 << 24)) fail(f, "bad chunk count " + std::to_string(nchunk));
   const size_t nc = static_cast<size_t>(size_one), n = static_cast<size_t>(natoms);
-  reserve_big(scratch, n * nc);
-  scratch.resize(n * nc);
+  reserve_big(scratch, std::min(n, max_rows(nc)) * nc);
+  scratch.clear();
   size_t rows = 0;
   for (int ch = 0; ch < nchunk; ++ch) {
     int m;
     read_exact(&m, 4, false, ctx);
     if (m < 0 || m % size_one != 0 || rows + static_cast<size_t>(m) / nc > n)
       fail(f, "bad chunk size " + std::to_string(m) + " in chunk " + std::to_string(ch));
-    read_exact(scratch.data() + rows * nc, static_cast<size_t>(m) * sizeof(double), false, ctx);
+    // grow with the data actually read (a corrupt size cannot allocate ahead)
+    size_t left = static_cast<size_t>(m);
+    while (left > 0) {
+      size_t k = std::min<size_t>(left, size_t(1) << 20);
+      size_t at = scratch.size();
+      scratch.resize(at + k);
+      read_exact(scratch.data() + at, k * sizeof(double), false, ctx);
+      left -= k;
+    }
     rows += static_cast<size_t>(m) / nc;
   }
   if (rows != n)
     fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(rows));
-  reserve_big(ids_raw, n);
+  reserve_big(ids_raw, n);  // n rows were read: bounded by the data
   ids_raw.resize(n);
   std::vector<char> coord(nc, 0);
   for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]);
