@@ -25,7 +25,7 @@ endif()
 # ---------------------------------------------------------------- LAMMPS styles
 if(BONDGRAN_BUILD_LAMMPS_STYLES)
   find_package(MPI REQUIRED COMPONENTS C CXX)
-  find_package(LAMMPS REQUIRED)
+  find_package(LAMMPS)    # not required for a plugin-only build (see BONDGRAN_PLUGIN)
   set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ tree with the headers liblammps-dev lacks")
   if(NOT LAMMPS_SOURCE_DIR OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/fix_neigh_history.h")
     message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS src/ tree "
@@ -48,13 +48,49 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES)
   endif()
   set(LAMMPS_VERSION_NUMBER "${_y}${_mi}${_d}")
   message(STATUS "LAMMPS headers: ${LAMMPS_SOURCE_DIR} (version ${LAMMPS_VERSION_NUMBER}); library ${LAMMPS_VERSION}")
-  if(LAMMPS_VERSION AND NOT LAMMPS_VERSION STREQUAL LAMMPS_VERSION_NUMBER)
-    message(FATAL_ERROR "Installed LAMMPS library is ${LAMMPS_VERSION} but the headers in "
-      "${LAMMPS_SOURCE_DIR} are ${LAMMPS_VERSION_NUMBER}: they must match.")
+  # bondgranplugin.so for a LAMMPS built with the PLUGIN package (doc/modern_lammps.md)
+  if(EXISTS "${LAMMPS_SOURCE_DIR}/lammpsplugin.h")
+    set(_plugin_default ON)
+  else()
+    set(_plugin_default OFF)
+  endif()
+  option(BONDGRAN_PLUGIN "Build bondgranplugin.so (default: when the headers have lammpsplugin.h)"
+    ${_plugin_default})
+  set(LAMMPS_SIZES SMALLBIG CACHE STRING "Integer sizes LAMMPS was built with (SMALLBIG, BIGBIG)")
+  # lmp_bondgran needs the installed library of the headers' version; a plugin only the headers
+  set(BONDGRAN_PLUGIN_ONLY OFF)
+  if(NOT LAMMPS_FOUND OR (LAMMPS_VERSION AND NOT LAMMPS_VERSION STREQUAL LAMMPS_VERSION_NUMBER))
+    if(BONDGRAN_PLUGIN)
+      message(STATUS "No installed LAMMPS library of version ${LAMMPS_VERSION_NUMBER}: "
+        "building only bondgranplugin.so")
+      set(BONDGRAN_PLUGIN_ONLY ON)
+    elseif(NOT LAMMPS_FOUND)
+      message(FATAL_ERROR "No installed LAMMPS library (liblammps-dev) found")
+    else()
+      message(FATAL_ERROR "Installed LAMMPS library is ${LAMMPS_VERSION} but the headers in "
+        "${LAMMPS_SOURCE_DIR} are ${LAMMPS_VERSION_NUMBER}: they must match.")
+    endif()
   endif()
 
+  # the styles, compiled once for libbondgran.so and bondgranplugin.so
   file(GLOB BONDGRAN_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/BONDGRAN/*.cpp)
-  add_library(bondgran SHARED ${BONDGRAN_STYLE_SOURCES} src/bondgran_register.cpp)
+  add_library(bondgran_styles OBJECT ${BONDGRAN_STYLE_SOURCES})
+  target_include_directories(bondgran_styles BEFORE PUBLIC ${LAMMPS_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
+  target_compile_definitions(bondgran_styles PUBLIC OMPI_SKIP_MPICXX LAMMPS_${LAMMPS_SIZES}
+    LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
+  target_link_libraries(bondgran_styles PUBLIC MPI::MPI_CXX)
+
+  if(BONDGRAN_PLUGIN)
+    add_library(bondgranplugin MODULE src/plugin/bondgranplugin.cpp)
+    target_link_libraries(bondgranplugin PRIVATE bondgran_styles)
+    set_target_properties(bondgranplugin PROPERTIES PREFIX "" SUFFIX ".so"
+      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  endif()
+endif()
+
+if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
+  add_library(bondgran SHARED src/bondgran_register.cpp)
+  target_link_libraries(bondgran PUBLIC bondgran_styles)
   target_include_directories(bondgran BEFORE PUBLIC ${LAMMPS_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
   target_compile_definitions(bondgran PUBLIC OMPI_SKIP_MPICXX LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
   target_link_libraries(bondgran PUBLIC LAMMPS::lammps MPI::MPI_CXX)

@@ -10,7 +10,7 @@ target_include_directories(test_law PRIVATE ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
 target_link_libraries(test_law PRIVATE GTest::gtest GTest::gtest_main)
 add_test(NAME law COMMAND test_law)
 
-if(BONDGRAN_BUILD_LAMMPS_STYLES)
+if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
   set(_env "BONDGRAN_BUILD=${CMAKE_BINARY_DIR}" "BONDGRAN_SOURCE=${CMAKE_SOURCE_DIR}"
     "PYTHONPATH=${CMAKE_SOURCE_DIR}/python:${CMAKE_SOURCE_DIR}/tests/lammps"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")

@@ -13,7 +13,10 @@ BUILD = os.environ.get("BONDGRAN_BUILD") or os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "build")
 BUILD = os.path.abspath(BUILD)
 SOURCE = os.path.abspath(os.environ.get("BONDGRAN_SOURCE") or os.path.join(BUILD, ".."))
-LMP = os.path.join(BUILD, "lmp_bondgran")
+# BONDGRAN_LMP: another LAMMPS executable (e.g. a modern lmp with the PLUGIN package);
+# BONDGRAN_PLUGIN: bondgranplugin.so, loaded by `plugin load` at the top of every deck
+LMP = os.environ.get("BONDGRAN_LMP") or os.path.join(BUILD, "lmp_bondgran")
+PLUGIN = os.environ.get("BONDGRAN_PLUGIN", "")
 
 MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
           "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMP_NUM_THREADS": "1"}
@@ -44,11 +47,16 @@ def workdir(name):
     return d
 
 
+def deck_text(deck):
+    """The deck as run: prefixed by `plugin load` when BONDGRAN_PLUGIN is set."""
+    return (f"plugin load {PLUGIN}\n" if PLUGIN else "") + deck
+
+
 def run_lmp(deck, np=1, cwd=None, variables=None, extra_args=(), timeout=600, name="deck"):
     """Write `deck` (text) to in.deck in a fresh work dir and run it."""
     cwd = cwd or workdir(name)
     with open(os.path.join(cwd, "in.deck"), "w") as f:
-        f.write(deck)
+        f.write(deck_text(deck))
     cmd = [LMP, "-in", "in.deck", "-echo", "none"]
     for k, v in (variables or {}).items():
         cmd += ["-var", k, str(v)]

@@ -340,7 +340,7 @@ class FractureRestart(unittest.TestCase):
         # must already be on disk (flushed) while the process still runs
         cwd = bgtest.workdir("fracture-kill")
         with open(os.path.join(cwd, "in.deck"), "w") as f:
-            f.write(fd.deck(fixes=FIX.format(n=10, kw=""), run=2000000))
+            f.write(bgtest.deck_text(fd.deck(fixes=FIX.format(n=10, kw=""), run=2000000)))
         env = dict(os.environ)
         env.update(bgtest.MPIENV)
         p = subprocess.Popen([bgtest.LMP, "-in", "in.deck", "-echo", "none", "-log", "none",

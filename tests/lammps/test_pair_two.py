@@ -274,6 +274,7 @@ run {nsteps}
         bgtest.cleanup(run.cwd)
 
 
+@unittest.skipIf(bgtest.PLUGIN, "Python hook: Debian's lammps module, not the plugin host")
 class PythonHook(unittest.TestCase):
     def test_register_and_run_same_numbers(self):
         from lammps import lammps
