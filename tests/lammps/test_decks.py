@@ -1,0 +1,189 @@
+# BONDGRAN - physics checks of the input decks (inputs/triaxial, inputs/sandbox)
+# SPDX-License-Identifier: GPL-2.0-only
+"""Small, fast versions of the two experiments (scale test: a few hundred
+spheres, a few thousand steps) asserting physics:
+  - triaxial: the lateral servo holds sigma_3 within 1% during loading; no bond
+    breaks before the axial loading starts (bar the isotropic re-loading after
+    bonding, at most 1% of the bonds) and none in the early elastic part; the
+    elastic slope of a 400-sphere sample agrees with the 2,000-sphere value
+    within a tolerance derived from the seed-to-seed spread of small samples;
+  - sandbox: the left wall moves at the commanded speed and pushes the layer
+    (leftmost sphere stays in contact), no sphere leaves the box or sinks into
+    a wall, bonds break only after shortening starts;
+  - bad -var values stop the decks with a clear message.
+Run with /usr/bin/python3 (ctest does)."""
+import os
+import re
+import sys
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bgtest  # noqa: E402
+
+SRC = bgtest.SOURCE
+TRIAX = os.path.join(SRC, "inputs", "triaxial", "in.triaxial")
+SANDBOX = os.path.join(SRC, "inputs", "sandbox", "in.sandbox")
+
+# Elastic slope dq/deps1 over eps1 in [0, 0.002] at sigma_3 = 15 MPa.
+# Large-sample value: 2,000-sphere sample of the calibration (seed 2293,
+# inputs/triaxial/results, summary at 15 MPa, same fit window), in MPa.
+E_LARGE = 1540.0
+# Seed-to-seed spread of 400-sphere samples (six seeds 11..66, same fit), in
+# MPa: standard deviation measured while writing this test (mean 1513, values
+# 1481-1604). A single small
+# sample should lie within 3 sigma of the large-sample value (3 sigma: a 0.3%
+# false-failure rate for a normal spread); the large sample's own scatter
+# (sigma/sqrt(5) for 5x more spheres) is added in quadrature.
+E_SMALL_SD = 48.0
+E_TOL = 3.0 * float(np.hypot(E_SMALL_SD, E_SMALL_SD / np.sqrt(5.0)))
+
+
+def deck_text(path):
+    with open(path) as f:
+        return f.read()
+
+
+def read_triax(path):
+    d = np.loadtxt(path, comments="#", ndmin=2)
+    cols = ["step", "eps1", "epsv", "s1", "sxx", "syy", "q", "ke", "nt", "ns", "ni"]
+    return {c: d[:, k] for k, c in enumerate(cols)}
+
+
+def elastic_slope(r, emax=0.002):
+    sel = r["eps1"] <= emax
+    return float(np.polyfit(r["eps1"][sel], r["q"][sel], 1)[0])
+
+
+class TriaxialTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.pconf = 15.0
+        cls.res = bgtest.run_lmp(deck_text(TRIAX), np=1, name="triax",
+                                 variables={"scale": "test", "pconf": cls.pconf, "seed": 4928,
+                                            "strain": 0.04, "out": "triax"})
+        if cls.res.rc != 0:
+            raise AssertionError("in.triaxial failed: " + cls.res.error_message() + cls.res.err[-2000:])
+        cls.r = read_triax(os.path.join(cls.res.cwd, "triax.txt"))
+
+    @classmethod
+    def tearDownClass(cls):
+        bgtest.cleanup(cls.res.cwd)
+
+    def test_servo_holds_confining_stress(self):
+        r = self.r
+        err = np.maximum(np.abs(r["sxx"] - self.pconf), np.abs(r["syy"] - self.pconf)) / self.pconf
+        self.assertGreater(len(err), 50)
+        self.assertLess(float(err.max()), 0.01, "lateral stress left the 1% band")
+        # and the axial stress really went up (the servo is not holding a dead sample)
+        self.assertGreater(float(r["q"].max()), 0.5 * self.pconf)
+
+    def test_bonds_break_only_after_loading_starts(self):
+        m = re.search(r"bondgran/create: (\d+) bonds created", self.res.out)
+        self.assertIsNotNone(m)
+        created = int(m.group(1))
+        r = self.r
+        # the isotropic re-loading to sigma_3 after bonding (bonds are made at zero force)
+        # may break a few bonds; at most 1% of them
+        self.assertGreaterEqual(r["ni"][0], 0.99 * created)
+        # fracture counters start at zero with the loading ...
+        self.assertEqual(r["nt"][0] + r["ns"][0], 0)
+        # ... stay zero in the early elastic part (q below 10% of the peak: the bond forces,
+        # zero at bonding, scale with q and the weakest bonds fail near 25-30% of the peak)
+        ipk = int(np.argmax(r["q"]))
+        early = (np.arange(len(r["q"])) < ipk) & (r["q"] < 0.10 * r["q"][ipk])
+        self.assertTrue(early.any())
+        self.assertEqual(float((r["nt"] + r["ns"])[early].max()), 0.0)
+        # ... and become many by the peak (the peak is a failure, not a limit of the run)
+        self.assertGreater(r["nt"][ipk] + r["ns"][ipk], 0.01 * created)
+        # intact + broken = the bonds present at the start of loading
+        self.assertTrue(np.all(r["ni"] + r["nt"] + r["ns"] == r["ni"][0]))
+
+    def test_elastic_slope_matches_large_sample(self):
+        E = elastic_slope(self.r)
+        self.assertLess(abs(E - E_LARGE), E_TOL,
+                        f"elastic slope {E:.0f} MPa vs large sample {E_LARGE:.0f} +- {E_TOL:.0f}")
+
+
+class SandboxTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.vwall = 5.0
+        cls.L, cls.W = 60.0, 2.0     # the test scale's box
+        cls.res = bgtest.run_lmp(deck_text(SANDBOX), np=2, name="sandbox",
+                                 variables={"scale": "test", "vwall": cls.vwall, "out": "sb"})
+        if cls.res.rc != 0:
+            raise AssertionError("in.sandbox failed: " + cls.res.error_message() + cls.res.err[-2000:])
+        cls.out = os.path.join(cls.res.cwd, "sb")
+        cls.d = np.loadtxt(os.path.join(cls.out, "sandbox.txt"), comments="#", ndmin=2)
+
+    @classmethod
+    def tearDownClass(cls):
+        bgtest.cleanup(cls.res.cwd)
+
+    def test_wall_moves_at_commanded_speed(self):
+        t, xw, xmin = self.d[:, 1], self.d[:, 2], self.d[:, 5]
+        v = np.polyfit(t, xw, 1)[0]
+        self.assertAlmostEqual(v, self.vwall, delta=1e-6 * self.vwall)
+        self.assertLess(float(np.abs(xw - self.vwall * (t - t[0])).max()), 1e-6 * self.L)
+        # the wall pushes the layer: the leftmost centre follows it, one radius (0.5..1 m)
+        # ahead, after the first metre of travel (the layer's left edge is not flat)
+        moving = xw > 1.0
+        self.assertTrue(moving.any())
+        gap = xmin[moving] - xw[moving]
+        self.assertGreater(float(gap.min()), 0.0)
+        self.assertLess(float(gap.max()), 1.0 + 0.05)
+
+    def test_no_sphere_leaves_the_box(self):
+        d = self.d
+        self.assertEqual(len(set(d[:, 4])), 1, "atom count changed")
+        # final dump: every sphere inside, overlapping a wall by less than 10% of its radius
+        # (expected overlap ~ weight of the column / wall stiffness ~ 1e-3 m, << 0.05 m)
+        dumps = sorted((int(f.split(".")[-1]), f) for f in os.listdir(self.out) if f.startswith("dump."))
+        self.assertGreaterEqual(len(dumps), 2)
+        frames = bgtest.read_dump(os.path.join(self.out, dumps[-1][1]))
+        step, cols, rows = frames[-1]
+        a = np.array(list(rows.values()))
+        x, y, z, rad = (a[:, cols.index(c)] for c in ("x", "y", "z", "radius"))
+        xw = d[d[:, 0] == step, 2][0] if (d[:, 0] == step).any() else d[-1, 2]
+        self.assertEqual(len(a), int(d[0, 4]))
+        for lo, name in (((x - rad) - xw, "left wall"), (self.L - (x + rad), "right wall"),
+                         (y - rad, "front wall"), (self.W - (y + rad), "back wall"),
+                         (z - rad, "floor")):
+            self.assertGreater(float((lo / rad).min()), -0.10, f"sphere through the {name}")
+
+    def test_bonds_break_only_after_shortening_starts(self):
+        m = re.search(r"bondgran/create: (\d+) bonds created", self.res.out)
+        created = int(m.group(1))
+        d = self.d
+        # intact + broken is the bond count at the start of shortening; at most 1% broke
+        # while the bonded layer settled (gravity only)
+        self.assertTrue(np.all(d[:, 14] + d[:, 11] == d[0, 14] + d[0, 11]))
+        self.assertEqual(d[0, 11], 0)
+        self.assertGreaterEqual(d[0, 14], 0.99 * created)
+        # fracture events all carry steps after the start of shortening (step 0)
+        ev = np.loadtxt(os.path.join(self.out, "fractures.txt"), comments="#", ndmin=2)
+        self.assertGreater(len(ev), 0, "no bond broke during 5% shortening")
+        self.assertGreater(float(ev[:, 0].min()), 0.0)
+        self.assertEqual(len(ev), int(d[-1, 11]))
+
+
+class BadVariables(unittest.TestCase):
+    def check(self, deck, var, msg):
+        run = bgtest.run_lmp(deck_text(deck), variables=var, name="badvar")
+        try:
+            self.assertNotEqual(run.rc, 0)
+            self.assertIn(msg, run.out)
+        finally:
+            bgtest.cleanup(run.cwd)
+
+    def test_bad_values(self):
+        self.check(TRIAX, {"scale": "huge"}, "ERROR: scale must be full, small or test")
+        self.check(TRIAX, {"pconf": -5}, "ERROR: pconf must be a positive")
+        self.check(SANDBOX, {"scale": "tiny"}, "ERROR: scale must be quick, paper or test")
+        self.check(SANDBOX, {"vwall": 0}, "ERROR: vwall must be a positive")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
