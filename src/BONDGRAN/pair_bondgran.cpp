@@ -421,7 +421,7 @@ void PairBondgran::compute(int eflag, int vflag)
         if (t2 < dtmin2) dtmin2 = t2;
       }
 
-      if (res.broke != Break::NONE) {
+      if (res.broke != Break::NONE && update_history) {
         if (newton_pair || j < nlocal || tag[i] < tag[j]) {
           nbreak_local++;
           if (want_events) {
@@ -487,8 +487,8 @@ void PairBondgran::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   bonds that moved beyond their rupture length between force evaluations
-   (the list no longer holds them) break in tension at the list rebuild
+   bonds that moved beyond the list cutoff (so beyond their rupture length)
+   between force evaluations break in tension at the list rebuild
 ------------------------------------------------------------------------- */
 
 void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **partner,
@@ -512,7 +512,8 @@ void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **pa
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
         D = std::sqrt(dx * dx + dy * dy + dz * dz);
         p = params(i, j);
-        if (D <= max_bond_distance(p, v[H_D0])) continue;    // in range: the list has it
+        // still listed (within the list cutoff): the force evaluation handles it
+        if (D * D < neighbor->cutneighsq[atom->type[i]][atom->type[j]]) continue;
         if (D > 0.0) {
           n[0] = dx / D;
           n[1] = dy / D;
