@@ -27,6 +27,12 @@
 
 #include <cmath>
 
+#if defined(__GNUC__)
+#define BONDGRAN_INLINE inline __attribute__((always_inline))
+#else
+#define BONDGRAN_INLINE inline
+#endif
+
 namespace BondGran {
 
 // ------------------------------------------------------------------ state
@@ -65,8 +71,9 @@ struct PairParams {
   double ft = 0.0;              // tensile strength force t*A
   double fc = 0.0;              // cohesion force c*A
   double tan_phib = 0.0, tan_phir = 0.0;
-  double d_el = 0.0;            // elastic limit opening t*A/kn
+  double d_el = 0.0;            // elastic limit opening t*A/kn (< 0: not computed yet)
   double d_r = 0.0;             // rupture opening d_el*(1+zeta)
+  double zeta = 0.0;            // softening factor
   bool can_bond = false;        // tensile or cohesion nonzero
 };
 
@@ -77,11 +84,22 @@ inline double harmonic2(double a, double b) { return (a + b > 0.0) ? 2.0 * a * b
 // Pair parameters from the two sides' materials (each with its own radius).
 // For one material on both sides this gives kn = 2 E Ra Rb/(Ra+Rb), ks = ratio kn.
 // Strengths and angles: the minimum of the two sides.
-inline PairParams make_params(const Material &ma, double Ra, const Material &mb, double Rb)
+inline void compute_limits(PairParams &p)
+{
+  p.d_el = (p.kn > 0.0) ? p.ft / p.kn : 0.0;
+  p.d_r = p.d_el * (1.0 + p.zeta);
+}
+
+// With limits = false the tensile openings d_el, d_r are left for evaluate()
+// to compute when a bond is actually in tension (saves a division per pair).
+inline PairParams make_params(const Material &ma, double Ra, const Material &mb, double Rb,
+                              bool limits = true)
 {
   PairParams p;
   p.kn = harmonic2(ma.E * Ra, mb.E * Rb);
-  p.ks = harmonic2(ma.ratio * ma.E * Ra, mb.ratio * mb.E * Rb);
+  // one ratio on both sides (the usual case): ks = ratio kn exactly, no division
+  p.ks = (ma.ratio == mb.ratio) ? ma.ratio * p.kn
+                                : harmonic2(ma.ratio * ma.E * Ra, mb.ratio * mb.E * Rb);
   const double r = (Ra < Rb) ? Ra : Rb;
   p.A = PI * r * r;
   const double t = (ma.tensile < mb.tensile) ? ma.tensile : mb.tensile;
@@ -90,9 +108,11 @@ inline PairParams make_params(const Material &ma, double Ra, const Material &mb,
   p.fc = c * p.A;
   p.tan_phib = (ma.tan_phib < mb.tan_phib) ? ma.tan_phib : mb.tan_phib;
   p.tan_phir = (ma.tan_phir < mb.tan_phir) ? ma.tan_phir : mb.tan_phir;
-  const double zeta = (ma.zeta < mb.zeta) ? ma.zeta : mb.zeta;
-  p.d_el = (p.kn > 0.0) ? p.ft / p.kn : 0.0;
-  p.d_r = p.d_el * (1.0 + zeta);
+  p.zeta = (ma.zeta < mb.zeta) ? ma.zeta : mb.zeta;
+  if (limits)
+    compute_limits(p);
+  else
+    p.d_el = -1.0;
   p.can_bond = (t > 0.0 || c > 0.0);
   return p;
 }
@@ -143,6 +163,9 @@ inline void rotate_shear(double *fs, const double *n)
   fs[0] -= fn * n[0];
   fs[1] -= fn * n[1];
   fs[2] -= fn * n[2];
+  // the rescale factor sqrt(mag2/(mag2 - fn^2)) rounds to exactly 1 when
+  // fn^2 < eps*mag2 (the usual tiny rotation per step): skip its sqrt and division
+  if (fn * fn < 2.220446049250313e-16 * mag2) return;
   const double new2 = dot3(fs, fs);
   if (new2 > 0.0) {
     const double s = std::sqrt(mag2 / new2);
@@ -177,8 +200,8 @@ inline void cap_shear(double *fs, double fmax)
 //   dus    tangential relative displacement increment of a w.r.t. b at the
 //          contact point during this step (vt * dt), in the contact plane
 // Returns forces on a (b gets the opposite) and any rupture.
-inline Result evaluate(const PairParams &p, double *h, double D, double radsum, const double *n,
-                       const double *dus, bool update)
+BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum,
+                                const double *n, const double *dus, bool update)
 {
   Result r;
   double fs[3] = {h[H_FS], h[H_FS + 1], h[H_FS + 2]};
@@ -191,6 +214,7 @@ inline Result evaluate(const PairParams &p, double *h, double D, double radsum, 
     if (un >= 0.0) {
       fn = p.kn * un;
     } else {
+      if (p.d_el < 0.0) compute_limits(p);
       const double u = -un;
       const double limit = (p.d_r > p.d_el) ? p.d_r : p.d_el;
       if (u > limit) {
@@ -229,7 +253,8 @@ inline Result evaluate(const PairParams &p, double *h, double D, double radsum, 
       return r;
     }
 
-    const double w = damage(p, umax);
+    if (umax > 0.0 && p.d_el < 0.0) compute_limits(p);
+    const double w = (umax > 0.0) ? damage(p, umax) : 0.0;
     const double fsmax = p.fc * (1.0 - w) + fn * p.tan_phib;
     const double fsmag2 = dot3(fs, fs);
     if (fsmag2 > 0.0 && (fsmax < 0.0 || fsmag2 > fsmax * fsmax)) {

@@ -27,5 +27,7 @@ void FixBondgranHistory::post_neighbor()
 {
   FixNeighHistory::post_neighbor();
   auto *bp = dynamic_cast<PairBondgran *>(pair);
-  if (bp) bp->break_lost_bonds(atom->nlocal, npartner, partner, valuepartner);
+  if (!bp) return;
+  bp->break_lost_bonds(atom->nlocal, npartner, partner, valuepartner);
+  bp->prune_list(firstflag, firstvalue);
 }

@@ -24,7 +24,8 @@ namespace LAMMPS_NS {
 // After each neighbour list build it also lets the pair style break, in
 // tension, the intact bonds found beyond their rupture length (moved there
 // between force evaluations: displace_atoms between runs, a minimiser's line
-// search), which the new list no longer holds.
+// search), which the new list no longer holds, and drops from the list the
+// unbonded pairs too far apart to touch before the next rebuild.
 class FixBondgranHistory : public FixNeighHistory {
  public:
   FixBondgranHistory(class LAMMPS *lmp, int narg, char **arg) : FixNeighHistory(lmp, narg, arg) {}

@@ -384,15 +384,18 @@ void PairBondgran::compute(int eflag, int vflag)
       if (rsq == 0.0) error->one(FLERR, "Pair bondgran: atoms {} and {} coincide", tag[i], tag[j]);
 
       const int jtype = type[j];
-      const PairParams p = make_params(side[itype][jtype], radi, side[jtype][itype], radj);
+      const PairParams p =
+          make_params(side[itype][jtype], radi, side[jtype][itype], radj, false);
 
       const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
+      // one division for both 1/r and the lever arms r*R/(Ra+Rb)
+      const double q = 1.0 / (r * radsum);
+      const double rinv = radsum * q;
       const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
 
       // contact point splits the centre line in the ratio of the radii
-      const double ra = r * radi / radsum;
-      const double rb = r * radj / radsum;
+      const double ra = rsq * radi * q;
+      const double rb = rsq * radj * q;
 
       // relative velocity of i w.r.t. j at the contact point
       const double wx = ra * omega[i][0] + rb * omega[j][0];
@@ -547,6 +550,52 @@ void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **pa
       e.energy = (p.ks > 0.0) ? 0.5 * dot3(fs, fs) / p.ks : 0.0;
       lost_events.push_back(e);
     }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The list cutoff covers the longest possible bond of a type pair, so for
+   most unbonded pairs it is far beyond contact. Right after each rebuild,
+   drop the pairs without history that are farther apart than their radius
+   sum plus the skin (they cannot touch before the next rebuild, since each
+   atom moves less than skin/2), and those beyond the creation range when
+   bondgran/create is building bonds. Lists, flags and history stay aligned.
+------------------------------------------------------------------------- */
+
+void PairBondgran::prune_list(int **firstflag, double **firstvalue)
+{
+  if (!list) return;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const double skin = neighbor->skin;
+  const double g = (create_gamma > 1.0) ? create_gamma : 1.0;
+  const int inum = list->inum;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    int *flags = firstflag[i];
+    double *hist = firstvalue[i];
+    const int jnum = list->numneigh[i];
+    int k = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double *h = &hist[H_SIZE * jj];
+      bool keep = (h[H_FLAG] != FLAG_NONE);
+      if (!keep) {
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double radsum = radius[i] + radius[j];
+        const double reach = MAX(radsum + skin, g * radsum);
+        keep = (dx * dx + dy * dy + dz * dz < reach * reach);
+      }
+      if (!keep) continue;
+      if (k != jj) {
+        jlist[k] = jlist[jj];
+        flags[k] = flags[jj];
+        memcpy(&hist[H_SIZE * k], h, H_SIZE * sizeof(double));
+      }
+      k++;
+    }
+    list->numneigh[i] = k;
   }
 }
 

@@ -77,6 +77,9 @@ class PairBondgran : public Pair {
   // that are beyond their rupture length after a list rebuild: broken in tension
   void break_lost_bonds(int nlocal, const int *npartner, tagint **partner, double **valuepartner);
 
+  // drop unbonded pairs that cannot touch before the next list rebuild
+  void prune_list(int **firstflag, double **firstvalue);
+
   // ruptures of the last force evaluation (and of the list rebuild before it);
   // filled only when record_events > 0
   std::vector<BondgranEvent> events;
