@@ -58,8 +58,11 @@ fix mb b move {motion}
 compute tq b property/atom tqx tqy tqz
 compute tqb b reduce sum c_tq[1] c_tq[2] c_tq[3]
 compute xb b reduce sum x y z
+compute pvir all pressure NULL virial
+compute pl all pair/local p3 p4 p1
+compute plr all reduce sum c_pl[1] c_pl[2] c_pl[3]
 timestep {DT}
-thermo_style custom step epair f_fa[1] f_fa[2] f_fa[3] c_tqb[1] c_tqb[2] c_tqb[3] c_xb[1] c_xb[2]
+thermo_style custom step epair f_fa[1] f_fa[2] f_fa[3] c_tqb[1] c_tqb[2] c_tqb[3] c_xb[1] c_xb[2] c_pvir c_plr[1] c_plr[2] c_plr[3]
 thermo_modify format float %.17g
 thermo {thermo}
 run {nsteps}
@@ -84,6 +87,13 @@ class TwoParticles(unittest.TestCase):
             u = th["c_xb[1]"][k] - 0.0 - d0      # opening from positions
             fx = th["f_fa[1]"][k]                   # force on a (pulled toward b: +x)
             if step < nbreak:
+                # virial pressure: (1/3V) r_ab . F_ab with r_ab = -D x, F_ab = kn u x
+                D = d0 + u
+                self.assertLess(abs(th["c_pvir"][k] - (-D * kn * u) / (3 * 20.0 ** 3)),
+                                1e-9 * D * kn * u / (3 * 20.0 ** 3) + 1e-300)
+                # single() (compute pair/local): signed normal force -kn u, intact flag 1
+                self.assertLess(abs(th["c_plr[1]"][k] + kn * u), 1e-9 * max(kn * u, 1.0))
+                self.assertEqual(th["c_plr[3]"][k], 1.0)
                 self.assertAlmostEqual(u, v * step * DT, delta=1e-12)
                 self.assertLess(abs(fx - kn * u), 1e-9 * max(kn * u, 1.0), f"step {step}")
                 self.assertLess(abs(th["E_pair"][k] - (kn * u) ** 2 / (2 * kn)),
@@ -189,6 +199,33 @@ class TwoParticles(unittest.TestCase):
         # neighbour lists were rebuilt many times meanwhile
         m = [int(x) for x in __import__("re").findall(r"Neighbor list builds = (\d+)", run.out)]
         self.assertGreater(m[-1], 10)
+        bgtest.cleanup(run.cwd)
+
+
+class CreateAgain(unittest.TestCase):
+    def test_second_create_bonds_only_new_pairs(self):
+        deck = HEAD.format(ntypes=1) + f"""
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.99 0 0
+create_atoms 1 single 3.98 0 0
+set atom * diameter 2.0
+set atom * density 2650
+""" + PAIR.format(E=E, ratio=RATIO, t=T, c=C, phib=PHIB, phir=PHIR) + f"""
+group first id 1 2
+bondgran/create first
+fix 1 all nve/sphere
+timestep {DT}
+run 10
+bondgran/create all
+bondgran/create all gamma 1.2
+"""
+        run = bgtest.run_lmp(deck, name="create2")
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        import re
+        counts = [int(c) for c in re.findall(r"bondgran/create: (\d+) bonds created", run.out)]
+        totals = [int(c) for c in re.findall(r"; (\d+) intact bonds in all", run.out)]
+        self.assertEqual(counts, [1, 1, 0])
+        self.assertEqual(totals, [1, 2, 2])
         bgtest.cleanup(run.cwd)
 
 
