@@ -147,7 +147,7 @@ def main():
              f"axial strain rate {rows[0]['erate']:g} 1/s. Stresses compression positive.\n")
     L.append("## Macro properties beside the study\n")
     L.append("| property | this run | study | difference |\n| --- | --- | --- | --- |")
-    L.append(f"| Young's modulus E (GPa), mean of the five | {Emean:.2f} (range {Es.min():.2f}-{Es.max():.2f}) "
+    L.append(f"| Young's modulus E (GPa), mean over the pressures | {Emean:.2f} (range {Es.min():.2f}-{Es.max():.2f}) "
              f"| {STUDY['E_GPa']} | {dev(Emean, STUDY['E_GPa'])} |")
     L.append(f"| friction angle (deg) | {phi:.1f} | {STUDY['phi_deg']} | {phi - STUDY['phi_deg']:+.1f} deg |")
     L.append(f"| cohesion (MPa) | {c:.2f} | {STUDY['c_MPa']} | {dev(c, STUDY['c_MPa'])} |")

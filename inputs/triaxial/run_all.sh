@@ -6,7 +6,8 @@
 #     scale   full (10,000 spheres, default) | small (2,000) | test (400)
 #     outdir  default out/triaxial-<scale>
 #     jobs    runs in parallel (default: number of cores)
-# Each run is serial (one MPI rank); the runs go in parallel.
+# Each run is serial (one MPI rank); the runs go in parallel. Finished runs
+# (same scale and seed) are kept, so an interrupted calibration resumes.
 # SPDX-License-Identifier: GPL-2.0-only
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -23,6 +24,11 @@ SEEDS=(1187 2293 3371 4463 5591) # one independent sample per pressure
 run_one() {
   local p="$1" seed="$2" d="$OUT/p$1"
   mkdir -p "$d"
+  # resume: a finished run of the same scale and seed is kept
+  if grep -q "BONDGRAN-TRIAX: done" "$d/log.lammps" 2>/dev/null && \
+     grep -q "scale $SCALE N [0-9]* seed $seed " "$d/triax.txt" 2>/dev/null; then
+    echo "run_all.sh: pconf $p MPa already done, kept"; return 0
+  fi
   ( cd "$d" && "$LMP" -in "$HERE/in.triaxial" -echo none -screen none -log log.lammps \
       -var pconf "$p" -var scale "$SCALE" -var seed "$seed" -var out triax ) \
     && echo "run_all.sh: pconf $p MPa done" || { echo "run_all.sh: pconf $p MPa FAILED (see $d/log.lammps)" >&2; return 1; }
