@@ -45,14 +45,14 @@ def col(frame, atom_id, name):
     return rows[atom_id][cols.index(name)]
 
 
-def verlet_const_force(F, m, n, dt, gamma_of_step):
-    """Velocity Verlet for a particle from rest under the constant force F
+def verlet_const_force(F, m, n, dt, gamma_of_step, v0=0.0):
+    """Velocity Verlet for a particle (initial velocity v0, default at rest) under the constant force F
     with Cundall damping g(step) applied as LAMMPS does (post_force with the
     half-step velocity). Returns (x, v) after n steps."""
     def damp(f, v, g):
         p = f * v
         return f * (1.0 - g if p > 0 else (1.0 + g if p < 0 else 1.0))
-    x = v = 0.0
+    x, v = 0.0, v0
     f = damp(F, v, gamma_of_step(0))
     for step in range(1, n + 1):
         v += 0.5 * dt * f / m
@@ -120,6 +120,46 @@ run {self.N}
             xr, vr = verlet_const_force(F[k], m, self.N, self.DT, lambda s: g)
             self.assertLess(abs(xr - (x_exact - 10.0)), 1e-9 * abs(xr))
 
+    def test_initial_velocity_against_force(self):
+        """Start moving against the force (v0 = -0.5, F = +1): the setup pass
+        already damps (factor 1+g, F.v < 0), the particle stops after
+        t* = m|v0|/(F(1+g)) and then accelerates with F(1-g). Checked against
+        the discrete reference to 1e-9, and against the continuum solution
+        x(T) = -m v0^2/(2F(1+g)) + F(1-g)(T-t*)^2/(2m) to O(dt) (1e-2)."""
+        g, F, v0 = 0.3, 1.0, -0.5
+        deck = single_deck() + f"""
+create_atoms 1 single 10 10 10 units box
+set atom 1 diameter 1.0 density 1.0
+pair_style zero 1.0
+pair_coeff * *
+timestep {self.DT}
+velocity all set {v0} 0 0
+fix n all nve/sphere
+fix a all addforce {F} 0 0
+fix d all damping/cundall {g} 0
+dump o all custom {self.N} out.dump id mass x vx
+{FMT.format(id='o')}
+run {self.N}
+"""
+        r = self.run_ok(deck)
+        fr = last_frame(r, "out.dump")
+        m = col(fr, 1, "mass")
+        xr, vr = verlet_const_force(F, m, self.N, self.DT, lambda s: g, v0=v0)
+        x, v = col(fr, 1, "x") - 10.0, col(fr, 1, "vx")
+        self.assertLess(abs(x - xr), 1e-9 * abs(xr))
+        self.assertLess(abs(v - vr), 1e-9 * abs(vr))
+        T = self.N * self.DT
+        tstar = m * abs(v0) / (F * (1 + g))
+        self.assertLess(tstar, T)
+        xc = -m * v0 * v0 / (2 * F * (1 + g)) + F * (1 - g) * (T - tstar) ** 2 / (2 * m)
+        vc = F * (1 - g) * (T - tstar) / m
+        self.assertLess(abs(x - xc), 1e-2 * abs(xc))
+        self.assertLess(abs(v - vc), 1e-2 * abs(vc))
+        # without the setup-pass damping the first half step differs by g F dt/(2m)
+        xs, vs = verlet_const_force(F, m, self.N, self.DT,
+                                    lambda s: g if s > 0 else 0.0, v0=v0)
+        self.assertGreater(abs(vs - vr), 1e3 * 1e-9 * abs(vr))
+
     def test_constant_torque(self):
         """Constant torque T = mu x E from a fixed dipole in a uniform field
         (fix efield, q = 0; nve/sphere without 'update dipole' keeps mu fixed).
@@ -161,20 +201,24 @@ run {self.N}
             self.assertEqual(col(fr, 1, vc), 0.0)
 
     def test_type_scale(self):
-        """scale 1 0.5 scale 2 2.0: effective gamma_l 0.15 and 0.6 per type."""
+        """scale 1 0.5 scale 2 2.0: effective gamma_l 0.15 and 0.6 per type,
+        0.3 for type 3 (no scale); atom 4 (type 1) is outside the fix group
+        and moves undamped."""
         g = 0.3
         F = 1.5
         deck = single_deck(ntypes=3) + f"""
 create_atoms 1 single 5 5 5 units box
 create_atoms 2 single 15 15 15 units box
 create_atoms 3 single 5 15 5 units box
+create_atoms 1 single 15 5 15 units box
 set group all diameter 1.0 density 1.0
+group damped id 1 2 3
 pair_style zero 1.0
 pair_coeff * *
 timestep {self.DT}
 fix n all nve/sphere
 fix a all addforce {F} 0 0
-fix d all damping/cundall {g} {g} scale 1 0.5 scale 2 2.0
+fix d damped damping/cundall {g} {g} scale 1 0.5 scale 2 2.0
 dump o all custom {self.N} out.dump id type mass x vx
 {FMT.format(id='o')}
 run {self.N}
@@ -182,7 +226,7 @@ run {self.N}
         r = self.run_ok(deck)
         fr = last_frame(r, "out.dump")
         t = self.N * self.DT
-        for aid, geff in ((1, 0.15), (2, 0.6), (3, 0.3)):
+        for aid, geff in ((1, 0.15), (2, 0.6), (3, 0.3), (4, 0.0)):
             m = col(fr, aid, "mass")
             v_exact = F * (1.0 - geff) * t / m + 0.5 * geff * F * self.DT / m
             self.assertLess(abs(col(fr, aid, "vx") - v_exact), 1e-9 * v_exact, f"atom {aid}")
@@ -250,9 +294,12 @@ class TestOscillator(Base):
     extrema (half a period apart, opposite sides) satisfy
         A_{n+1}/A_n = sqrt((1-g)/(1+g)),  and (1-g)/(1+g) per full period,
     and the half period is pi/(2 w0 sqrt(1-g)) + pi/(2 w0 sqrt(1+g)).
-    Discretisation: the sign switches up to one step late and post_force sees
-    the half-step velocity, an O(w0 dt) effect; with w0 dt ~ 3e-3 the
-    tolerance is 1% on the ratios and 1% on the half period."""
+    Discretisation: velocity Verlet is second order and the sign switches
+    where F or v change sign, i.e. where the switched term is itself small,
+    so the amplitude ratios carry an O((w0 dt)^2) error: tolerance
+    10 (w0 dt)^2 ~ 1e-4 (w0 dt ~ 3e-3). Extrema are located on the step
+    grid, so the half period is checked to 2 dt (~2e-3 of it). For contrast,
+    (1-g)/(1+g) per half cycle would be off by 18 %."""
 
     def test_amplitude_decay(self):
         g = 0.2
@@ -291,19 +338,21 @@ run {n}
             if abs(xs[i]) >= abs(xs[i - 1]) and abs(xs[i]) > abs(xs[i + 1]):
                 ext.append((steps[i], xs[i]))
         self.assertGreaterEqual(len(ext), 6, ext)
+        tol = 10.0 * (w0 * dt) ** 2
+        self.assertLess(tol, 2e-4)
         # first extremum: decelerating from v0 with stiffness k(1+g)
         a1 = v0 / (w0 * math.sqrt(1.0 + g))
-        self.assertLess(abs(ext[0][1] - a1), 0.01 * a1)
+        self.assertLess(abs(ext[0][1] - a1), tol * a1)
         r_half = math.sqrt((1.0 - g) / (1.0 + g))
         thalf = math.pi / (2 * w0 * math.sqrt(1 - g)) + math.pi / (2 * w0 * math.sqrt(1 + g))
         for (s0, a0), (s1, b1) in zip(ext, ext[1:]):
             self.assertLess(a0 * b1, 0.0, "extrema alternate sides")
             ratio = abs(b1 / a0)
-            self.assertLess(abs(ratio - r_half), 0.01 * r_half, f"half-cycle ratio {ratio}")
-            self.assertLess(abs((s1 - s0) * dt - thalf), 0.01 * thalf)
+            self.assertLess(abs(ratio - r_half), tol * r_half, f"half-cycle ratio {ratio}")
+            self.assertLess(abs((s1 - s0) * dt - thalf), 2.0 * dt)
         for (s0, a0), (s2, b2) in zip(ext, ext[2:]):
             ratio = b2 / a0
-            self.assertLess(abs(ratio - (1 - g) / (1 + g)), 0.01 * (1 - g) / (1 + g))
+            self.assertLess(abs(ratio - (1 - g) / (1 + g)), 2 * tol * (1 - g) / (1 + g))
 
 
 # ---------------------------------------------------------------------------
