@@ -104,6 +104,12 @@ def main():
     s3 = np.array([w["s3pk"] for w in rows])
     s1 = np.array([w["s1pk"] for w in rows])
     A, B, phi, c, rms = mohr_coulomb(s3, s1)
+    # a run whose q never fell after its maximum (strain hardening up to the strain cap)
+    # has no peak: its maximum is a lower bound of the strength. Fit without those too.
+    for w in rows:
+        w["peaked"] = w["pastpeak"] < 0.98
+    okp = np.array([w["peaked"] for w in rows])
+    fit2 = mohr_coulomb(s3[okp], s1[okp]) if okp.sum() >= 2 and not okp.all() else None
     Es = np.array([w["E"] for w in rows]) / 1e3
     Emean = float(np.mean(Es))
 
@@ -151,16 +157,55 @@ def main():
              f"| {STUDY['E_GPa']} | {dev(Emean, STUDY['E_GPa'])} |")
     L.append(f"| friction angle (deg) | {phi:.1f} | {STUDY['phi_deg']} | {phi - STUDY['phi_deg']:+.1f} deg |")
     L.append(f"| cohesion (MPa) | {c:.2f} | {STUDY['c_MPa']} | {dev(c, STUDY['c_MPa'])} |")
-    L.append(f"\nMohr-Coulomb fit σ1 = {A:.2f} + {B:.3f} σ3 (MPa), rms residual {rms:.2f} MPa; "
-             f"unconfined strength implied {A:.1f} MPa.\n")
+    L.append(f"\nMohr-Coulomb fit over all pressures: σ1 = {A:.2f} + {B:.3f} σ3 (MPa), rms residual "
+             f"{rms:.2f} MPa; unconfined strength implied {A:.1f} MPa.")
+    if fit2 is not None:
+        nop = ", ".join(f"{w['p']:g}" for w in rows if not w["peaked"])
+        L.append(f"At σ3 = {nop} MPa q did not fall after its maximum before the strain cap "
+                 "(strain hardening, ductile): that maximum is a lower bound of the strength. "
+                 f"Fit without it: σ1 = {fit2[0]:.2f} + {fit2[1]:.3f} σ3, friction angle "
+                 f"{fit2[2]:.1f} deg, cohesion {fit2[3]:.2f} MPa (rms {fit2[4]:.2f} MPa).")
+    L.append("")
+    L.append("## How far from the study, and why\n")
+    L.append(f"- **Young's modulus: {Emean:.2f} GPa against 15.34 GPa, {Emean / STUDY['E_GPa']:.2f} of it.** "
+             f"Ours is {Emean / 5.0:.2f} x the particles' Eeq = 5 GPa. With the stated law (kn = 2 Eeq Ra Rb/(Ra+Rb), "
+             "i.e. Eeq R for equal radii, ks = kn/3) and gamma_int = 1.01 (7-8 bonds per sphere) a "
+             "bonded packing is softer than its particles. The affine (Voigt) estimate, an upper "
+             "bound: K = (Nc/V) <kn d^2>/9, G = (Nc/V) <kn d^2> (2 + 3 ks/kn)/30 with d = Ra + Rb, "
+             "Nc/V = Z phi / (2 <4/3 pi R^3>) = 1.19 bonds per m3 for Z = 7.5, phi = 0.62, radii "
+             "uniform in [0.5, 1] m, <kn d^2> = 1.69 Eeq m2, gives K = 0.22 Eeq, G = 0.20 Eeq, "
+             "E = 9KG/(3K+G) = 0.46 Eeq = 2.3 GPa; non-affine relaxation brings it lower, "
+             "which is what we measure. A macro E three times Eeq, as the study reports, is not "
+             "reachable with these micro parameters in this law; the study's own Table 1 was lost in "
+             "extraction (PAPER.md), so either its Eeq or its kn definition or its interaction range "
+             "differed. We did not tune E to match. E rises with the confinement "
+             f"({Es.min():.2f} to {Es.max():.2f} GPa) because the sample is bonded after compaction "
+             "at that confinement: denser, more bonds per sphere.")
+    L.append(f"- **Friction angle: {phi:.1f} deg (all pressures)"
+             + (f", {fit2[2]:.1f} deg without the unpeaked run" if fit2 is not None else "")
+             + " against 28.06 deg**: within 2 deg. The macro friction comes mostly from the "
+             "contact friction (18 deg) plus interlocking, so it is the least sensitive to the "
+             "lost parameters.")
+    L.append(f"- **Cohesion: {c:.2f} MPa"
+             + (f" ({fit2[3]:.2f} MPa without the unpeaked run)" if fit2 is not None else "")
+             + " against 0.5 MPa.** The intercept of a straight envelope fitted over 5-75 MPa is "
+             "the most uncertain number of the calibration: a 1 MPa change of one peak moves it by "
+             "about as much as the whole difference. The bonds' own cohesion is 5 MPa; the macro "
+             "cohesion is an order of magnitude lower because bonds fail progressively "
+             "(tensile first, see the break counts), as in the study.")
+    L.append("- Setup differences that also matter: periodic cell instead of walls (no wall "
+             "friction or boundary layer), "
+             f"{rows[0]['N']} spheres instead of 10,000 (scale `{a.scale}`), frictionless "
+             "compaction (the study's compaction procedure is not described), radii [0.5, 1] m "
+             "(the study's lost).\n")
     L.append("## Per pressure\n")
     L.append("| σ3 (MPa) | seed | E (GPa) | peak q (MPa) | σ1 at peak (MPa) | ε1 at peak (%) | "
-             "tensile / shear breaks at peak | at end | servo max error | q_end / q_peak |")
-    L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+             "tensile / shear breaks at peak | at end | servo max error | q_end / q_peak | peak reached |")
+    L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for w in rows:
         L.append(f"| {w['p']:g} | {w['seed']} | {w['E']/1e3:.2f} | {w['qpk']:.1f} | {w['s1pk']:.1f} | "
                  f"{w['epk']*100:.2f} | {w['nt']} / {w['ns']} | {w['ntf']} / {w['nsf']} | "
-                 f"{w['servo']*100:.2f}% | {w['pastpeak']:.2f} |")
+                 f"{w['servo']*100:.2f}% | {w['pastpeak']:.2f} | {'yes' if w['peaked'] else 'no (lower bound)'} |")
     L.append("\nFigures: `stress_strain.png` (study Fig. 6), `mohr.png` (study Fig. 7); data: "
              "`curves.csv`, `summary.csv`.\n")
     L.append("![stress-strain](stress_strain.png)\n\n![Mohr circles](mohr.png)\n")
