@@ -19,14 +19,8 @@
 #include "BONDGRAN/bondgran_create.h"
 #include "BONDGRAN/fix_bondgran_history.h"
 #include "BONDGRAN/pair_bondgran.h"
-#if __has_include("BONDGRAN/fix_bondgran_fracture.h")
 #include "BONDGRAN/fix_bondgran_fracture.h"
-#define BONDGRAN_HAVE_FRACTURE 1
-#endif
-#if __has_include("BONDGRAN/fix_damping_cundall.h")
 #include "BONDGRAN/fix_damping_cundall.h"
-#define BONDGRAN_HAVE_DAMPING 1
-#endif
 
 using namespace LAMMPS_NS;
 
@@ -54,23 +48,16 @@ extern "C" int bondgran_register(void *handle)
   (*lmp->force->pair_map)["bondgran"] = &pair_creator<PairBondgran>;
   (*lmp->modify->fix_map)["NEIGH_HISTORY/BONDGRAN"] = &fix_creator<FixBondgranHistory>;
   (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;
-#ifdef BONDGRAN_HAVE_FRACTURE
   (*lmp->modify->fix_map)["bondgran/fracture"] = &fix_creator<FixBondgranFracture>;
-#endif
-#ifdef BONDGRAN_HAVE_DAMPING
   // a newer LAMMPS ships its own damping/cundall (GRANULAR): keep the host's
   if (lmp->modify->fix_map->find("damping/cundall") == lmp->modify->fix_map->end()) {
     (*lmp->modify->fix_map)["damping/cundall"] = &fix_creator<FixDampingCundall>;
     registered_damping = 1;
   }
-#endif
   if (lmp->comm->me == 0)
-    utils::logmesg(lmp, "BONDGRAN styles registered: pair bondgran, bondgran/create{}{}\n",
-#ifdef BONDGRAN_HAVE_FRACTURE
-                   ", fix bondgran/fracture",
-#else
-                   "",
-#endif
+    utils::logmesg(lmp,
+                   "BONDGRAN styles registered: pair bondgran, bondgran/create, "
+                   "fix bondgran/fracture{}\n",
                    registered_damping ? ", fix damping/cundall"
                                       : " (damping/cundall: the host's own)");
   return 0;

@@ -85,6 +85,7 @@ void BondgranCreate::command(int narg, char **arg)
   const int newton_pair = force->newton_pair;
 
   bigint ncreated = 0;
+  bigint nlong = 0;    // bonds that can open by more than their radius sum
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
@@ -108,7 +109,8 @@ void BondgranCreate::command(int narg, char **arg)
       h[H_UMAX] = 0.0;
       touch[jj] = 1;
       const PairParams p = pair->params(i, j);
-      pair->note_bond_range(type[i], type[j], max_bond_distance(p, d));
+      pair->note_bond_range(type[i], type[j], bond_reach(p, d, radius[i] + radius[j]));
+      if (max_bond_distance(p, d) > bond_reach(p, d, radius[i] + radius[j])) nlong++;
       if (newton_pair || j < nlocal || tag[i] < tag[j]) ncreated++;
     }
   }
@@ -117,8 +119,16 @@ void BondgranCreate::command(int narg, char **arg)
   // runs, migrate with atoms and go to restart files)
   fh->pre_exchange();
 
-  bigint nall = 0;
+  bigint nall = 0, nlong_all = 0;
   MPI_Allreduce(&ncreated, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&nlong, &nlong_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nlong_all > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "bondgran/create: {} bonds can open by more than their radius sum before "
+                   "breaking (tensile*A/kn*(1+zeta) > Ra+Rb: check the units of E and tensile); "
+                   "the neighbour list covers openings up to the radius sum and a bond stretched "
+                   "further stops the run with an error",
+                   nlong_all);
   pair->finish_bond_creation(nall);
 
   const bigint ngroup = group->count(igroup);

@@ -327,6 +327,17 @@ BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum
 }
 
 // Largest distance at which an intact bond of reference distance d0 can exist.
+// Distance up to which the neighbour list keeps a bond of reference distance
+// d0 for particles of radius sum radsum: its rupture length, but at most an
+// opening of one radius sum (a bond that can stretch further is practically
+// unbreakable; stretching it beyond this reach is reported as an error rather
+// than given a cutoff that would make every pair a neighbour).
+inline double bond_reach(const PairParams &p, double d0, double radsum)
+{
+  const double open = (p.d_r > p.d_el) ? p.d_r : p.d_el;
+  return d0 + ((open < radsum) ? open : radsum);
+}
+
 inline double max_bond_distance(const PairParams &p, double d0)
 {
   return d0 + ((p.d_r > p.d_el) ? p.d_r : p.d_el);

@@ -524,7 +524,19 @@ void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **pa
         }
       } else {
         p = params(i, i);    // partner far beyond the ghost cutoff
+        D = -1.0;
       }
+      // beyond the list's reach but not beyond the rupture length: the bond is
+      // intact and would be lost, which only a practically unbreakable bond
+      // (opening > radius sum) stretched that far can cause
+      const double rs = (j >= 0) ? radius[i] + radius[j] : 2.0 * radius[i];
+      if (max_bond_distance(p, v[H_D0]) > bond_reach(p, v[H_D0], rs) &&
+          (D < 0.0 || D <= max_bond_distance(p, v[H_D0])))
+        error->one(FLERR,
+                   "Pair bondgran: intact bond between atoms {} and {} stretched beyond the "
+                   "neighbour range (opening more than the radius sum {}); its rupture opening "
+                   "is {} (check the units of E and tensile)",
+                   tag[i], t, rs, max_bond_distance(p, v[H_D0]) - v[H_D0]);
       v[H_FLAG] = FLAG_BROKEN;
       // both atoms hold the bond in their partner arrays: count it once
       if (tag[i] > t) continue;

@@ -66,5 +66,50 @@ class LostBonds(unittest.TestCase):
         bgtest.cleanup(run.cwd)
 
 
+UNBREAKABLE = """
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+region box block 0 20 0 20 0 20 units box
+create_box 1 box
+create_atoms 1 single 10 10 10 units box
+create_atoms 1 single 11 10 10 units box
+set group all diameter 1.0 density 1.0
+group mobile id 2
+pair_style bondgran
+# tensile*A/kn = 1e6*0.785/500 ~ 1571: a practically unbreakable bond
+pair_coeff * * 1000 0.33 1e6 1e6 30 30
+bondgran/create all gamma 1.01
+timestep 1e-4
+velocity mobile set 0.01 0 0
+fix n mobile nve/sphere
+thermo_style custom step pe
+run 2000
+{extra}
+"""
+
+
+class PracticallyUnbreakable(unittest.TestCase):
+    def test_periodic_box_runs_with_a_bounded_cutoff(self):
+        # the list reach is capped at an opening of one radius sum: without the
+        # cap the ghost cutoff would be ~1572 in a box of 20
+        run = bgtest.run_lmp(UNBREAKABLE.format(extra=""), name="unbreakable", timeout=120)
+        self.assertEqual(run.rc, 0, run.out[-2000:])
+        self.assertIn("1 bonds can open by more than their radius sum", run.out)
+        import re
+        cut = float(re.search(r"ghost atom cutoff = ([0-9.]+)", run.out).group(1))
+        self.assertLess(cut, 1.01 + 1.0 + 0.5)    # d0 + radius sum + skin (lj default 0.3)
+        bgtest.cleanup(run.cwd)
+
+    def test_stretched_beyond_the_reach_is_an_error(self):
+        run = bgtest.run_lmp(UNBREAKABLE.format(extra="displace_atoms mobile move 3.0 0 0 units box\nrun 10"),
+                             name="unbreakable-err", timeout=120)
+        self.assertNotEqual(run.rc, 0)
+        self.assertIn("stretched beyond the neighbour range", run.error_message())
+        bgtest.cleanup(run.cwd)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
