@@ -6,13 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using synth::Band;
 
 namespace {
 
-const std::string kWork = BGA_TESTWORK;
+// per process: ctest runs the cases of this binary as parallel processes
+const std::string kWork = std::string(BGA_TESTWORK) + "/faults_cli-" + std::to_string(::getpid());
 
 // Three strain increments; in each one fault carries the strain (a new one
 // takes over): A (x_floor 150, dip 30) until step 200000, B (260, 32) until

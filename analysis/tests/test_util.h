@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -15,8 +16,11 @@
 namespace bga_test {
 
 // Fresh, empty work directory BGA_TESTWORK/<name>.
+// A fresh directory for this process: ctest runs the cases of one test binary
+// as separate processes in parallel, so the name carries the process id.
 inline std::string workdir(const std::string& name) {
-  std::filesystem::path p = std::filesystem::path(BGA_TESTWORK) / name;
+  std::filesystem::path p =
+      std::filesystem::path(BGA_TESTWORK) / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
