@@ -45,7 +45,8 @@ RUN = """
 fix 1 all nve/sphere
 timestep 1e-4
 compute pl all pair/local p1
-compute maxflag all reduce max c_pl
+# local inputs need "inputs local" since LAMMPS 21Nov2023
+if "$(version) >= 20231121" then "compute maxflag all reduce max c_pl inputs local" else "compute maxflag all reduce max c_pl"
 compute erot all erotate/sphere
 thermo_style custom step epair ke c_erot press c_maxflag
 thermo_modify format float %.17g

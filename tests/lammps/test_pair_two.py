@@ -60,7 +60,9 @@ compute tqb b reduce sum c_tq[1] c_tq[2] c_tq[3]
 compute xb b reduce sum x y z
 compute pvir all pressure NULL virial
 compute pl all pair/local p3 p4 p1
-compute plr all reduce sum c_pl[1] c_pl[2] c_pl[3]
+# local inputs need "inputs local" since LAMMPS 21Nov2023
+if "$(version) >= 20231121" then "compute plr all reduce sum c_pl[1] c_pl[2] c_pl[3] inputs local" &
+  else "compute plr all reduce sum c_pl[1] c_pl[2] c_pl[3]"
 timestep {DT}
 thermo_style custom step epair f_fa[1] f_fa[2] f_fa[3] c_tqb[1] c_tqb[2] c_tqb[3] c_xb[1] c_xb[2] c_pvir c_plr[1] c_plr[2] c_plr[3]
 thermo_modify format float %.17g
