@@ -144,10 +144,21 @@ export PYTHONPATH="$ROOT/python:$ROOT/tests/lammps"
 export LD_LIBRARY_PATH="$LMPBUILD${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 
+# LAMMPS versions with their own fix damping/cundall (GRANULAR) keep it: the plugin does
+# not load BONDGRAN's, so the tests of BONDGRAN's fix (test_damping) do not apply
+HOST_DAMPING=0
+if "$LMP" -h | grep -qw "damping/cundall"; then
+  HOST_DAMPING=1
+fi
 if [ ${#TESTS[@]} -eq 0 ]; then
   for t in "$ROOT"/tests/lammps/test_*.py; do
     n="$(basename "$t" .py)"
-    TESTS+=("${n#test_}")
+    n="${n#test_}"
+    if [ "$n" = damping ] && [ "$HOST_DAMPING" = 1 ]; then
+      log "skipping test_damping: this LAMMPS has its own fix damping/cundall (GRANULAR)"
+      continue
+    fi
+    TESTS+=("$n")
   done
 fi
 fail=0
