@@ -126,7 +126,8 @@ build_lammps
 
 LMPSRC="$(ls -d "$CACHE"/src/lammps-*/src | head -1)"
 LMP="$LMPBUILD/lmp"
-"$LMP" -h | grep -q PLUGIN || { log "ERROR: $LMP lacks the PLUGIN package"; exit 1; }
+LMPHELP="$("$LMP" -h)"    # (not piped into grep -q: SIGPIPE + pipefail)
+grep -qw PLUGIN <<<"$LMPHELP" || { log "ERROR: $LMP lacks the PLUGIN package"; exit 1; }
 
 # ------------------------------------------------------------ 3. the plugin
 PBUILD="${BONDGRAN_MODERN_BUILD:-$ROOT/build-modern}"
@@ -147,7 +148,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 # LAMMPS versions with their own fix damping/cundall (GRANULAR) keep it: the plugin does
 # not load BONDGRAN's, so the tests of BONDGRAN's fix (test_damping) do not apply
 HOST_DAMPING=0
-if "$LMP" -h | grep -qw "damping/cundall"; then
+if grep -qw "damping/cundall" <<<"$LMPHELP"; then
   HOST_DAMPING=1
 fi
 if [ ${#TESTS[@]} -eq 0 ]; then
