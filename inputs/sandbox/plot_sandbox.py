@@ -29,6 +29,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("outdir")
     ap.add_argument("--frames", type=int, default=4)
+    ap.add_argument("--dpi", type=int, default=110)
     a = ap.parse_args()
     import matplotlib
     matplotlib.use("Agg")
@@ -41,7 +42,8 @@ def main():
     ev = np.loadtxt(os.path.join(a.outdir, "fractures.txt"), comments="#", ndmin=2)
     # columns: step time id1 id2 mode x y z ...
     pick = np.unique(np.linspace(0, len(dumps) - 1, a.frames).round().astype(int))
-    fig, axes = plt.subplots(len(pick), 1, figsize=(14, 1.0 + 14 * 0.3 * len(pick) * 0.5 * 45 / L * 2), sharex=True)
+    ztop0 = 1.3 * read_dump(dumps[-1])[1]["z"].max() + 2
+    fig, axes = plt.subplots(len(pick), 1, figsize=(16, 0.8 + len(pick) * (0.5 + 14 * ztop0 / L)), sharex=True)
     axes = np.atleast_1d(axes)
     ztop = 1.3 * read_dump(dumps[-1])[1]["z"].max() + 2    # same vertical range for all panels
     cmap = plt.get_cmap("tab10")
@@ -58,13 +60,13 @@ def main():
         sel = (ev[:, 0] > s0) & (ev[:, 0] <= step) if len(ev) else np.zeros(0, bool)
         for mode, c in ((1, "k"), (2, "r")):
             m = sel & (ev[:, 4] == mode)
-            ax.plot(ev[m, 5], ev[m, 7], ".", ms=3, color=c)
+            ax.plot(ev[m, 5], ev[m, 7], ".", ms=1.5, color=c)
         ax.set_aspect("equal"); ax.set_ylim(0, ztop)
         ax.set_title(f"step {step}, shortening {step2short(step) * 100:.1f}% "
                      f"(breaks since previous frame: black tensile, red shear)", fontsize=9)
         ax.set_ylabel("z (m)")
     axes[-1].set_xlabel("x (m)")
-    fig.tight_layout(); fig.savefig(os.path.join(a.outdir, "layers.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); fig.savefig(os.path.join(a.outdir, "layers.png"), dpi=a.dpi); plt.close(fig)
 
     # fracture rate per interval of the fracture log
     lines = []
