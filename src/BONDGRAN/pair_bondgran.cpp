@@ -381,7 +381,10 @@ void PairBondgran::compute(int eflag, int vflag)
         }
         continue;
       }
-      if (rsq == 0.0) error->one(FLERR, "Pair bondgran: atoms {} and {} coincide", tag[i], tag[j]);
+      // (also catches NaN positions, for which every comparison is false)
+      if (!(rsq > 0.0))
+        error->one(FLERR, "Pair bondgran: atoms {} and {} coincide or have non-finite positions at step {}",
+                   tag[i], tag[j], update->ntimestep);
 
       const int jtype = type[j];
       const PairParams p =
@@ -456,6 +459,11 @@ void PairBondgran::compute(int eflag, int vflag)
       const double fx = res.fn * n[0] + res.fs[0];
       const double fy = res.fn * n[1] + res.fs[1];
       const double fz = res.fn * n[2] + res.fs[2];
+      if (!std::isfinite(fx + fy + fz))
+        error->one(FLERR,
+                   "Pair bondgran: non-finite force between atoms {} and {} at step {} (the "
+                   "integration blew up: reduce the timestep)",
+                   tag[i], tag[j], update->ntimestep);
       // n x fs
       const double cx = n[1] * res.fs[2] - n[2] * res.fs[1];
       const double cy = n[2] * res.fs[0] - n[0] * res.fs[2];
