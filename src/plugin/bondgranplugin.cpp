@@ -19,16 +19,10 @@
 #include "version.h"
 
 #include "bondgran_create.h"
-#include "fix_bondgran_history.h"
-#include "pair_bondgran.h"
-#if __has_include("fix_bondgran_fracture.h")
 #include "fix_bondgran_fracture.h"
-#define BONDGRAN_HAVE_FRACTURE 1
-#endif
-#if __has_include("fix_damping_cundall.h")
+#include "fix_bondgran_history.h"
 #include "fix_damping_cundall.h"
-#define BONDGRAN_HAVE_DAMPING 1
-#endif
+#include "pair_bondgran.h"
 
 using namespace LAMMPS_NS;
 
@@ -80,11 +74,8 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc_ptr)
   add(regfunc, ptr, handle, "fix", "NEIGH_HISTORY/BONDGRAN",
       "BONDGRAN internal fix NEIGH_HISTORY/BONDGRAN (bond history of pair bondgran)", nullptr,
       reinterpret_cast<lammpsplugin_factory2 *>(&fix_creator<FixBondgranHistory>));
-#ifdef BONDGRAN_HAVE_FRACTURE
   add(regfunc, ptr, handle, "fix", "bondgran/fracture", "BONDGRAN fix bondgran/fracture",
       nullptr, reinterpret_cast<lammpsplugin_factory2 *>(&fix_creator<FixBondgranFracture>));
-#endif
-#ifdef BONDGRAN_HAVE_DAMPING
   // newer LAMMPS ship their own fix damping/cundall (GRANULAR package, same syntax):
   // keep the host's and do not load ours
   if (lmp->modify->fix_map->find("damping/cundall") == lmp->modify->fix_map->end()) {
@@ -94,5 +85,4 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc_ptr)
     utils::logmesg(lmp, "BONDGRAN plugin: fix damping/cundall is provided by this LAMMPS; "
                         "using it instead of BONDGRAN's\n");
   }
-#endif
 }
