@@ -15,6 +15,16 @@ target_compile_definitions(bga PUBLIC
   BGA_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
   BGA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bga PUBLIC CGAL::CGAL Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+# Intel TBB (Debian libtbb-dev): parallel CGAL Delaunay construction. Without it the
+# tessellation is serial (same result).
+find_package(TBB QUIET)
+if(TBB_FOUND)
+  message(STATUS "bondgran-analyze: TBB ${TBB_VERSION} found, parallel Delaunay")
+  target_compile_definitions(bga PRIVATE BGA_HAVE_TBB CGAL_LINKED_WITH_TBB NOMINMAX)
+  target_link_libraries(bga PUBLIC TBB::tbb TBB::tbbmalloc)
+else()
+  message(STATUS "bondgran-analyze: TBB not found (libtbb-dev), serial Delaunay")
+endif()
 
 add_executable(bondgran-analyze ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 target_link_libraries(bondgran-analyze PRIVATE bga)

@@ -10,7 +10,7 @@ CACHE="${BONDGRAN_CACHE:-$ROOT/.cache}"
 
 PKGS=(build-essential cmake lammps liblammps-dev python3-lammps python3-numpy
       python3-matplotlib libopenmpi-dev openmpi-bin libeigen3-dev libcgal-dev
-      libgtest-dev googletest zlib1g-dev dpkg-dev xz-utils)
+      libgtest-dev googletest zlib1g-dev dpkg-dev xz-utils libtbb-dev)
 
 log() { echo "[setup] $*" >&2; }
 

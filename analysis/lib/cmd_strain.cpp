@@ -46,6 +46,8 @@ const char* kStrainUsage =
     "                     .vtu arrays green_lagrange); glvol = tr(E) and glshear are always written\n"
     "  --bin-columns L    column names for old binary dumps without names (comma list)\n"
     "  --every N          use every N-th frame only (default 1)\n"
+    "  --threads N        threads for the tessellation and the cell loop (default: all cores;\n"
+    "                     the output does not depend on N)\n"
     "  --out DIR          output directory (created)\n"
     "  --quiet            no progress or per-frame report on stderr\n"
     "  --no-plots         do not make the PNG maps\n"
@@ -89,6 +91,7 @@ struct Options {
   bool have_reference = false;
   int64_t reference = 0;
   int every = 1;
+  int threads = 0;  // 0: hardware concurrency
   StrainOptions so;
   std::string out;
   std::vector<std::string> dumps;
@@ -131,6 +134,10 @@ Options parse_args(int argc, char** argv, bool& help) {
       double v = parse_num(a, val());
       if (v < 1 || v != std::floor(v) || v > 1e9) throw UsageError("--every needs a positive integer");
       o.every = static_cast<int>(v);
+    } else if (a == "--threads") {
+      double v = parse_num(a, val());
+      if (v < 1 || v != std::floor(v) || v > 1024) throw UsageError("--threads needs a positive integer");
+      o.threads = static_cast<int>(v);
     } else if (a == "--exclude-types") {
       std::string s = val();
       auto items = split_list(s);
@@ -361,7 +368,8 @@ int cmd_strain(int argc, char** argv) {
   load_state(*ref, need_types);
 
   auto build = [&](const State& s) {
-    return o.two_d ? delaunay_2d_xz(s.pos.data(), s.frame.natoms()) : delaunay_3d(s.pos.data(), s.frame.natoms());
+    return o.two_d ? delaunay_2d_xz(s.pos.data(), s.frame.natoms())
+                   : delaunay_3d(s.pos.data(), s.frame.natoms(), o.threads);
   };
   Tessellation tess;
   bool have_tess = false;
@@ -382,6 +390,7 @@ int cmd_strain(int argc, char** argv) {
                "mean_shear\n");
   StrainOptions so = o.so;
   so.keep_cell_green_lagrange = o.green_lagrange;
+  so.threads = o.threads;
   size_t pairs = 0;
   // reads the next used frame (honouring --every) into s; runs in a second thread
   // while the reference frame is tessellated
@@ -391,20 +400,29 @@ int cmd_strain(int argc, char** argv) {
     load_state(*s, need_types);
     return true;
   };
-  for (;;) {
-    std::future<bool> next = std::async(std::launch::async, read_next, cur.get());
+  // The next frame is read in a second thread: the first one while the reference is
+  // tessellated, the later ones while the previous pair is computed and written (into
+  // `spare`). A reference is tessellated only once a later frame is known to exist.
+  auto spare = std::make_unique<State>();
+  std::future<bool> next = std::async(std::launch::async, read_next, cur.get());
+  for (bool first = true;; first = false) {
     if (!have_tess) {
+      if (!first && !next.get()) break;
       double t0 = now_s();
       try {
         tess = build(*ref);
       } catch (...) {
-        next.wait();
+        if (first) next.wait();
         throw;
       }
       t_tess = now_s() - t0;
       have_tess = true;
+      if (first && !next.get()) break;
+    } else if (!next.get()) {
+      break;
     }
-    if (!next.get()) break;
+    // cur is loaded: read the frame after it while this pair is computed and written
+    next = std::async(std::launch::async, read_next, spare.get());
     check_tess(*ref, tess);
     check_same_ids(ref->frame, cur->frame);
     double t1 = now_s();
@@ -442,9 +460,10 @@ int cmd_strain(int argc, char** argv) {
     }
     dumps_out.push_back(o.out + "/particles." + tag + ".dump");
     if (!o.cumulative) {
-      std::swap(ref, cur);
+      std::swap(ref, cur);  // cur now holds the old reference, no longer needed
       have_tess = false;
     }
+    std::swap(cur, spare);  // the frame being read becomes the current one
   }
   if (pairs == 0) throw InputError("need at least two frames (got one: " + ref->frame.where() + ")");
   if (o.vtu && pvd.empty()) write_pvd(o.out + "/strain.pvd", pvd, kDefinitions);

@@ -32,6 +32,8 @@ struct StrainOptions {
   double min_quality = 1e-3;   // 1 for a regular tetrahedron/triangle, 0 for a flat one
   std::vector<int> exclude_types;
   bool keep_cell_green_lagrange = true;  // false: StrainField::gl stays empty (saves memory)
+  int threads = 0;             // threads of the cell loops (0: hardware concurrency); the
+                               // result does not depend on it
 };
 
 struct StrainField {

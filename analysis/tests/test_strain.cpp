@@ -375,3 +375,41 @@ TEST(Strain2D, PlaneStrainInXZ) {
   }
   EXPECT_GT(valid, sf.ncells() / 2);
 }
+
+// The tessellation does not depend on the thread count (the parallel CGAL construction
+// where built with TBB): same cells in the same (canonical) order, positively oriented,
+// also for a perfect lattice (cospherical points, resolved by CGAL's symbolic
+// perturbation) and with coincident points.
+TEST(Tessellation, SameCellsForAnyThreadCount) {
+  auto orient = [](const std::vector<double>& X, const int32_t* v) {
+    Eigen::Matrix3d D;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) D(i, j) = X[3 * size_t(v[j + 1]) + i] - X[3 * size_t(v[0]) + i];
+    return D.determinant();
+  };
+  std::vector<double> lattice;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      for (int k = 0; k < 12; ++k) {
+        lattice.push_back(i);
+        lattice.push_back(0.5 * j);
+        lattice.push_back(k);
+      }
+  std::vector<double> dup = packing().X;
+  dup.insert(dup.end(), dup.begin(), dup.begin() + 30);  // 10 coincident points
+  const std::vector<double>* sets[3] = {&packing().X, &lattice, &dup};
+  for (const auto* X : sets) {
+    const size_t n = X->size() / 3;
+    Tessellation t1 = delaunay_3d(X->data(), n, 1);
+    Tessellation t2 = delaunay_3d(X->data(), n, 2);
+    ASSERT_GT(t1.ncells(), n);
+    EXPECT_EQ(t1.cells, t2.cells);
+    EXPECT_EQ(t1.duplicates, t2.duplicates);
+    for (size_t c = 0; c < t1.ncells(); ++c) {
+      const int32_t* v = &t1.cells[4 * c];
+      ASSERT_TRUE(v[0] < v[1] && v[0] < v[2] && v[0] < v[3]);
+      ASSERT_GE(orient(*X, v), 0.0);
+    }
+  }
+  EXPECT_EQ(delaunay_3d(dup.data(), dup.size() / 3, 2).duplicates, 10u);
+}

@@ -4,7 +4,10 @@
 //                                         spacing 1), FRAMES frames each deformed by a small
 //                                         shear plus noise; text dump, columns id type x y z radius
 //   bga_bench_gen read FILE...            parse with DumpReader, print MB/s and frames
+//   bga_bench_gen tess N THREADS [REPS]   time delaunay_3d of N jittered-cubic points (the
+//                                         packing of `gen`) with THREADS threads: wall and CPU
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,9 +19,31 @@
 #include "dump_reader.h"
 #include "dump_writer.h"
 #include "errors.h"
+#include "tessellation.h"
 
 static double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+static double cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// jittered cubic packing of `gen` (same generator and seed, first frame)
+static std::vector<double> cubic_points(size_t n) {
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> J(-0.2, 0.2);
+  std::vector<double> pos(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    size_t a = i % side, b = (i / side) % side, c = i / (size_t(side) * side);
+    pos[3 * i] = a + J(rng);
+    pos[3 * i + 1] = b + J(rng);
+    pos[3 * i + 2] = c + J(rng);
+  }
+  return pos;
 }
 
 int main(int argc, char** argv) {
@@ -66,6 +91,20 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (mode == "tess" && (argc == 4 || argc == 5)) {
+      const size_t n = std::strtoull(argv[2], nullptr, 10);
+      const int threads = std::atoi(argv[3]);
+      const int reps = argc == 5 ? std::atoi(argv[4]) : 1;
+      std::vector<double> pos = cubic_points(n);
+      for (int r = 0; r < reps; ++r) {
+        double t0 = now_s(), c0 = cpu_s();
+        bga::Tessellation t = bga::delaunay_3d(pos.data(), n, threads);
+        double t1 = now_s(), c1 = cpu_s();
+        std::printf("tess %zu points, %d threads: %zu cells, %.3f s wall, %.3f s CPU\n", n, threads, t.ncells(),
+                    t1 - t0, c1 - c0);
+      }
+      return 0;
+    }
     if (mode == "read" && argc >= 3) {
       std::vector<std::string> files(argv + 2, argv + argc);
       uint64_t bytes = 0;
@@ -87,6 +126,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: bga_bench_gen gen N FRAMES OUT.dump | read FILE...\n");
+  std::fprintf(stderr, "usage: bga_bench_gen gen N FRAMES OUT.dump | read FILE... | tess N THREADS [REPS]\n");
   return 2;
 }
