@@ -175,6 +175,29 @@ inline void rotate_shear(double *fs, const double *n)
   }
 }
 
+// Incremental shear: stored force rotated onto the contact plane, minus ks dUs.
+inline void shear_increment(double *fs, const double *n, double ks, const double *dus)
+{
+  rotate_shear(fs, n);
+  fs[0] -= ks * dus[0];
+  fs[1] -= ks * dus[1];
+  fs[2] -= ks * dus[2];
+}
+
+inline void store_shear(double *h, const double *fs)
+{
+  h[H_FS] = fs[0];
+  h[H_FS + 1] = fs[1];
+  h[H_FS + 2] = fs[2];
+}
+
+inline void set_result_shear(Result &r, const double *fs)
+{
+  r.fs[0] = fs[0];
+  r.fs[1] = fs[1];
+  r.fs[2] = fs[2];
+}
+
 // Cap the shear force at magnitude fmax (fmax <= 0 clears it).
 inline void cap_shear(double *fs, double fmax)
 {
@@ -233,10 +256,7 @@ BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum
       }
     }
 
-    rotate_shear(fs, n);
-    fs[0] -= p.ks * dus[0];
-    fs[1] -= p.ks * dus[1];
-    fs[2] -= p.ks * dus[2];
+    shear_increment(fs, n, p.ks, dus);
 
     if (tensile_break) {
       r.broke = Break::TENSILE;
@@ -271,28 +291,20 @@ BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum
         r.fn = 0.0;
         fs[0] = fs[1] = fs[2] = 0.0;
       }
-      r.fs[0] = fs[0];
-      r.fs[1] = fs[1];
-      r.fs[2] = fs[2];
+      set_result_shear(r, fs);
       if (update) {
         h[H_FLAG] = FLAG_BROKEN;
-        h[H_FS] = fs[0];
-        h[H_FS + 1] = fs[1];
-        h[H_FS + 2] = fs[2];
+        store_shear(h, fs);
         h[H_UMAX] = 0.0;
       }
       return r;
     }
 
     r.fn = fn;
-    r.fs[0] = fs[0];
-    r.fs[1] = fs[1];
-    r.fs[2] = fs[2];
+    set_result_shear(r, fs);
     r.active = true;
     if (update) {
-      h[H_FS] = fs[0];
-      h[H_FS + 1] = fs[1];
-      h[H_FS + 2] = fs[2];
+      store_shear(h, fs);
       h[H_UMAX] = umax;
     }
     return r;
@@ -309,19 +321,12 @@ BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum
     return r;
   }
   r.fn = p.kn * (radsum - D);
-  rotate_shear(fs, n);
-  fs[0] -= p.ks * dus[0];
-  fs[1] -= p.ks * dus[1];
-  fs[2] -= p.ks * dus[2];
+  shear_increment(fs, n, p.ks, dus);
   cap_shear(fs, r.fn * p.tan_phir);
-  r.fs[0] = fs[0];
-  r.fs[1] = fs[1];
-  r.fs[2] = fs[2];
+  set_result_shear(r, fs);
   r.active = true;
   if (update) {
-    h[H_FS] = fs[0];
-    h[H_FS + 1] = fs[1];
-    h[H_FS + 2] = fs[2];
+    store_shear(h, fs);
   }
   return r;
 }

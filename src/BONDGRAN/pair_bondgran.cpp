@@ -651,26 +651,8 @@ void PairBondgran::report_dt()
 
 void PairBondgran::check_bond_count()
 {
-  bigint loc[2] = {0, nbreak_local}, glob[2];
+  bigint loc[2] = {count_intact_local(), nbreak_local}, glob[2];
   nbreak_local = 0;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  double **firsthist = fix_history->firstvalue;
-  tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const double *allhist = firsthist[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      if (allhist[H_SIZE * jj + H_FLAG] != FLAG_BONDED) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      if (newton_pair || j < nlocal || tag[i] < tag[j]) loc[0]++;
-    }
-  }
   MPI_Allreduce(loc, glob, 2, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nbond_last >= 0 && update->setupflag != 0 && glob[0] < nbond_last - glob[1] &&
       comm->me == 0)
@@ -692,24 +674,36 @@ void PairBondgran::check_bond_count()
 
 /* ---------------------------------------------------------------------- */
 
+// Call f(i, j) for every intact bond in the list (each pair of the list once).
+template <typename F> void PairBondgran::for_each_bond(F f) const
+{
+  if (!list || !fix_history || !fix_history->firstvalue) return;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const double *allhist = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++)
+      if (allhist[H_SIZE * jj + H_FLAG] == FLAG_BONDED) f(i, jlist[jj] & NEIGHMASK);
+  }
+}
+
+// Intact bonds on this rank, each counted once over all ranks: with newton
+// off a pair with a ghost partner is listed on both ranks.
+bigint PairBondgran::count_intact_local() const
+{
+  bigint n = 0;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for_each_bond([&](int i, int j) {
+    if (newton_pair || j < nlocal || tag[i] < tag[j]) n++;
+  });
+  return n;
+}
+
 bigint PairBondgran::count_intact_bonds()
 {
-  bigint n = 0, all = 0;
-  if (list && fix_history && fix_history->firstvalue) {
-    const int inum = list->inum;
-    tagint *tag = atom->tag;
-    const int nlocal = atom->nlocal;
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = list->ilist[ii];
-      const int *jlist = list->firstneigh[i];
-      const double *allhist = fix_history->firstvalue[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        if (allhist[H_SIZE * jj + H_FLAG] != FLAG_BONDED) continue;
-        const int j = jlist[jj] & NEIGHMASK;
-        if (force->newton_pair || j < nlocal || tag[i] < tag[j]) n++;
-      }
-    }
-  }
+  bigint n = count_intact_local(), all = 0;
   MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   return all;
 }
@@ -725,19 +719,10 @@ void PairBondgran::count_bonds_per_atom(double *out)
   for (int i = 0; i < nall; i++) nbond_atom[i] = 0.0;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  if (list && fix_history && fix_history->firstvalue) {
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const int *jlist = list->firstneigh[i];
-      const double *allhist = fix_history->firstvalue[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        if (allhist[H_SIZE * jj + H_FLAG] != FLAG_BONDED) continue;
-        const int j = jlist[jj] & NEIGHMASK;
-        nbond_atom[i] += 1.0;
-        if (newton_pair || j < nlocal) nbond_atom[j] += 1.0;
-      }
-    }
-  }
+  for_each_bond([&](int i, int j) {
+    nbond_atom[i] += 1.0;
+    if (newton_pair || j < nlocal) nbond_atom[j] += 1.0;
+  });
 #if LAMMPS_VERSION_NUMBER >= 20220324
   if (newton_pair) comm->reverse_comm(this);
 #else

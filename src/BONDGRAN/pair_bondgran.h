@@ -103,6 +103,8 @@ class PairBondgran : public Pair {
   class FixDummy *fix_dummy;
 
   void allocate();
+  template <typename F> void for_each_bond(F f) const;
+  bigint count_intact_local() const;
   void check_bond_count();
   void report_dt();
   BondGran::Material parse_material(int narg, char **arg) const;
