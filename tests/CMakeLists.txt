@@ -27,7 +27,7 @@ endif()
 # the LAMMPS-level tests again under LAMMPS 4Feb2025 through bondgranplugin.so
 # (tests/modern-lammps.sh, ~1-2 min with a warm cache); skipped unless its LAMMPS
 # build is already cached (/var/cache/bondgran/lammps-20250204)
-option(BONDGRAN_TEST_MODERN "ctest test modern_lammps (tests/modern-lammps.sh --if-cached)" OFF)
+option(BONDGRAN_TEST_MODERN "ctest test modern_lammps (tests/modern-lammps.sh --if-cached)" ON)
 if(BONDGRAN_TEST_MODERN AND BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
   add_test(NAME modern_lammps COMMAND ${CMAKE_SOURCE_DIR}/tests/modern-lammps.sh --if-cached)
   set_tests_properties(modern_lammps PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
