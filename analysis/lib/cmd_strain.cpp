@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // bondgran-analyze strain: Delaunay strain (increments or cumulative) between dump frames.
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -85,6 +87,14 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// BGA_PROFILE=1: wall time of the phases on stderr (benchmarking aid)
+void profile(const char* what, double& t) {
+  static const bool on = std::getenv("BGA_PROFILE") != nullptr;
+  double t1 = now_s();
+  if (on) std::fprintf(stderr, "[profile] %-28s %7.3f s\n", what, t1 - t);
+  t = t1;
+}
+
 struct Options {
   bool cumulative = false, two_d = false, all_cells = false, vtu = true, quiet = false;
   bool green_lagrange = false;
@@ -97,6 +107,10 @@ struct Options {
   std::vector<std::string> dumps;
   std::vector<std::string> bin_columns;
 };
+
+int nthreads(const Options& o) {
+  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 Options parse_args(int argc, char** argv, bool& help) {
   Options o;
@@ -207,6 +221,7 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
   const Frame& f = cur.frame;
   const size_t n = f.natoms();
   const bool gl = o.green_lagrange;
+  double tp = now_s();
   // ---- per-particle scalars (contiguous arrays: evol j2 shear valid glvol glj2 glshear)
   std::vector<double> ps(7 * n);
   double *evol = &ps[0], *j2 = &ps[n], *shear = &ps[2 * n], *valid = &ps[3 * n];
@@ -251,7 +266,9 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
   std::exception_ptr dump_error;
   std::thread dump_thread([&] {
     try {
-      write_text_dump(dump_path, f.step, f.box, f.id, cols);
+      double td = now_s();
+      write_text_dump(dump_path, f.step, f.box, f.id, cols, nthreads(o));
+      profile("output: text dump (thread)", td);
     } catch (...) {
       dump_error = std::current_exception();
     }
@@ -263,44 +280,27 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
     }
   } joiner{dump_thread};
 
+  profile("output: particle scalars", tp);
   if (o.vtu) {
-    // ---- VTU: selected cells (valid only unless --all-cells), Float32 data
+    // ---- VTU: selected cells (valid only unless --all-cells), Float32 data. The cell
+    // arrays are generated chunk by chunk while writing (no full-size copies).
     const int nv = tess.dim + 1;
     const size_t nc = sf.ncells();
     const size_t m = o.all_cells ? nc : sf.count[CELL_VALID];
-    std::vector<int32_t> conn_sel;
-    const int32_t* conn = tess.cells.data();
-    if (!o.all_cells) conn_sel.resize(m * nv);
-    std::vector<float> ceps(6 * m), cscal(3 * m), cgl(gl ? 6 * m : 0);
-    std::vector<uint8_t> cflag(o.all_cells ? m : 0);
-    size_t i = 0;
-    for (size_t c = 0; c < nc; ++c) {
-      if (!o.all_cells && sf.flag[c] != CELL_VALID) continue;
-      if (!o.all_cells)
-        for (int k = 0; k < nv; ++k) conn_sel[i * nv + k] = tess.cells[c * nv + k];
-      const double* e = &sf.eps[6 * c];
-      to_vtk_order(e, &ceps[6 * i]);
-      if (gl) to_vtk_order(&sf.gl[6 * c], &cgl[6 * i]);
-      double cj2 = sym_j2(e);
-      cscal[i] = static_cast<float>(sym_trace(e));
-      cscal[m + i] = static_cast<float>(std::sqrt(cj2));
-      cscal[2 * m + i] = static_cast<float>(sf.volume[c]);
-      if (o.all_cells) cflag[i] = sf.flag[c];
-      ++i;
+    std::vector<uint32_t> sel;  // written cell -> cell (valid cells only)
+    if (!o.all_cells) {
+      sel.resize(m);
+      size_t i = 0;
+      for (size_t c = 0; c < nc; ++c)
+        if (sf.flag[c] == CELL_VALID) sel[i++] = static_cast<uint32_t>(c);
     }
-    if (!o.all_cells) conn = conn_sel.data();
+    auto cell_of = [&](size_t i) -> size_t { return o.all_cells ? i : sel[i]; };
     std::vector<double> pts2d;
     const double* pts = cur.pos.data();
     if (o.two_d) {
       pts2d = cur.pos;
       for (size_t k = 0; k < n; ++k) pts2d[3 * k + 1] = 0.0;
       pts = pts2d.data();
-    }
-    std::vector<float> disp(3 * n), peps(6 * n), pgl(gl ? 6 * n : 0);
-    for (size_t k = 0; k < 3 * n; ++k) disp[k] = static_cast<float>(cur.pos[k] - ref.pos[k]);
-    for (size_t k = 0; k < n; ++k) {
-      to_vtk_order(&sf.p_eps[6 * k], &peps[6 * k]);
-      if (gl) to_vtk_order(&sf.p_gl[6 * k], &pgl[6 * k]);
     }
     const std::vector<std::string> tn = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
     VtuWriter w;
@@ -314,25 +314,60 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
                   (o.all_cells ? "; all cells written (flag 0 valid, 1 open, 2 degenerate, 3 type)"
                                : "; only valid cells written"));
     w.set_points(pts, n);
-    w.set_cells(conn, m, nv, tess.dim == 3 ? VTK_TETRA : VTK_TRIANGLE);
+    w.set_cells_generated(m, nv, tess.dim == 3 ? VTK_TETRA : VTK_TRIANGLE, [&](size_t i0, size_t k, void* out) {
+      int32_t* q = static_cast<int32_t*>(out);
+      for (size_t i = 0; i < k; ++i) {
+        const int32_t* v = &tess.cells[cell_of(i0 + i) * nv];
+        for (int j = 0; j < nv; ++j) *q++ = v[j];
+      }
+    });
     w.add_point_data("id", f.id.data(), 1);
     if (!cur.type.empty()) w.add_point_data("type", cur.type.data(), 1);
     if (!cur.radius.empty()) w.add_point_data_f32("radius", cur.radius.data(), 1);
-    w.add_point_data("displacement", disp.data(), 3);
-    w.add_point_data("strain", peps.data(), 6, tn);
-    if (gl) w.add_point_data("green_lagrange", pgl.data(), 6, tn);
+    w.add_point_data_generated("displacement", "Float32", 3, [&](size_t i0, size_t k, void* out) {
+      float* q = static_cast<float*>(out);
+      for (size_t j = 3 * i0; j < 3 * (i0 + k); ++j) *q++ = static_cast<float>(cur.pos[j] - ref.pos[j]);
+    });
+    w.add_point_data_generated("strain", "Float32", 6, [&](size_t i0, size_t k, void* out) {
+      float* q = static_cast<float*>(out);
+      for (size_t i = i0; i < i0 + k; ++i, q += 6) to_vtk_order(&sf.p_eps[6 * i], q);
+    }, tn);
+    if (gl)
+      w.add_point_data_generated("green_lagrange", "Float32", 6, [&](size_t i0, size_t k, void* out) {
+        float* q = static_cast<float*>(out);
+        for (size_t i = i0; i < i0 + k; ++i, q += 6) to_vtk_order(&sf.p_gl[6 * i], q);
+      }, tn);
     w.add_point_data_f32("evol", evol, 1);
     w.add_point_data_f32("shear", shear, 1);
     w.add_point_data(std::string("valid"), sf.p_valid.data(), 1);
-    w.add_cell_data("strain", ceps.data(), 6, tn);
-    if (gl) w.add_cell_data("green_lagrange", cgl.data(), 6, tn);
-    w.add_cell_data("evol", &cscal[0], 1);
-    w.add_cell_data("shear", &cscal[m], 1);
-    w.add_cell_data("volume", &cscal[2 * m], 1);
-    if (o.all_cells) w.add_cell_data("flag", cflag.data(), 1);
+    w.add_cell_data_generated("strain", "Float32", 6, [&](size_t i0, size_t k, void* out) {
+      float* q = static_cast<float*>(out);
+      for (size_t i = i0; i < i0 + k; ++i, q += 6) to_vtk_order(&sf.eps[6 * cell_of(i)], q);
+    }, tn);
+    if (gl)
+      w.add_cell_data_generated("green_lagrange", "Float32", 6, [&](size_t i0, size_t k, void* out) {
+        float* q = static_cast<float*>(out);
+        for (size_t i = i0; i < i0 + k; ++i, q += 6) to_vtk_order(&sf.gl[6 * cell_of(i)], q);
+      }, tn);
+    w.add_cell_data_generated("evol", "Float32", 1, [&](size_t i0, size_t k, void* out) {
+      float* q = static_cast<float*>(out);
+      for (size_t i = i0; i < i0 + k; ++i) *q++ = static_cast<float>(sym_trace(&sf.eps[6 * cell_of(i)]));
+    });
+    w.add_cell_data_generated("shear", "Float32", 1, [&](size_t i0, size_t k, void* out) {
+      float* q = static_cast<float*>(out);
+      for (size_t i = i0; i < i0 + k; ++i) *q++ = static_cast<float>(std::sqrt(sym_j2(&sf.eps[6 * cell_of(i)])));
+    });
+    w.add_cell_data_generated("volume", "Float32", 1, [&](size_t i0, size_t k, void* out) {
+      float* q = static_cast<float*>(out);
+      for (size_t i = i0; i < i0 + k; ++i) *q++ = static_cast<float>(sf.volume[cell_of(i)]);
+    });
+    if (o.all_cells) w.add_cell_data("flag", sf.flag.data(), 1);
+    profile("output: vtu arrays", tp);
     w.write(o.out + "/strain." + tag + ".vtu");
+    profile("output: vtu write", tp);
   }
   dump_thread.join();
+  profile("output: wait for text dump", tp);
   if (dump_error) std::rethrow_exception(dump_error);
 }
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
+#include <thread>
 
 #include "errors.h"
 
@@ -21,7 +23,7 @@ struct FileCloser {
 }  // namespace
 
 void write_text_dump(const std::string& path, int64_t step, const Box& box,
-                     const std::vector<int64_t>& ids, const std::vector<DumpColumn>& cols) {
+                     const std::vector<int64_t>& ids, const std::vector<DumpColumn>& cols, int threads) {
   std::unique_ptr<std::FILE, FileCloser> fp(std::fopen(path.c_str(), "wb"));
   if (!fp) throw InputError("cannot write " + path + ": " + std::strerror(errno));
   std::FILE* f = fp.get();
@@ -46,27 +48,42 @@ void write_text_dump(const std::string& path, int64_t step, const Box& box,
   for (const auto& c : cols) h += " " + c.name;
   h += "\n";
   bool ok = std::fwrite(h.data(), 1, h.size(), f) == h.size();
-  std::vector<char> buf(size_t(1) << 20);
-  size_t len = 0;
   const size_t row_max = 32 * (cols.size() + 1) + 2;
-  for (size_t i = 0; i < ids.size() && ok; ++i) {
-    if (buf.size() - len < row_max) {
-      ok = std::fwrite(buf.data(), 1, len, f) == len;
-      len = 0;
-    }
-    char* p = buf.data() + len;
+  // one block of rows into buf (sized for the worst case)
+  struct Buf {
+    std::vector<char> data;
+    size_t len = 0;
+  };
+  auto format = [&](size_t r0, size_t r1, Buf& b) {
+    std::vector<char>& buf = b.data;
+    if (buf.size() < (r1 - r0) * row_max) buf.resize((r1 - r0) * row_max);
+    char* p = buf.data();
     char* e = buf.data() + buf.size();
-    p = std::to_chars(p, e, ids[i]).ptr;
-    for (const auto& c : cols) {
-      *p++ = ' ';
-      double v = c.data[i * c.stride];
-      if (c.integer && std::fabs(v) < 9e18) p = std::to_chars(p, e, static_cast<int64_t>(std::llround(v))).ptr;
-      else p = std::to_chars(p, e, v, std::chars_format::general, c.digits).ptr;
+    for (size_t i = r0; i < r1; ++i) {
+      p = std::to_chars(p, e, ids[i]).ptr;
+      for (const auto& c : cols) {
+        *p++ = ' ';
+        double v = c.data[i * c.stride];
+        if (c.integer && std::fabs(v) < 9e18) p = std::to_chars(p, e, static_cast<int64_t>(std::llround(v))).ptr;
+        else p = std::to_chars(p, e, v, std::chars_format::general, c.digits).ptr;
+      }
+      *p++ = '\n';
     }
-    *p++ = '\n';
-    len = static_cast<size_t>(p - buf.data());
+    b.len = static_cast<size_t>(p - buf.data());
+  };
+  const size_t nrows = ids.size(), block = 8192;
+  const size_t nt = static_cast<size_t>(std::max(1, threads));
+  std::vector<Buf> bufs(nt);
+  // rounds of nt consecutive blocks: formatted in parallel, then written in order
+  for (size_t r = 0; r < nrows && ok; r += nt * block) {
+    std::vector<std::thread> th;
+    for (size_t k = 1; k < nt && r + k * block < nrows; ++k)
+      th.emplace_back(format, r + k * block, std::min(nrows, r + (k + 1) * block), std::ref(bufs[k]));
+    format(r, std::min(nrows, r + block), bufs[0]);
+    for (auto& t : th) t.join();
+    for (size_t k = 0; k < nt && r + k * block < nrows && ok; ++k)
+      ok = std::fwrite(bufs[k].data.data(), 1, bufs[k].len, f) == bufs[k].len;
   }
-  if (ok && len) ok = std::fwrite(buf.data(), 1, len, f) == len;
   ok = (std::fclose(fp.release()) == 0) && ok;
   if (!ok) throw InputError("error writing " + path + ": " + std::strerror(errno));
 }

@@ -18,8 +18,10 @@ struct DumpColumn {
 };
 
 // Writes one frame "ITEM: TIMESTEP ... ITEM: ATOMS id <columns>" (ids first).
+// Rows are formatted in blocks by `threads` threads and written in order (the file
+// does not depend on the thread count).
 // Throws InputError (naming the path) if the file cannot be written.
 void write_text_dump(const std::string& path, int64_t step, const Box& box,
-                     const std::vector<int64_t>& ids, const std::vector<DumpColumn>& cols);
+                     const std::vector<int64_t>& ids, const std::vector<DumpColumn>& cols, int threads = 1);
 
 }  // namespace bga

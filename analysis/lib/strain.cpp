@@ -3,6 +3,8 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <limits>
 #include <thread>
 
@@ -129,6 +131,23 @@ double mean_nearest_neighbour_distance(const Tessellation& tess, const double* x
   return m ? s / m : 0.0;
 }
 
+namespace {
+// Runs f(begin, end) on nt contiguous slices of [0, n) (nt threads, the calling one
+// included); serial below `min_per_thread` items per thread.
+template <class F>
+void parallel_slices(int nt, size_t n, size_t min_per_thread, const F& f) {
+  if (nt > 1 && n / static_cast<size_t>(nt) < min_per_thread) nt = std::max<size_t>(1, n / min_per_thread);
+  if (nt <= 1) {
+    f(size_t(0), n);
+    return;
+  }
+  std::vector<std::thread> th;
+  for (int k = 1; k < nt; ++k) th.emplace_back(f, n * k / nt, n * (k + 1) / nt);
+  f(size_t(0), n / nt);
+  for (auto& t : th) t.join();
+}
+}  // namespace
+
 StrainField compute_strain(const Tessellation& tess, const double* ref, const double* cur, size_t n,
                            const double* radius, const int32_t* type, const StrainOptions& opt) {
   StrainField sf;
@@ -136,27 +155,25 @@ StrainField compute_strain(const Tessellation& tess, const double* ref, const do
   sf.tess = &tess;
   const int nv = tess.dim + 1;
   const size_t nc = tess.ncells();
+  const int nt = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // (the huge-page hint of assign_big keeps the first touch of these arrays cheap)
   assign_big(sf.flag, nc, uint8_t(CELL_VALID));
   assign_big(sf.volume, nc, 0.0);
   assign_big(sf.eps, 6 * nc, 0.0);
   const bool keep_gl = opt.keep_cell_green_lagrange;
   if (keep_gl) assign_big(sf.gl, 6 * nc, 0.0);
-  // per-particle accumulation needs the Green-Lagrange tensor of each valid cell; when
-  // it is not kept it is recomputed from the strain pass below (cheap)
+  // the per-particle Green-Lagrange average uses the cell tensor right after it is
+  // computed, so it is stored per cell only if asked for
 
   if (!radius && opt.alpha > 0) sf.length_scale = 0.5 * mean_nearest_neighbour_distance(tess, ref, n);
   const bool use_types = type && !opt.exclude_types.empty();
 
-  auto cell_range = [&](size_t c0, size_t c1) {
-  for (size_t c = c0; c < c1; ++c) {
+  // One cell: flag, volume, eps and gl (gl may point to scratch).
+  auto eval_cell = [&](size_t c, double& vol, double* e, double* g) -> uint8_t {
     const int32_t* v = &tess.cells[c * nv];
-    double vol = 0, rc = 0;
-    double* e = &sf.eps[6 * c];
-    double gtmp[6];
-    double* g = keep_gl ? &sf.gl[6 * c] : gtmp;
+    double rc = 0;
     uint8_t fl = tess.dim == 3 ? cell3(ref, cur, v, opt.min_quality, vol, rc, e, g)
                                : cell2(ref, cur, v, opt.min_quality, vol, rc, e, g);
-    sf.volume[c] = vol;
     if (fl == CELL_VALID && use_types) {
       for (int k = 0; k < nv; ++k)
         if (excluded_type(opt.exclude_types, type[v[k]])) fl = CELL_TYPE;
@@ -175,60 +192,103 @@ StrainField compute_strain(const Tessellation& tess, const double* ref, const do
       std::fill(e, e + 6, 0.0);
       std::fill(g, g + 6, 0.0);
     }
-    sf.flag[c] = fl;
-  }
+    return fl;
   };
-  // cells are independent: two threads for large tessellations
-  if (nc > 200000) {
-    std::thread t(cell_range, nc / 2, nc);
-    cell_range(0, nc / 2);
-    t.join();
-  } else {
-    cell_range(0, nc);
-  }
-  for (size_t c = 0; c < nc; ++c) ++sf.count[sf.flag[c]];
 
-  // per-particle volume-weighted averages
+  // ---- one pass over the cells. Each thread owns a slice [lo, hi) of particles and the
+  // cells whose first index is in it (delaunay_3d cells start with their smallest index
+  // and are sorted by it; other cell lists are done by one thread). It evaluates and
+  // stores its cells, re-evaluates (without storing) the earlier cells touching its
+  // particles, and adds the valid ones to its particles in cell order: every particle
+  // sums its cells in the same order whatever the number of threads, so the results
+  // are bitwise identical.
   assign_big(sf.p_eps, 6 * n, 0.0);
   assign_big(sf.p_gl, 6 * n, 0.0);
   assign_big(sf.p_valid, n, uint8_t(0));
-  std::vector<double> w(n, 0.0);
-  for (size_t c = 0; c < nc; ++c) {
-    if (sf.flag[c] != CELL_VALID) continue;
+  std::vector<double> w;
+  assign_big(w, n, 0.0);
+  // cells are sorted by their smallest index iff sorted_first: true for delaunay_3d
+  bool sorted_first = true;
+  for (size_t c = 0; c < nc && sorted_first; ++c) {
     const int32_t* v = &tess.cells[c * nv];
-    const double vol = sf.volume[c];
-    const double* e = &sf.eps[6 * c];
-    double gtmp[6], etmp[6], vtmp, rtmp;
-    const double* g = gtmp;
-    if (keep_gl) {
-      g = &sf.gl[6 * c];
-    } else if (tess.dim == 3) {
-      cell3(ref, cur, v, 0.0, vtmp, rtmp, etmp, gtmp);
-    } else {
-      cell2(ref, cur, v, 0.0, vtmp, rtmp, etmp, gtmp);
+    for (int k = 1; k < nv; ++k) sorted_first &= v[0] < v[k];
+    if (c > 0) sorted_first &= tess.cells[(c - 1) * nv] <= v[0];
+  }
+  std::mutex count_mutex;
+  auto particle_range = [&](size_t p0, size_t p1) {
+    const int32_t lo = static_cast<int32_t>(p0), hi = static_cast<int32_t>(p1);
+    size_t cnt[4] = {0, 0, 0, 0};
+    // owned cells: [c_lo, c_hi) (by first index when sorted, else all for one thread)
+    size_t c_lo = 0, c_hi = nc;
+    if (sorted_first) {
+      auto first_at_least = [&](int32_t x) {
+        size_t a = 0, b = nc;
+        while (a < b) {
+          size_t m = (a + b) / 2;
+          if (tess.cells[m * nv] < x) a = m + 1;
+          else b = m;
+        }
+        return a;
+      };
+      c_lo = first_at_least(lo);
+      c_hi = p1 >= n ? nc : first_at_least(hi);
+    } else if (p0 > 0) {
+      c_lo = c_hi = nc;  // unsorted cells: the first slice evaluates and stores all cells
     }
-    for (int k = 0; k < nv; ++k) {
-      size_t p = static_cast<size_t>(v[k]);
-      w[p] += vol;
-      double* pe = &sf.p_eps[6 * p];
-      double* pg = &sf.p_gl[6 * p];
-      for (int j = 0; j < 6; ++j) {
-        pe[j] += vol * e[j];
-        pg[j] += vol * g[j];
+    const size_t c_end = sorted_first ? c_hi : nc;
+    for (size_t c = 0; c < c_end; ++c) {
+      const int32_t* v = &tess.cells[c * nv];
+      const bool own = c >= c_lo && c < c_hi;
+      if (!own) {
+        bool touches = false;
+        for (int k = 0; k < nv; ++k) touches |= (v[k] >= lo && v[k] < hi);
+        if (!touches) continue;
+      }
+      double vol = 0, etmp[6], gtmp[6];
+      double* e = own ? &sf.eps[6 * c] : etmp;
+      double* g = own && keep_gl ? &sf.gl[6 * c] : gtmp;
+      uint8_t fl = eval_cell(c, vol, e, g);
+      if (own) {
+        sf.volume[c] = vol;
+        sf.flag[c] = fl;
+        ++cnt[fl];
+      }
+      if (fl != CELL_VALID) continue;
+      for (int k = 0; k < nv; ++k) {
+        if (v[k] < lo || v[k] >= hi) continue;
+        size_t p = static_cast<size_t>(v[k]);
+        w[p] += vol;
+        double* pe = &sf.p_eps[6 * p];
+        double* pg = &sf.p_gl[6 * p];
+        for (int j = 0; j < 6; ++j) {
+          pe[j] += vol * e[j];
+          pg[j] += vol * g[j];
+        }
       }
     }
-  }
-  for (size_t p = 0; p < n; ++p) {
-    if (w[p] > 0) {
-      sf.p_valid[p] = 1;
-      ++sf.particles_valid;
-      double inv = 1.0 / w[p];
-      for (int j = 0; j < 6; ++j) {
-        sf.p_eps[6 * p + j] *= inv;
-        sf.p_gl[6 * p + j] *= inv;
+    {
+      std::lock_guard<std::mutex> lk(count_mutex);
+      for (int k = 0; k < 4; ++k) sf.count[k] += cnt[k];
+    }
+    size_t m = 0;
+    for (size_t p = p0; p < p1; ++p) {
+      if (w[p] > 0) {
+        sf.p_valid[p] = 1;
+        ++m;
+        double inv = 1.0 / w[p];
+        for (int j = 0; j < 6; ++j) {
+          sf.p_eps[6 * p + j] *= inv;
+          sf.p_gl[6 * p + j] *= inv;
+        }
       }
     }
-  }
+    return m;
+  };
+  std::atomic<size_t> valid_particles{0};
+  // unsorted cells (2D) are evaluated by one thread
+  parallel_slices(sorted_first ? nt : 1, n, 50000,
+                  [&](size_t p0, size_t p1) { valid_particles += particle_range(p0, p1); });
+  sf.particles_valid = valid_particles;
   return sf;
 }
 

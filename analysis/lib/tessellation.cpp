@@ -16,6 +16,9 @@
 #endif
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <thread>
 #include <utility>
 
@@ -41,6 +44,14 @@ using Tds2 = CGAL::Triangulation_data_structure_2<Vb2, Fb2>;
 using DT2 = CGAL::Delaunay_triangulation_2<K, Tds2>;
 
 using Pt3 = std::pair<K::Point_3, int32_t>;
+
+// BGA_PROFILE=1: wall time of the phases on stderr (benchmarking aid)
+void profile(const char* what, std::chrono::steady_clock::time_point& t) {
+  static const bool on = std::getenv("BGA_PROFILE") != nullptr;
+  auto t1 = std::chrono::steady_clock::now();
+  if (on) std::fprintf(stderr, "[profile] %-28s %7.3f s\n", what, std::chrono::duration<double>(t1 - t).count());
+  t = t1;
+}
 
 struct Tet {
   int32_t v[4];
@@ -71,6 +82,7 @@ inline bool tet_less(const Tet& p, const Tet& q) {
 // then lexicographic within a bucket).
 template <class DT>
 void extract_cells(const DT& dt, size_t n, Tessellation& t) {
+  auto t0 = std::chrono::steady_clock::now();
   const size_t nc = dt.number_of_finite_cells();
   std::vector<Tet> tmp;
   reserve_big(tmp, nc);
@@ -92,6 +104,7 @@ void extract_cells(const DT& dt, size_t n, Tessellation& t) {
   std::vector<Tet>().swap(tmp);
   for (size_t i = 0; i < n; ++i)
     if (start[i + 1] - start[i] > 1) std::sort(out + start[i], out + start[i + 1], tet_less);
+  profile("tessellation: extract, sort", t0);
 }
 
 std::vector<Pt3> make_points(const double* xyz, size_t n) {
@@ -108,7 +121,9 @@ Tessellation delaunay_3d_serial(const double* xyz, size_t n) {
   DT3 dt;
   {
     std::vector<Pt3> pts = make_points(xyz, n);
-    dt.insert(pts.begin(), pts.end());  // spatially sorted insertion
+    auto t0 = std::chrono::steady_clock::now();
+    dt.insert(pts.begin(), pts.end());
+    profile("tessellation: CGAL insert", t0);  // spatially sorted insertion
   }
   t.duplicates = n - dt.number_of_vertices();
   if (dt.dimension() < 3) return t;
@@ -130,7 +145,9 @@ bool delaunay_3d_parallel(const double* xyz, size_t n, int threads, Tessellation
   DT3p dt(&lock);
   {
     std::vector<Pt3> pts = make_points(xyz, n);
+    auto t0 = std::chrono::steady_clock::now();
     dt.insert(pts.begin(), pts.end());
+    profile("tessellation: CGAL insert", t0);
   }
   if (dt.number_of_vertices() != n) return false;
   t.dim = 3;

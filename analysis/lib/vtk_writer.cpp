@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "errors.h"
@@ -65,6 +66,39 @@ void VtuWriter::set_cells(const int32_t* conn, size_t ncells, int nodes, VtkCell
   ctype_ = type;
   vertex_cells_ = false;
 }
+void VtuWriter::set_cells_generated(size_t ncells, int nodes, VtkCellType type, Generator gen) {
+  conn_ = nullptr;
+  ncells_ = ncells;
+  nodes_ = nodes;
+  ctype_ = type;
+  vertex_cells_ = false;
+  conn_gen_ = std::move(gen);
+}
+
+namespace {
+size_t type_size(const std::string& t) {
+  if (t == "Float32" || t == "Int32") return 4;
+  if (t == "UInt8") return 1;
+  throw std::invalid_argument("VtuWriter: generated arrays are Float32, Int32 or UInt8, not " + t);
+}
+}  // namespace
+
+void VtuWriter::add_point_data_generated(const std::string& n, const char* type, int c, Generator gen,
+                                         std::vector<std::string> cn) {
+  Array a = make_array(n, type, static_cast<const uint8_t*>(nullptr), c, std::move(cn));
+  a.elem_size = type_size(type);
+  a.gen = std::move(gen);
+  pdata_.push_back(std::move(a));
+}
+
+void VtuWriter::add_cell_data_generated(const std::string& n, const char* type, int c, Generator gen,
+                                        std::vector<std::string> cn) {
+  Array a = make_array(n, type, static_cast<const uint8_t*>(nullptr), c, std::move(cn));
+  a.elem_size = type_size(type);
+  a.gen = std::move(gen);
+  cdata_.push_back(std::move(a));
+}
+
 void VtuWriter::set_vertex_cells() {
   vertex_cells_ = true;
   conn_ = nullptr;
@@ -162,7 +196,24 @@ void VtuWriter::write(const std::string& path) const {
     if (nbytes) ok = ok && std::fwrite(d, 1, nbytes, f) == nbytes;
   };
   std::vector<float> fbuf;
+  std::vector<uint8_t> gbuf;
+  // generated data: chunks of `chunk` tuples through a reused buffer
+  auto put_generated = [&](const Generator& gen, size_t ntuples, size_t tuple_bytes) {
+    const size_t chunk = size_t(1) << 15;
+    uint64_t nbytes = ntuples * tuple_bytes;
+    ok = ok && std::fwrite(&nbytes, 8, 1, f) == 1;
+    gbuf.resize(chunk * tuple_bytes);
+    for (size_t s = 0; s < ntuples && ok; s += chunk) {
+      size_t m = std::min(chunk, ntuples - s);
+      gen(s, m, gbuf.data());
+      ok = std::fwrite(gbuf.data(), tuple_bytes, m, f) == m;
+    }
+  };
   auto put_array = [&](const Array& a, size_t ntuples) {
+    if (a.gen) {
+      put_generated(a.gen, ntuples, a.elem_size * static_cast<size_t>(a.ncomp));
+      return;
+    }
     if (!a.from_double) {
       put(a.data, ntuples * a.ncomp * a.elem_size);
       return;
@@ -185,8 +236,13 @@ void VtuWriter::write(const std::string& path) const {
   const size_t chunk = 1 << 16;
   std::vector<int32_t> tmp(chunk * static_cast<size_t>(nodes_));
   uint64_t nb = ncells * nodes_ * 4;
-  ok = ok && std::fwrite(&nb, 8, 1, f) == 1;
-  if (vertex_cells_) {
+  if (conn_gen_) {
+    put_generated(conn_gen_, ncells, 4 * static_cast<size_t>(nodes_));
+  } else {
+    ok = ok && std::fwrite(&nb, 8, 1, f) == 1;
+  }
+  if (conn_gen_) {
+  } else if (vertex_cells_) {
     for (size_t s = 0; s < ncells; s += chunk) {
       size_t m = std::min(chunk, ncells - s);
       for (size_t i = 0; i < m; ++i) tmp[i] = static_cast<int32_t>(s + i);

@@ -2,6 +2,7 @@
 // VTK XML UnstructuredGrid (.vtu, raw binary appended data) and ParaView .pvd writers.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +40,16 @@ class VtuWriter {
   void add_cell_data_f32(const std::string& name, const double* v, int ncomp,
                          std::vector<std::string> comp_names = {});
   void add_cell_data(const std::string& name, const uint8_t* v, int ncomp);
+  // Arrays computed while writing (no full copy in memory): gen(first, count, out)
+  // writes tuples [first, first+count) to out (count * ncomp values of the type;
+  // calls come in increasing order of first). type: "Float32", "Int32" or "UInt8".
+  using Generator = std::function<void(size_t first, size_t count, void* out)>;
+  void add_point_data_generated(const std::string& name, const char* type, int ncomp, Generator gen,
+                                std::vector<std::string> comp_names = {});
+  void add_cell_data_generated(const std::string& name, const char* type, int ncomp, Generator gen,
+                               std::vector<std::string> comp_names = {});
+  // Cells whose connectivity is generated (nodes_per_cell int32 per cell), see above.
+  void set_cells_generated(size_t ncells, int nodes_per_cell, VtkCellType type, Generator gen);
   // Free text put in an XML comment at the top of the file.
   void set_comment(const std::string& c) { comment_ = c; }
   // Writes the file; throws InputError (naming the path) if it cannot be written.
@@ -51,6 +62,7 @@ class VtuWriter {
     int ncomp = 1;
     std::vector<std::string> comp_names;
     bool from_double = false;  // data are doubles, written as Float32
+    Generator gen;             // set: data computed by gen while writing (data unused)
   };
 
  private:
@@ -61,6 +73,7 @@ class VtuWriter {
   int nodes_ = 0;
   VtkCellType ctype_ = VTK_TETRA;
   bool vertex_cells_ = false;
+  Generator conn_gen_;
   std::vector<Array> pdata_, cdata_;
   std::string comment_;
 };
