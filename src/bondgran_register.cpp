@@ -17,27 +17,14 @@
 #include "utils.h"
 
 #include "BONDGRAN/bondgran_create.h"
-#include "BONDGRAN/fix_bondgran_history.h"
-#include "BONDGRAN/pair_bondgran.h"
+#include "BONDGRAN/bondgran_creators.h"
 #include "BONDGRAN/fix_bondgran_fracture.h"
+#include "BONDGRAN/fix_bondgran_history.h"
 #include "BONDGRAN/fix_damping_cundall.h"
+#include "BONDGRAN/pair_bondgran.h"
 
 using namespace LAMMPS_NS;
-
-namespace {
-template <typename T> Pair *pair_creator(LAMMPS *lmp)
-{
-  return new T(lmp);
-}
-template <typename T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
-{
-  return new T(lmp, narg, arg);
-}
-template <typename T> Command *command_creator(LAMMPS *lmp)
-{
-  return new T(lmp);
-}
-}    // namespace
+using namespace LAMMPS_NS::BondgranCreators;
 
 extern "C" int bondgran_register(void *handle)
 {

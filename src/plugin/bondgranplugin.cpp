@@ -23,22 +23,12 @@
 #include "fix_bondgran_history.h"
 #include "fix_damping_cundall.h"
 #include "pair_bondgran.h"
+#include "bondgran_creators.h"
 
 using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::BondgranCreators;
 
 namespace {
-template <typename T> Pair *pair_creator(LAMMPS *lmp)
-{
-  return new T(lmp);
-}
-template <typename T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
-{
-  return new T(lmp, narg, arg);
-}
-template <typename T> Command *command_creator(LAMMPS *lmp)
-{
-  return new T(lmp);
-}
 
 const char *const AUTHOR = "BONDGRAN developers";
 
