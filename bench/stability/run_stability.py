@@ -1,0 +1,463 @@
+#!/usr/bin/python3
+# BONDGRAN numerical stability stress tests (issue 6): energy drift of an
+# undamped elastic bonded block, time-step sweep to blow-up, non-finite value
+# detection, extreme-parameter breakage matrix with long runs.
+# SPDX-License-Identifier: GPL-2.0-only
+"""Usage: /usr/bin/python3 bench/stability/run_stability.py [--quick] [--only drift,sweep,detect,extreme]
+
+Writes bench/results/stability_*.csv, stability.md, stability_*.png and the
+stability rows of bench/results/summary.csv. --quick shortens every run
+(1e5-step drift runs, no 1e6-step extreme runs) for a look; the committed
+results are from the full run."""
+import argparse
+import csv
+import datetime
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import stability_decks as sd  # noqa: E402
+
+ROOT = sd.ROOT
+RESULTS = os.path.join(ROOT, "bench", "results")
+CMD = "/usr/bin/python3 bench/stability/run_stability.py"
+
+# fraction of the critical estimate used by the tests (0.1); the triaxial deck
+# uses 0.15, the sandbox 0.2 (the fraction above which the pair style warns)
+DRIFT_FRACS = (0.1, 0.15, 0.2)
+SWEEP_FRACS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.2, 1.4, 2.0, 3.0, 5.0)
+
+
+def machine():
+    cpu = ""
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "src"],
+                           capture_output=True, text=True).stdout.strip()
+    return dict(host=platform.node(), cpu=cpu, ncpu=os.cpu_count(),
+                load=" ".join(f"{x:.2f}" for x in os.getloadavg()),
+                date=datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+                commit=commit + (" (src/ modified)" if dirty else ""),
+                lammps=lammps_version())
+
+
+def lammps_version():
+    p = subprocess.run([sd.bgtest.LMP, "-h"], capture_output=True, text=True)
+    m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.*)", p.stdout)
+    return m.group(1).strip() if m else "?"
+
+
+def write_csv(name, rows, header):
+    path = os.path.join(RESULTS, name)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([r.get(h, "") for h in header])
+    return path
+
+
+def update_summary(rows):
+    """Replace this benchmark's rows (by metric) in bench/results/summary.csv."""
+    path = os.path.join(RESULTS, "summary.csv")
+    header = ["metric", "value", "unit", "target", "command"]
+    old = []
+    if os.path.exists(path):
+        with open(path, newline="") as f:
+            old = [r for r in csv.DictReader(f)]
+    mine = {r["metric"] for r in rows}
+    keep = [r for r in old if r["metric"] not in mine]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=header)
+        w.writeheader()
+        for r in keep + rows:
+            w.writerow({h: r.get(h, "") for h in header})
+
+
+def plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as p
+    return p
+
+
+# ------------------------------------------------------------------ drift
+def drift(steps, log):
+    est = sd.estimate(name="drift-est")
+    rows, series = [], {}
+    for f in DRIFT_FRACS:
+        t0 = time.time()
+        r = sd.run_case(f, steps, est=est, name=f"drift-{f}", nthermo=max(1, steps // 1000),
+                        fracture=1)
+        wall = time.time() - t0
+        ok = r.run.rc == 0
+        st = sd.energy_stats(r) if ok and r.etot else {}
+        broken = r.col("f_fr[1]")[-1] if r.col("f_fr[1]") else None
+        row = dict(fraction=f, printed_fraction=(r.printed_fracs or [""])[-1], steps=steps,
+                   atoms=216, bonds=est[1], dt=f * est[0], estimate=est[0],
+                   drift=st.get("drift"), fit_drift=st.get("fit_drift"),
+                   max_fluct=st.get("fluct"), e0=st.get("e0"), broken=broken,
+                   wall_s=round(wall, 1), error=r.error)
+        rows.append(row)
+        series[f] = (r.col("Step"), [e / st["e0"] - 1.0 for e in r.etot] if st else [])
+        log(f"drift f={f}: {row}")
+        sd.bgtest.cleanup(r.run.cwd)
+    write_csv("stability_drift.csv", rows,
+              ["fraction", "printed_fraction", "steps", "atoms", "bonds", "estimate", "dt",
+               "drift", "fit_drift", "max_fluct", "e0", "broken", "wall_s", "error"])
+    p = plt()
+    fig, ax = p.subplots(len(series), 1, figsize=(8, 2.4 * len(series)), sharex=True)
+    for a, (f, (s, e)) in zip(ax, series.items()):
+        a.plot(s, e, lw=0.5)
+        a.set_ylabel(f"E/E0 - 1\n(dt = {f} est)")
+        a.axhline(0, color="k", lw=0.5)
+        a.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
+    ax[-1].set_xlabel("step")
+    ax[0].set_title(f"Undamped bonded block (216 spheres, {est[1]} bonds): total energy pe+ke+erot")
+    fig.tight_layout()
+    fig.savefig(os.path.join(RESULTS, "stability_energy.png"), dpi=110)
+    return rows
+
+
+# ------------------------------------------------------------------ sweep
+def sweep(steps, log):
+    rows = []
+    configs = [("p p p", 1), ("f f f", 1), ("p p p", 2)]
+    for bd, np in configs:
+        est = sd.estimate(name="sweep-est", boundary=bd)
+        for f in SWEEP_FRACS:
+            if np == 2 and f < 1.0:
+                continue
+            t0 = time.time()
+            r = sd.run_case(f, steps, np=np, est=est, name=f"sweep-{f}", nthermo=100,
+                            fracture=1, boundary=bd)
+            e = r.etot
+            growth = max(abs(x) for x in e) / e[0] if e else float("nan")
+            fl = max(abs(x / e[0] - 1) for x in e) if e else float("nan")
+            unstable = r.run.rc != 0 or growth > 10.0
+            rows.append(dict(boundary=bd, ranks=np, fraction=f,
+                             printed_fraction=(r.printed_fracs or [""])[-1], steps=steps,
+                             rc=r.run.rc, emax_over_e0=growth, max_fluct=fl,
+                             broken=(r.col("f_fr[1]") or [""])[-1], bonds=est[1],
+                             nonfinite_thermo_rows=r.nonfinite_rows + int(r.nan_text),
+                             last_step=(r.col("Step") or [""])[-1],
+                             stable=not unstable, error=r.error, wall_s=round(time.time() - t0, 1)))
+            log(f"sweep {bd} np={np} f={f}: {rows[-1]}")
+            sd.bgtest.cleanup(r.run.cwd)
+    write_csv("stability_sweep.csv", rows,
+              ["boundary", "ranks", "fraction", "printed_fraction", "steps", "rc", "stable",
+               "emax_over_e0", "max_fluct", "broken", "bonds", "nonfinite_thermo_rows",
+               "last_step", "error", "wall_s"])
+    p = plt()
+    fig, ax = p.subplots(figsize=(7, 4.2))
+    for bd, np in configs:
+        pts = [(r["fraction"], r["max_fluct"]) for r in rows
+               if r["boundary"] == bd and r["ranks"] == np and r["rc"] == 0]
+        bad = [r["fraction"] for r in rows
+               if r["boundary"] == bd and r["ranks"] == np and r["rc"] != 0]
+        if pts:
+            ax.loglog(*zip(*pts), "o-", label=f"{bd}, {np} rank(s): max |E/E0-1|")
+        for b in bad:
+            ax.axvline(b, color="r", lw=0.6, ls=":")
+    fs = [f for f in SWEEP_FRACS if f <= 0.7]
+    ax.loglog(fs, [0.25 * x * x for x in fs], "k--", lw=0.7, label="(dt/est)^2 / 4")
+    ax.axvline(0.2, color="g", lw=0.8, label="pair warns above 0.2")
+    ax.set_xlabel("dt / critical estimate")
+    ax.set_ylabel("max |E/E0 - 1| over the run")
+    ax.set_title(f"Time-step sweep, {steps} steps (red dotted: run ended in an ERROR)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(RESULTS, "stability_sweep.png"), dpi=110)
+    return rows
+
+
+# --------------------------------------------------------------- detection
+DETECT = {
+    "vx_nan": "set group one vx v_nan",
+    "vx_inf": "set group one vx v_inf",
+    "omega_nan": "set group one omega v_nan 0 0",
+    "omega_inf": "set group one omega v_inf 0 0",
+}
+
+
+def detect_deck(inject):
+    return sd.deck(1e-4, 20, n=4) + (
+        "variable nan atom 1e308*10-1e308*10\nvariable inf atom 1e308*10\n"
+        f"group one id 22\n{inject}\nrun 50\n")
+
+
+def detect(log):
+    rows = []
+    for name, inj in DETECT.items():
+        for np in (1, 2):
+            r = sd.bgtest.run_lmp(detect_deck(inj), np=np, name=f"detect-{name}")
+            th = sd.Result(r, 0.1, 0, 0)
+            # rows after the injection (step > 20): the setup row of the second run
+            # shows the injected value itself
+            steps = th.col("Step")
+            later = sum(1 for k, s in enumerate(steps) if s > 20 and
+                        any(v != v or abs(v) == float("inf") for v in
+                            (th.cols[c][k] for c in th.cols)))
+            rows.append(dict(injection=name, ranks=np, command=inj, rc=r.rc, error=r.error_message(),
+                             nonfinite_rows_after=later))
+            log(f"detect {name} np={np}: {rows[-1]}")
+            sd.bgtest.cleanup(r.cwd)
+    write_csv("stability_detect.csv", rows,
+              ["injection", "ranks", "command", "rc", "error", "nonfinite_rows_after"])
+    return rows
+
+
+# ---------------------------------------------------------------- extreme
+def scaled(E, **kw):
+    """Case parameters with strengths scaled by E/E_REF and velocity by sqrt(E/E_REF)."""
+    s = E / sd.E_REF
+    p = dict(E=E, t=sd.T_REF * s, c=sd.C_REF * s, v0=0.01 * s ** 0.5)
+    p.update(kw)
+    return p
+
+
+CASES = [
+    ("E1e6", scaled(1e6)),
+    ("E1e9", scaled(1e9)),
+    ("E1e12", scaled(1e12)),
+    ("E1e12_brittle", scaled(1e12, t=sd.T_REF, c=sd.C_REF)),
+    ("radii1-3_gamma1.5", scaled(sd.E_REF, rr=3)),
+    ("zeta0", scaled(sd.E_REF, zeta=0.0)),
+    ("zeta1", scaled(sd.E_REF, zeta=1.0)),
+    ("zeta10", scaled(sd.E_REF, zeta=10.0)),
+    ("friction0_residual0", scaled(sd.E_REF, phib=0.0, phir=0.0)),
+    ("cohesion0", scaled(sd.E_REF, c=0.0)),
+    ("tensile0", scaled(sd.E_REF, t=0.0)),
+    ("worst_mix", scaled(1e12, rr=3, zeta=10.0, phib=0.0, phir=0.0)),
+]
+LONG = ("zeta10", "radii1-3_gamma1.5", "worst_mix")
+FRAC = 0.1
+# isotropic expansion at a strain rate of 1e-3 per critical estimate (1e-4 per
+# step at dt = 0.1 estimate) to +50 %, then compression back to 0.95 of the
+# initial size: every bond is stretched far beyond its rupture opening, then the
+# broken pieces are pressed into a dense frictional packing
+RATE = 1e-3
+EXPAND = 0.5
+SQUEEZE = 0.95 / (1.0 + EXPAND) - 1.0
+
+
+def extreme_case(name, p, steps1, steps2, nthermo, np=1):
+    est = sd.estimate(name=f"x-{name}-est", **p)
+    dt = FRAC * est[0]
+    erate = EXPAND / (steps1 * dt)
+    erate2 = SQUEEZE / (steps2 * dt)
+    t0 = time.time()
+    r = sd.run_case(FRAC, steps1, np=np, est=est, name=f"x-{name}", fracture=1,
+                    nthermo=nthermo, erate=erate, erate2=erate2, steps2=steps2, **p)
+    bad = sd.counter_checks(r, all_broken=True)
+    if r.run.rc != 0:
+        bad.insert(0, f"rc {r.run.rc}: {r.error}")
+    if r.printed_fracs and abs(r.printed_fracs[-1] - FRAC) > 0.01 * FRAC:
+        bad.append(f"printed fraction {r.printed_fracs[-1]}")
+    f1 = r.col("f_fr[1]")
+    steps = r.col("Step")
+    # step at which all bonds were broken
+    # steps counted from the start of the loading (the rr = 3 packing's compaction
+    # runs come first)
+    allb = next((s - steps[0] for s, a in zip(steps, f1) if a == est[1]), None) if steps else None
+    row = dict(case=name, E=p.get("E"), t=p.get("t"), c=p.get("c"), zeta=p.get("zeta", 0),
+               phib=p.get("phib", 18.0), phir=p.get("phir", 10.0), rr=p.get("rr", 1),
+               steps=steps1 + steps2, ranks=np, bonds=est[1], estimate=est[0], dt=dt,
+               broken=f1[-1] if f1 else "", tensile=(r.col("f_fr[2]") or [""])[-1],
+               shear=(r.col("f_fr[3]") or [""])[-1], intact=(r.col("f_fr[4]") or [""])[-1],
+               all_broken_step=allb, emax_over_e0=(max(r.etot) / r.etot[0]) if r.etot else "",
+               passed=not bad, failures="; ".join(bad), wall_s=round(time.time() - t0, 1))
+    series = ([s - steps[0] for s in steps], [a / est[1] for a in f1])
+    sd.bgtest.cleanup(r.run.cwd)
+    return row, series
+
+
+def extreme(long_steps, log):
+    rows, series = [], {}
+    for name, p in CASES:
+        row, s = extreme_case(name, p, 5000, 5000, 50)
+        rows.append(row)
+        series[name] = s
+        log(f"extreme {name}: {row}")
+    for name, p in CASES:
+        if name in ("zeta10", "worst_mix"):
+            row, _ = extreme_case(name, p, 5000, 5000, 50, np=2)
+            rows.append(row)
+            log(f"extreme {name} np=2: {row}")
+    long_series = {}
+    if long_steps:
+        for name, p in CASES:
+            if name not in LONG:
+                continue
+            n1 = long_steps // 10
+            row, s = extreme_case(name, p, n1, long_steps - n1, 1000)
+            row["case"] = name + "_long"
+            rows.append(row)
+            long_series[name] = s
+            log(f"extreme long {name}: {row}")
+    write_csv("stability_extreme.csv", rows,
+              ["case", "E", "t", "c", "zeta", "phib", "phir", "rr", "steps", "ranks", "bonds",
+               "estimate", "dt", "broken", "tensile", "shear", "intact", "all_broken_step",
+               "emax_over_e0", "passed", "failures", "wall_s"])
+    p = plt()
+    fig, ax = p.subplots(1, 2 if long_series else 1, figsize=(12 if long_series else 7, 4.2),
+                         squeeze=False)
+    for name, (s, b) in series.items():
+        ax[0][0].plot(s, b, lw=0.8, label=name)
+    ax[0][0].set_xlabel("step (expansion to +50 % in 5000 steps, then compression)")
+    ax[0][0].set_ylabel("broken / created bonds")
+    ax[0][0].set_xlim(0, 1500)
+    ax[0][0].legend(fontsize=6)
+    ax[0][0].set_title("Extreme parameters: breakage")
+    if long_series:
+        for name, (s, b) in long_series.items():
+            ax[0][1].plot(s, b, lw=0.8, label=name)
+        ax[0][1].set_xlabel("step (1e6-step runs)")
+        ax[0][1].set_xscale("log")
+        ax[0][1].legend(fontsize=7)
+        ax[0][1].set_title("Long runs")
+    fig.tight_layout()
+    fig.savefig(os.path.join(RESULTS, "stability_extreme.png"), dpi=110)
+    return rows
+
+
+# ----------------------------------------------------------------- report
+def fmt(x, spec=".3g"):
+    return format(x, spec) if isinstance(x, float) else str(x)
+
+
+def md_table(rows, cols):
+    out = ["| " + " | ".join(cols) + " |", "|" + " --- |" * len(cols)]
+    for r in rows:
+        out.append("| " + " | ".join(fmt(r.get(c, "")) for c in cols) + " |")
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", default="drift,sweep,detect,extreme")
+    a = ap.parse_args()
+    parts = a.only.split(",")
+    os.makedirs(RESULTS, exist_ok=True)
+    logf = open(os.path.join(sd.bgtest.BUILD, "stability-bench.log"), "a")
+
+    def log(s):
+        print(s, flush=True)
+        logf.write(s + "\n")
+        logf.flush()
+
+    mach = machine()
+    log(f"machine: {mach}")
+    drift_steps = 100000 if a.quick else 1000000
+    long_steps = 0 if a.quick else 1000000
+    res = {}
+    if "drift" in parts:
+        res["drift"] = drift(drift_steps, log)
+    if "sweep" in parts:
+        res["sweep"] = sweep(20000, log)
+    if "detect" in parts:
+        res["detect"] = detect(log)
+    if "extreme" in parts:
+        res["extreme"] = extreme(long_steps, log)
+    report(res, mach, a, drift_steps)
+
+
+def report(res, mach, a, drift_steps):
+    cmd = CMD + (" --quick" if a.quick else "") + ("" if a.only == "drift,sweep,detect,extreme"
+                                                  else f" --only {a.only}")
+    md = [f"# Numerical stability stress tests\n",
+          f"`{cmd}`  \n{mach['date']}, commit {mach['commit']}, host {mach['host']} "
+          f"({mach['cpu']}, {mach['ncpu']} cores shared, load {mach['load']}), "
+          f"LAMMPS {mach['lammps']}\n"]
+    summary = []
+    if "drift" in res:
+        rows = res["drift"]
+        md.append("## Energy drift, undamped elastic bonded block\n")
+        md.append(md_table(rows, ["fraction", "printed_fraction", "steps", "bonds", "dt", "drift",
+                                  "fit_drift", "max_fluct", "broken", "wall_s"]))
+        md.append("\n`drift` = (mean of the last tenth - mean of the first tenth) / E0, "
+                  "`fit_drift` = least-squares slope x run length / E0, `max_fluct` = "
+                  "max |E - E0| / E0 (E = pe + ke + erotate/sphere, sampled every 1000 steps). "
+                  "Plot: `stability_energy.png`.\n")
+        r0 = next(r for r in rows if r["fraction"] == 0.1)
+        summary += [
+            dict(metric="energy_drift_1e6_steps", value=fmt(abs(r0["drift"])), unit="relative",
+                 target="<1e-4", command=cmd + " (216 spheres, dt = 0.1 estimate)"),
+            dict(metric="energy_max_fluct_1e6_steps", value=fmt(r0["max_fluct"]), unit="relative",
+                 target="", command=cmd + " (216 spheres, dt = 0.1 estimate)")]
+        r2 = next(r for r in rows if r["fraction"] == 0.2)
+        summary.append(dict(metric="energy_drift_1e6_steps_dt0.2", value=fmt(abs(r2["drift"])),
+                            unit="relative", target="<1e-4",
+                            command=cmd + " (dt = 0.2 estimate, the sandbox deck's)"))
+    if "sweep" in res:
+        rows = res["sweep"]
+        md.append("\n## Time-step sweep\n")
+        md.append(md_table(rows, ["boundary", "ranks", "fraction", "stable", "emax_over_e0",
+                                  "max_fluct", "broken", "nonfinite_thermo_rows", "last_step",
+                                  "error"]))
+        per = [r for r in rows if r["boundary"] == "p p p" and r["ranks"] == 1]
+        first_bad = next((r["fraction"] for r in per if not r["stable"]), None)
+        last_good = max((r["fraction"] for r in per if r["stable"]
+                         and (first_bad is None or r["fraction"] < first_bad)), default=None)
+        md.append(f"\nPeriodic block, 1 rank: stable up to {last_good} x the estimate, first "
+                  f"unstable fraction {first_bad}. Plot: `stability_sweep.png`.\n")
+        summary += [
+            dict(metric="dt_blowup_over_estimate", value=fmt(first_bad), unit="x estimate",
+                 target=">0.2", command=cmd + " (first unstable fraction, 2e4 steps)"),
+            dict(metric="dt_stable_max_over_estimate", value=fmt(last_good), unit="x estimate",
+                 target=">=0.2", command=cmd + " (largest stable fraction below it)"),
+            dict(metric="blowups_with_silent_nan", value=str(sum(
+                1 for r in rows if r["nonfinite_thermo_rows"])), unit="count", target="0",
+                command=cmd)]
+    if "detect" in res:
+        rows = res["detect"]
+        md.append("\n## Non-finite values injected into one atom\n")
+        md.append(md_table(rows, ["injection", "ranks", "command", "rc", "nonfinite_rows_after",
+                                  "error"]))
+        summary.append(dict(metric="nonfinite_injections_caught",
+                            value=str(sum(1 for r in rows if r["rc"] != 0 and
+                                          r["nonfinite_rows_after"] == 0 and r["error"])),
+                            unit="count", target=str(len(rows)), command=cmd))
+    if "extreme" in res:
+        rows = res["extreme"]
+        md.append("\n## Extreme parameters, heavy breakage\n")
+        md.append(md_table(rows, ["case", "E", "t", "c", "zeta", "phib", "phir", "rr", "steps",
+                                  "ranks", "bonds", "broken", "tensile", "shear",
+                                  "all_broken_step", "emax_over_e0", "passed", "failures"]))
+        md.append("\nChecks per case: rc 0, no non-finite thermo value, constant atom count "
+                  "(`thermo_modify lost error`), counters [1]-[3] non-decreasing and [4] "
+                  "non-increasing, [1] = [2] + [3] and [1] + [4] = bonds created at every "
+                  "sample, all bonds broken at the end, printed dt fraction = 0.1. "
+                  "Plot: `stability_extreme.png`.\n")
+        short = [r for r in rows if not r["case"].endswith("_long")]
+        long = [r for r in rows if r["case"].endswith("_long")]
+        summary.append(dict(metric="extreme_param_cases_passed",
+                            value=str(sum(1 for r in short if r["passed"])), unit="count",
+                            target=str(len(short)), command=cmd + " (1e4-step runs)"))
+        if long:
+            summary.append(dict(metric="extreme_param_long_runs_passed",
+                                value=str(sum(1 for r in long if r["passed"])), unit="count",
+                                target=str(len(long)), command=cmd + " (1e6-step runs)"))
+    with open(os.path.join(RESULTS, "stability.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    if not a.quick and a.only == "drift,sweep,detect,extreme":
+        update_summary(summary)
+    for s in summary:
+        print(s)
+
+
+if __name__ == "__main__":
+    main()

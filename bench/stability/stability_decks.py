@@ -1,0 +1,254 @@
+# BONDGRAN numerical stability stress tests: deck builder and output checks,
+# shared by bench/stability/run_stability.py (long runs, tables, plots) and
+# tests/lammps/test_stability.py (short versions in ctest).
+# SPDX-License-Identifier: GPL-2.0-only
+"""Decks for a small bonded periodic block (n^3 spheres) and helpers that run
+them through build/lmp_bondgran and check their thermo output.
+
+Two packings:
+  rr = 1: jittered simple-cubic lattice (spacing 2.06 m), diameters in
+          [1.96, 2.04] m by a hash of the atom id, bonded with gamma 1.1 (every lattice neighbour: 3 n^3 bonds)
+          (the block of tests/lammps/test_pair_packing.py, there with gamma 1.03);
+  rr = 3: radii uniform in [1, 3] m (hash of the id), lattice of spacing 6.2 m
+          compacted by a frictionless, viscously damped gran/hooke gas to a
+          packing fraction of 0.5, then bonded with gamma 1.5.
+The time step is a fraction of the pair style's own critical estimate
+min sqrt(m_eff/kn): a setup-only pass (run 0) reads the estimate from the
+"Pair bondgran: critical time step estimate" line, the real run uses
+dt = fraction * estimate and the driver checks the fraction the style prints.
+"""
+import math
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "tests", "lammps"))
+import bgtest  # noqa: E402
+
+# reference material (the decks' granite-like values); strengths are scaled
+# with E unless a case says otherwise, so that the rupture opening over the
+# radius (t pi R / E ~ 2.8e-3) is the same for every modulus
+E_REF = 5e9
+T_REF = 4.5e6
+C_REF = 5e6
+DENSITY = 2650.0
+
+DEFAULTS = dict(n=6, rr=1, E=E_REF, ratio=0.333333333, t=T_REF, c=C_REF, phib=18.0,
+                phir=10.0, zeta=0.0, v0=0.01, erate=0.0, erate2=0.0, steps2=0,
+                nthermo=100, fracture=0, dump_every=0, boundary="p p p")
+
+PACK_RR1 = """
+lattice sc 2.06
+region box block 0 {n} 0 {n} 0 {n}
+create_box 1 box
+create_atoms 1 box
+displace_atoms all random 0.01 0.01 0.01 4711 units box
+variable h atom sin(id*12.9898)*43758.5453
+variable d atom 1.96+0.08*(v_h-floor(v_h))
+set group all diameter v_d
+set group all density {density}
+variable gamma equal 1.1
+variable skin equal 0.02
+"""
+
+# radii uniform in [1, 3] m: lattice wide enough for the largest pair, then a
+# damped frictionless gas compacted to phi 0.5 (a loose, nearly touching packing)
+PACK_RR3 = """
+lattice sc 6.2
+region box block 0 {n} 0 {n} 0 {n}
+create_box 1 box
+create_atoms 1 box
+variable h atom sin(id*12.9898)*43758.5453
+variable d atom 2.0+4.0*(v_h-floor(v_h))
+set group all diameter v_d
+set group all density {density}
+pair_style gran/hooke 5e9 NULL 0.0 NULL 0.0 0
+pair_coeff * *
+neighbor 0.1 bin
+neigh_modify every 1 delay 0 check yes
+fix cnve all nve/sphere
+fix cvisc all viscous 2e5
+timestep 2e-4
+velocity all set 0.0 0.0 0.0
+variable Lend equal ({n}^3*4.0/3.0*PI*10.0/0.5)^(1.0/3.0)
+fix cdef all deform 1 x final 0 ${{Lend}} y final 0 ${{Lend}} z final 0 ${{Lend}} remap x units box
+thermo 1000
+run 3000
+unfix cdef
+run 1000
+unfix cvisc
+unfix cnve
+velocity all set 0.0 0.0 0.0
+variable gamma equal 1.5
+variable skin equal 0.04
+"""
+
+BODY = """
+pair_style bondgran
+pair_coeff * * {E} {ratio} {t} {c} {phib} {phir} softening {zeta}
+neighbor ${{skin}} bin
+neigh_modify every 1 delay 0 check yes
+bondgran/create all gamma ${{gamma}}
+# decomposition-independent random velocities of spread v0 (hash of the id), no net momentum
+variable hx atom sin(id*78.233)*43758.5453
+variable hy atom sin(id*37.719)*24634.6345
+variable hz atom sin(id*93.989)*17563.1879
+variable vx atom {v0}*2.0*(v_hx-floor(v_hx)-0.5)
+variable vy atom {v0}*2.0*(v_hy-floor(v_hy)-0.5)
+variable vz atom {v0}*2.0*(v_hz-floor(v_hz)-0.5)
+velocity all set v_vx v_vy v_vz
+velocity all zero linear
+fix 1 all nve/sphere
+timestep {dt}
+compute erot all erotate/sphere
+variable etot equal pe+ke+c_erot
+{fracfix}
+thermo_style custom step pe ke c_erot v_etot atoms {fraccols}
+thermo_modify format float %.17g lost error
+thermo {nthermo}
+"""
+
+
+def deck(dt, steps, **kw):
+    """Deck text. dt = absolute time step (s); steps = run length (0: setup only)."""
+    p = dict(DEFAULTS)
+    p.update(kw)
+    text = ("units si\natom_style sphere\natom_modify map array sort 0 0\n"
+            f"boundary {p['boundary']}\n")
+    text += "comm_modify vel yes\nnewton on\n"
+    pack = PACK_RR1 if p["rr"] == 1 else PACK_RR3
+    text += pack.format(n=p["n"], density=DENSITY)
+    frac = p["fracture"] or steps == 0
+    text += BODY.format(
+        E=p["E"], ratio=p["ratio"], t=p["t"], c=p["c"], phib=p["phib"], phir=p["phir"],
+        zeta=p["zeta"], v0=p["v0"], dt=dt, nthermo=p["nthermo"],
+        fracfix=(f"fix fr all bondgran/fracture {p['nthermo']} frac.txt" if frac else ""),
+        fraccols=("f_fr[1] f_fr[2] f_fr[3] f_fr[4]" if frac else ""))
+    if p["dump_every"]:
+        text += (f"dump x all custom {p['dump_every']} pos.dump id x y z vx vy vz fx fy fz\n"
+                 "dump_modify x sort id format float %.17g\n")
+    if steps == 0:
+        return text + "run 0\n"
+    if p["erate"]:
+        e = p["erate"]
+        text += f"fix def all deform 1 x erate {e} y erate {e} z erate {e} remap x\n"
+    text += f"run {steps}\n"
+    if p["steps2"]:
+        if p["erate"]:
+            text += "unfix def\n"
+        if p["erate2"]:
+            e = p["erate2"]
+            text += f"fix def2 all deform 1 x erate {e} y erate {e} z erate {e} remap x\n"
+        text += f"run {p['steps2']}\n"
+    return text
+
+
+RE_EST = re.compile(r"critical time step estimate min sqrt\(m_eff/kn\) = ([0-9.eE+-]+); "
+                    r"timestep = ([0-9.eE+-]+) \(([0-9.eE+-]+) of it\)")
+RE_BONDS = re.compile(r"bondgran/create: (\d+) bonds created")
+
+
+def estimate(name="est", **kw):
+    """(critical estimate, bonds created) of the block with these parameters."""
+    r = bgtest.run_lmp(deck(1e-6, 0, **kw), name=name)
+    if r.rc != 0:
+        raise RuntimeError(f"setup pass failed:\n{r.out[-3000:]}{r.err[-2000:]}")
+    m = RE_EST.findall(r.out)
+    b = RE_BONDS.search(r.out)
+    if not m or not b:
+        raise RuntimeError("no critical time step estimate / bond count in:\n" + r.out[-3000:])
+    bgtest.cleanup(r.cwd)
+    return float(m[-1][0]), int(b.group(1))
+
+
+class Result:
+    """A run with its parsed thermo (all tables concatenated) and diagnostics."""
+
+    def __init__(self, run, frac, est, nbonds):
+        self.run, self.frac, self.est, self.nbonds = run, frac, est, nbonds
+        self.out = run.out + run.err
+        self.error = run.error_message()
+        self.printed_fracs = [float(m[2]) for m in RE_EST.findall(run.out)]
+        self.cols = {}
+        self.nonfinite_rows = 0
+        self.nan_text = bool(re.search(r"^\s*\d+\s.*\b(-?nan|-?inf)\b", run.out, re.M | re.I))
+        tables = []
+        k = 0
+        while True:
+            try:
+                tables.append(bgtest.parse_thermo(run.out, k))
+                k += 1
+            except (IndexError, AssertionError):
+                break
+        for t in tables:
+            if "v_etot" not in t:
+                continue    # compaction runs of the rr = 3 packing
+            for c, vals in t.items():
+                self.cols.setdefault(c, []).extend(vals)
+        for vals in zip(*self.cols.values()):
+            if not all(math.isfinite(v) for v in vals):
+                self.nonfinite_rows += 1
+
+    @property
+    def etot(self):
+        return self.cols.get("v_etot", [])
+
+    def col(self, name):
+        return self.cols.get(name, [])
+
+
+def run_case(frac, steps, np=1, name="stab", est=None, timeout=3600, **kw):
+    """Run the block at dt = frac * (its critical estimate)."""
+    if est is None:
+        est = estimate(name=name + "-est", **kw)
+    dt = frac * est[0]
+    r = bgtest.run_lmp(deck(dt, steps, **kw), np=np, name=name, timeout=timeout)
+    return Result(r, frac, est[0], est[1])
+
+
+def energy_stats(res, skip=0):
+    """drift (relative change of the mean total energy between the first and the
+    last tenth of the run), max fluctuation |E - E0|/E0, least-squares slope
+    times run length over E0."""
+    e = res.etot[skip:]
+    s = res.col("Step")[skip:]
+    e0 = e[0]
+    n = len(e)
+    w = max(1, n // 10)
+    first = sum(e[:w]) / w
+    last = sum(e[-w:]) / w
+    drift = (last - first) / e0
+    fluct = max(abs(x - e0) for x in e) / e0
+    sm = sum(s) / n
+    em = sum(e) / n
+    sxx = sum((a - sm) ** 2 for a in s)
+    slope = sum((a - sm) * (b - em) for a, b in zip(s, e)) / sxx if sxx > 0 else 0.0
+    fit = slope * (s[-1] - s[0]) / e0
+    return dict(drift=drift, fluct=fluct, fit_drift=fit, e0=e0, samples=n)
+
+
+def counter_checks(res, all_broken=False):
+    """List of failed checks on the fix bondgran/fracture counters and thermo."""
+    bad = []
+    if res.nonfinite_rows or res.nan_text:
+        bad.append(f"non-finite thermo values ({res.nonfinite_rows} rows)")
+    atoms = res.col("Atoms")
+    if atoms and (min(atoms) != max(atoms)):
+        bad.append(f"atom count changed {atoms[0]} -> {min(atoms)}")
+    f1, f2, f3, f4 = (res.col(f"f_fr[{k}]") for k in (1, 2, 3, 4))
+    if not f1:
+        return bad + ["no fracture counters in thermo"]
+    for name, c in (("[1]", f1), ("[2]", f2), ("[3]", f3)):
+        if any(b < a for a, b in zip(c, c[1:])):
+            bad.append(f"counter {name} decreases")
+    if any(b > a for a, b in zip(f4, f4[1:])):
+        bad.append("intact count [4] increases")
+    if any(a != b + c for a, b, c in zip(f1, f2, f3)):
+        bad.append("[1] != [2] + [3]")
+    if any(a + d != res.nbonds for a, d in zip(f1, f4)):
+        bad.append(f"[1] + [4] != bonds created ({res.nbonds})")
+    if all_broken and f4[-1] != 0:
+        bad.append(f"{int(f4[-1])} of {res.nbonds} bonds still intact")
+    return bad
