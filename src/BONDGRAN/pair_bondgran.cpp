@@ -629,6 +629,15 @@ void PairBondgran::report_dt()
   double loc = (dtcrit_local > 0.0) ? dtcrit_local : 1.0e300;
   double glob;
   MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE, MPI_MIN, world);
+  // beyond the estimate a bonded packing blows up (measured: stable to 1.0x,
+  // unstable from 1.2x, bench/stability), often without any non-finite number:
+  // bonds break and the packing turns into a hot gas. Refuse it outright.
+  if (glob < 1.0e300 && update->dt > glob)
+    error->all(FLERR,
+               "Pair bondgran: timestep {:.6g} exceeds the critical time step estimate "
+               "min sqrt(m_eff/kn) = {:.6g} ({:.3g} of it): the integration is unstable; use "
+               "at most 0.2 of the estimate",
+               update->dt, glob, update->dt / glob);
   if (comm->me != 0) return;
   if (glob >= 1.0e300) {
     utils::logmesg(lmp, "Pair bondgran: no bonds or contacts yet, no critical time step estimate\n");
@@ -638,7 +647,7 @@ void PairBondgran::report_dt()
                  "Pair bondgran: critical time step estimate min sqrt(m_eff/kn) = {:.6g}; "
                  "timestep = {:.6g} ({:.3g} of it)\n",
                  glob, update->dt, update->dt / glob);
-  if (update->dt > DT_SAFE_FRACTION * glob)
+  if (update->dt > DT_SAFE_FRACTION * glob && update->dt <= glob)
     error->warning(FLERR,
                    "Pair bondgran: timestep {:.6g} exceeds {} x the critical estimate {:.6g}; "
                    "the integration may be unstable",

@@ -247,8 +247,14 @@ class CriticalStep(unittest.TestCase):
         run2 = bgtest.run_lmp(big, name="dtcrit-warn")
         self.assertEqual(run2.rc, 0, run2.out[-2000:])
         self.assertIn("WARNING: Pair bondgran: timestep", run2.out)
+        # beyond the estimate: refused with a clear error
+        over = deck.replace(f"timestep {DT}", f"timestep {1.5 * expect}")
+        run3 = bgtest.run_lmp(over, name="dtcrit-err")
+        self.assertNotEqual(run3.rc, 0)
+        self.assertIn("exceeds the critical time step estimate", run3.error_message())
         bgtest.cleanup(run.cwd)
         bgtest.cleanup(run2.cwd)
+        bgtest.cleanup(run3.cwd)
 
 
 class ThreeParticles(unittest.TestCase):

@@ -135,7 +135,7 @@ class Sweep(unittest.TestCase):
             r = self._run(3.0, 20000, np=np)
             self.assertNotEqual(r.run.rc, 0, f"np {np}: run did not stop:\n{r.out[-2000:]}")
             self.assertRegex(r.error, r"ERROR.*(Lost atoms|Out of range atoms|Non-numeric atom "
-                                      r"coords|non-finite)")
+                                      r"coords|non-finite|exceeds the critical time step)")
             self.assertEqual(r.nonfinite_rows, 0, "NaN/inf printed before the error")
             self.assertFalse(r.nan_text)
 
