@@ -19,4 +19,5 @@ if [ -d /var/cache/bondgran/lammps-20250204 ]; then
 else
   echo "== bench/bpm skipped: needs the LAMMPS 4Feb2025 build of tests/modern-lammps.sh --lammps-only"
 fi
+run bash bench/mpi/run_mpi.sh quick
 run /usr/bin/python3 bench/summarize.py

@@ -21,6 +21,8 @@ HEADLINES = [
     ("fracture.csv", "breaking_ratio", "fracture_fix_overhead_breaking"),
     ("analysis.csv", "strain_pair_wall", "analysis_strain_1M_pair_wall"),
     ("analysis.csv", "text_parse_rate_stream", "analysis_text_parse_rate"),
+    ("mpi.csv", "sandbox_quick_mpi_speedup_2ranks", "sandbox_quick_mpi_speedup_2ranks"),
+    ("mpi.csv", "sandbox_quick_wall_np2", "sandbox_quick_wall_np2"),
 ]
 
 

@@ -31,7 +31,7 @@ sp=$(echo "${WALL[1]} / ${WALL[2]}" | bc -l)
   printf "sandbox_%s_mpi_speedup_2ranks,%.3f,x,,%s\n" "$SCALE" "$sp" "$cmd"
 } > "$RES/mpi.csv"
 {
-  echo "# MPI speed-up, sandbox scale $SCALE ($(date -u +%Y-%m-%d), commit $(git -C "$ROOT" rev-parse --short HEAD), $(nproc) cores)"
+  echo "# MPI speed-up, sandbox scale $SCALE ($(date -u +%Y-%m-%d), commit $(git -C "$ROOT" rev-parse --short HEAD), $(nproc --all) cores)"
   echo
   printf "1 rank %.1f s, 2 ranks %.1f s, speed-up %.2f\n\n" "${WALL[1]}" "${WALL[2]}" "$sp"
   for np in 1 2; do
