@@ -62,8 +62,11 @@ bool parse_int(const char *s, long &out)
 // factor applied to a component: 1 - g sign(a*b), sign(0) = 0
 inline double cundall_factor(double g, double a, double b)
 {
+  // 1 - g sign(a b), without branches (the signs are random: a branch would be
+  // mispredicted half the time); sign(0) = sign(NaN) = 0 leaves the value as it is
   const double p = a * b;
-  return (p > 0.0) ? 1.0 - g : ((p < 0.0) ? 1.0 + g : 1.0);
+  const double sgn = static_cast<double>((p > 0.0) - (p < 0.0));
+  return 1.0 - g * sgn;
 }
 
 }    // namespace
@@ -299,9 +302,11 @@ void FixDampingCundall::apply()
     }
     const double gl = gamma_lin * s;
     const double ga = gamma_ang * s;
+    double *fi = f[i], *ti = torque[i];
+    const double *vi = v[i], *wi = omega[i];
     for (int k = 0; k < 3; k++) {
-      f[i][k] *= cundall_factor(gl, f[i][k], v[i][k]);
-      torque[i][k] *= cundall_factor(ga, torque[i][k], omega[i][k]);
+      fi[k] *= cundall_factor(gl, fi[k], vi[k]);
+      ti[k] *= cundall_factor(ga, ti[k], wi[k]);
     }
   }
 }
