@@ -521,10 +521,11 @@ void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **pa
       if (j >= 0) {
         j = domain->closest_image(i, j);
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        D = std::sqrt(dx * dx + dy * dy + dz * dz);
-        p = params(i, j);
+        const double rsq = dx * dx + dy * dy + dz * dz;
         // still listed (within the list cutoff): the force evaluation handles it
-        if (D * D < neighbor->cutneighsq[atom->type[i]][atom->type[j]]) continue;
+        if (rsq < neighbor->cutneighsq[atom->type[i]][atom->type[j]]) continue;
+        D = std::sqrt(rsq);
+        p = params(i, j);
         if (D > 0.0) {
           n[0] = dx / D;
           n[1] = dy / D;

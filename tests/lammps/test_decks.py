@@ -27,9 +27,18 @@ TRIAX = os.path.join(SRC, "inputs", "triaxial", "in.triaxial")
 SANDBOX = os.path.join(SRC, "inputs", "sandbox", "in.sandbox")
 
 # Elastic slope dq/deps1 over eps1 in [0, 0.002] at sigma_3 = 15 MPa.
-# Large-sample value: 2,000-sphere sample of the calibration (seed 2293,
-# inputs/triaxial/results, summary at 15 MPa, same fit window), in MPa.
-E_LARGE = 1540.0
+# Large-sample value: fitted, with the same window, to the committed curve of
+# the 2,000-sphere calibration sample at 15 MPa (inputs/triaxial/results/curves.csv).
+CURVES = os.path.join(SRC, "inputs", "triaxial", "results", "curves.csv")
+
+
+def large_sample_slope(pconf=15.0, emax=0.002):
+    d = np.genfromtxt(CURVES, delimiter=",", names=True)
+    sel = (d["pconf_MPa"] == pconf) & (d["eps1"] <= emax)
+    return float(np.polyfit(d["eps1"][sel], d["q_MPa"][sel], 1)[0])
+
+
+
 # Seed-to-seed spread of 400-sphere samples (six seeds 11..66, same fit), in
 # MPa: standard deviation measured while writing this test (mean 1513, values
 # 1481-1604). A single small
@@ -102,8 +111,9 @@ class TriaxialTest(unittest.TestCase):
 
     def test_elastic_slope_matches_large_sample(self):
         E = elastic_slope(self.r)
-        self.assertLess(abs(E - E_LARGE), E_TOL,
-                        f"elastic slope {E:.0f} MPa vs large sample {E_LARGE:.0f} +- {E_TOL:.0f}")
+        E_large = large_sample_slope(self.pconf)
+        self.assertLess(abs(E - E_large), E_TOL,
+                        f"elastic slope {E:.0f} MPa vs large sample {E_large:.0f} +- {E_TOL:.0f}")
 
 
 class SandboxTest(unittest.TestCase):
