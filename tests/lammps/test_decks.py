@@ -179,6 +179,44 @@ class SandboxTest(unittest.TestCase):
         self.assertEqual(len(ev), int(d[-1, 11]))
 
 
+class SampleIndependentOfRanks(unittest.TestCase):
+    """The generated sample (positions and radii) is the same on 1 and 2 ranks:
+    every random choice of the decks is a hash of a lattice site's position."""
+
+    def sample(self, deck, np_, scale):
+        run = bgtest.run_lmp(deck_text(deck), np=np_, name="gen%d" % np_,
+                             variables={"scale": scale, "genonly": 1,
+                                        "out": "gen"})
+        try:
+            self.assertEqual(run.rc, 0, run.out[-2000:] + run.err[-2000:])
+            f = "gen/sample.txt" if deck == SANDBOX else "gen.sample.txt"
+            d = np.loadtxt(os.path.join(run.cwd, f), skiprows=9)
+        finally:
+            bgtest.cleanup(run.cwd)
+        # ids are numbered per processor, so compare the sets of spheres
+        rows = d[:, 1:5]
+        return rows[np.lexsort(rows.T[::-1])]
+
+    def check(self, deck, scale):
+        a, b = self.sample(deck, 1, scale), self.sample(deck, 2, scale)
+        self.assertEqual(a.shape, b.shape)
+        self.assertGreater(len(a), 100)
+        # same arithmetic on every rank: equal to the last bit
+        np.testing.assert_array_equal(a, b)
+        # radii fill [Rmin, 2 Rmin] = [0.5, 1.0] m uniformly: the mean of n
+        # uniform draws has standard deviation 0.5/sqrt(12 n)
+        r = a[:, 3]
+        self.assertGreaterEqual(r.min(), 0.5)
+        self.assertLessEqual(r.max(), 1.0)
+        self.assertLess(abs(r.mean() - 0.75), 4 * 0.5 / np.sqrt(12 * len(r)))
+
+    def test_triaxial_sample(self):
+        self.check(TRIAX, "test")
+
+    def test_sandbox_sample(self):
+        self.check(SANDBOX, "test")
+
+
 class BadVariables(unittest.TestCase):
     def check(self, deck, var, msg):
         run = bgtest.run_lmp(deck_text(deck), variables=var, name="badvar")
