@@ -117,6 +117,18 @@ inline PairParams make_params(const Material &ma, double Ra, const Material &mb,
   return p;
 }
 
+// Only what an unbonded contact needs: kn, ks and tan_phir, the same values as
+// make_params gives (the other fields stay zero). Saves the bond fields per contact.
+inline PairParams make_contact_params(const Material &ma, double Ra, const Material &mb, double Rb)
+{
+  PairParams p;
+  p.kn = harmonic2(ma.E * Ra, mb.E * Rb);
+  p.ks = (ma.ratio == mb.ratio) ? ma.ratio * p.kn
+                                : harmonic2(ma.ratio * ma.E * Ra, mb.ratio * mb.E * Rb);
+  p.tan_phir = (ma.tan_phir < mb.tan_phir) ? ma.tan_phir : mb.tan_phir;
+  return p;
+}
+
 // Tensile envelope force (magnitude) at opening u >= d_el on the softening branch.
 inline double envelope(const PairParams &p, double u)
 {
@@ -146,12 +158,17 @@ struct Result {
 
 inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-inline double elastic_energy(const PairParams &p, double fn, const double *fs)
+inline double elastic_energy(double kn, double ks, double fn, const double *fs)
 {
   double e = 0.0;
-  if (p.kn > 0.0) e += 0.5 * fn * fn / p.kn;
-  if (p.ks > 0.0) e += 0.5 * dot3(fs, fs) / p.ks;
+  if (kn > 0.0) e += 0.5 * fn * fn / kn;
+  if (ks > 0.0) e += 0.5 * dot3(fs, fs) / ks;
   return e;
+}
+
+inline double elastic_energy(const PairParams &p, double fn, const double *fs)
+{
+  return elastic_energy(p.kn, p.ks, fn, fs);
 }
 
 // Rotate the stored shear force onto the plane normal to n, keeping its magnitude.
@@ -214,103 +231,116 @@ inline void cap_shear(double *fs, double fmax)
   }
 }
 
-// Evaluate one pair.
-//   h      history (H_SIZE doubles) of the pair, from a's point of view; updated
-//          only when update is true (LAMMPS' setup passes re-evaluate without
-//          advancing the history)
-//   D      centre distance, radsum = Ra + Rb
-//   n      unit normal from b to a
-//   dus    tangential relative displacement increment of a w.r.t. b at the
-//          contact point during this step (vt * dt), in the contact plane
-// Returns forces on a (b gets the opposite) and any rupture.
-BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum,
-                                const double *n, const double *dus, bool update)
+// Unbonded pair in contact (D < radsum, never bonded or broken): Fn = kn (radsum - D)
+// along n, the shear force of the history rotated, incremented and capped at
+// Fn tan(phi_r). Returns Fn; the shear force on a goes to fs. Only p.kn, p.ks and
+// p.tan_phir are used (make_contact_params).
+BONDGRAN_INLINE double contact(const PairParams &p, double *h, double D, double radsum,
+                               const double *n, const double *dus, bool update, double *fs)
+{
+  fs[0] = h[H_FS];
+  fs[1] = h[H_FS + 1];
+  fs[2] = h[H_FS + 2];
+  const double fn = p.kn * (radsum - D);
+  shear_increment(fs, n, p.ks, dus);
+  cap_shear(fs, fn * p.tan_phir);
+  if (update) store_shear(h, fs);
+  return fn;
+}
+
+// Intact bond (h[H_FLAG] == FLAG_BONDED): see evaluate().
+BONDGRAN_INLINE Result evaluate_bond(PairParams p, double *h, double D, double radsum,
+                                     const double *n, const double *dus, bool update)
 {
   Result r;
   double fs[3] = {h[H_FS], h[H_FS + 1], h[H_FS + 2]};
 
-  if (h[H_FLAG] == FLAG_BONDED) {
-    const double un = h[H_D0] - D;
-    double umax = h[H_UMAX];
-    double fn;
-    bool tensile_break = false;
-    if (un >= 0.0) {
-      fn = p.kn * un;
+  const double un = h[H_D0] - D;
+  double umax = h[H_UMAX];
+  double fn;
+  bool tensile_break = false;
+  if (un >= 0.0) {
+    fn = p.kn * un;
+  } else {
+    if (p.d_el < 0.0) compute_limits(p);
+    const double u = -un;
+    const double limit = (p.d_r > p.d_el) ? p.d_r : p.d_el;
+    if (u > limit) {
+      tensile_break = true;
+      // force the bond would carry: the elastic trial force without softening,
+      // the (vanishing) envelope force at the end of the softening branch
+      fn = (p.d_r > p.d_el) ? 0.0 : -p.kn * u;
+    } else if (u <= p.d_el && umax <= p.d_el) {
+      fn = -p.kn * u;
+    } else if (u >= umax) {
+      umax = u;    // on the softening envelope
+      fn = -envelope(p, u);
     } else {
-      if (p.d_el < 0.0) compute_limits(p);
-      const double u = -un;
-      const double limit = (p.d_r > p.d_el) ? p.d_r : p.d_el;
-      if (u > limit) {
-        tensile_break = true;
-        // force the bond would carry: the elastic trial force without softening,
-        // the (vanishing) envelope force at the end of the softening branch
-        fn = (p.d_r > p.d_el) ? 0.0 : -p.kn * u;
-      } else if (u <= p.d_el && umax <= p.d_el) {
-        fn = -p.kn * u;
-      } else if (u >= umax) {
-        umax = u;    // on the softening envelope
-        fn = -envelope(p, u);
-      } else {
-        // secant unloading/reloading through the envelope point at umax
-        fn = -envelope(p, umax) * u / umax;
-      }
+      // secant unloading/reloading through the envelope point at umax
+      fn = -envelope(p, umax) * u / umax;
     }
+  }
 
-    shear_increment(fs, n, p.ks, dus);
+  shear_increment(fs, n, p.ks, dus);
 
-    if (tensile_break) {
-      r.broke = Break::TENSILE;
-      r.fn_pre = std::fabs(fn);
-      r.fs_pre = std::sqrt(dot3(fs, fs));
-      r.energy_pre = elastic_energy(p, fn, fs);
-      if (update) {
-        h[H_FLAG] = FLAG_BROKEN;
-        h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
-        h[H_UMAX] = 0.0;
-      }
-      // forces reset to zero: the pair is apart (opening beyond rupture)
-      r.active = true;
-      return r;
-    }
-
-    if (umax > 0.0 && p.d_el < 0.0) compute_limits(p);
-    const double w = (umax > 0.0) ? damage(p, umax) : 0.0;
-    const double fsmax = p.fc * (1.0 - w) + fn * p.tan_phib;
-    const double fsmag2 = dot3(fs, fs);
-    if (fsmag2 > 0.0 && (fsmax < 0.0 || fsmag2 > fsmax * fsmax)) {
-      r.broke = Break::SHEAR;
-      r.fn_pre = std::fabs(fn);
-      r.fs_pre = std::sqrt(fsmag2);
-      r.energy_pre = elastic_energy(p, fn, fs);
-      r.active = true;
-      if (D < radsum) {
-        // continues as a sliding contact with the residual friction
-        r.fn = p.kn * (radsum - D);
-        cap_shear(fs, r.fn * p.tan_phir);
-      } else {
-        r.fn = 0.0;
-        fs[0] = fs[1] = fs[2] = 0.0;
-      }
-      set_result_shear(r, fs);
-      if (update) {
-        h[H_FLAG] = FLAG_BROKEN;
-        store_shear(h, fs);
-        h[H_UMAX] = 0.0;
-      }
-      return r;
-    }
-
-    r.fn = fn;
-    set_result_shear(r, fs);
-    r.active = true;
+  if (tensile_break) {
+    r.broke = Break::TENSILE;
+    r.fn_pre = std::fabs(fn);
+    r.fs_pre = std::sqrt(dot3(fs, fs));
+    r.energy_pre = elastic_energy(p, fn, fs);
     if (update) {
+      h[H_FLAG] = FLAG_BROKEN;
+      h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+      h[H_UMAX] = 0.0;
+    }
+    // forces reset to zero: the pair is apart (opening beyond rupture)
+    r.active = true;
+    return r;
+  }
+
+  if (umax > 0.0 && p.d_el < 0.0) compute_limits(p);
+  const double w = (umax > 0.0) ? damage(p, umax) : 0.0;
+  const double fsmax = p.fc * (1.0 - w) + fn * p.tan_phib;
+  const double fsmag2 = dot3(fs, fs);
+  if (fsmag2 > 0.0 && (fsmax < 0.0 || fsmag2 > fsmax * fsmax)) {
+    r.broke = Break::SHEAR;
+    r.fn_pre = std::fabs(fn);
+    r.fs_pre = std::sqrt(fsmag2);
+    r.energy_pre = elastic_energy(p, fn, fs);
+    r.active = true;
+    if (D < radsum) {
+      // continues as a sliding contact with the residual friction
+      r.fn = p.kn * (radsum - D);
+      cap_shear(fs, r.fn * p.tan_phir);
+    } else {
+      r.fn = 0.0;
+      fs[0] = fs[1] = fs[2] = 0.0;
+    }
+    set_result_shear(r, fs);
+    if (update) {
+      h[H_FLAG] = FLAG_BROKEN;
       store_shear(h, fs);
-      h[H_UMAX] = umax;
+      h[H_UMAX] = 0.0;
     }
     return r;
   }
 
-  // unbonded (never bonded or broken): frictional contact while touching
+  r.fn = fn;
+  set_result_shear(r, fs);
+  r.active = true;
+  if (update) {
+    store_shear(h, fs);
+    h[H_UMAX] = umax;
+  }
+  return r;
+}
+
+// Unbonded pair (never bonded or broken): see evaluate().
+BONDGRAN_INLINE Result evaluate_unbonded(const PairParams &p, double *h, double D, double radsum,
+                                         const double *n, const double *dus, bool update)
+{
+  Result r;
+  // frictional contact while touching
   if (D >= radsum) {
     if (update) {
       h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
@@ -320,15 +350,27 @@ BONDGRAN_INLINE Result evaluate(PairParams p, double *h, double D, double radsum
     r.active = (h[H_FLAG] == FLAG_BROKEN);
     return r;
   }
-  r.fn = p.kn * (radsum - D);
-  shear_increment(fs, n, p.ks, dus);
-  cap_shear(fs, r.fn * p.tan_phir);
+  double fs[3];
+  r.fn = contact(p, h, D, radsum, n, dus, update, fs);
   set_result_shear(r, fs);
   r.active = true;
-  if (update) {
-    store_shear(h, fs);
-  }
   return r;
+}
+
+// Evaluate one pair.
+//   h      history (H_SIZE doubles) of the pair, from a's point of view; updated
+//          only when update is true (LAMMPS' setup passes re-evaluate without
+//          advancing the history)
+//   D      centre distance, radsum = Ra + Rb
+//   n      unit normal from b to a
+//   dus    tangential relative displacement increment of a w.r.t. b at the
+//          contact point during this step (vt * dt), in the contact plane
+// Returns forces on a (b gets the opposite) and any rupture.
+BONDGRAN_INLINE Result evaluate(const PairParams &p, double *h, double D, double radsum,
+                                const double *n, const double *dus, bool update)
+{
+  if (h[H_FLAG] == FLAG_BONDED) return evaluate_bond(p, h, D, radsum, n, dus, update);
+  return evaluate_unbonded(p, h, D, radsum, n, dus, update);
 }
 
 // Largest distance at which an intact bond of reference distance d0 can exist.

@@ -314,7 +314,6 @@ void PairBondgran::compute(int eflag, int vflag)
   // the setup pass at the start of a run re-evaluates forces from the stored
   // history without advancing it (as LAMMPS' granular styles do)
   const bool update_history = (update->setupflag == 0);
-  const bool want_events = update_history && record_events > 0;
   if (!events.empty()) events.clear();
   if (!lost_events.empty()) {
     events.swap(lost_events);
@@ -323,6 +322,49 @@ void PairBondgran::compute(int eflag, int vflag)
 
   if (neighbor->ago == 0) check_bond_count();
 
+  const bool track_dt = dt_report_pending != 0;
+  double dtmin2 = track_dt ? 1.0e300 : 0.0;
+
+  if (update_history) {
+    if (evflag) {
+      if (force->newton_pair) eval<1, 1, 1>(eflag, track_dt, dtmin2);
+      else eval<1, 1, 0>(eflag, track_dt, dtmin2);
+    } else {
+      if (force->newton_pair) eval<1, 0, 1>(eflag, track_dt, dtmin2);
+      else eval<1, 0, 0>(eflag, track_dt, dtmin2);
+    }
+  } else {
+    if (evflag) {
+      if (force->newton_pair) eval<0, 1, 1>(eflag, track_dt, dtmin2);
+      else eval<0, 1, 0>(eflag, track_dt, dtmin2);
+    } else {
+      if (force->newton_pair) eval<0, 0, 1>(eflag, track_dt, dtmin2);
+      else eval<0, 0, 0>(eflag, track_dt, dtmin2);
+    }
+  }
+
+  if (track_dt) {
+    dtcrit_local = (dtmin2 < 1.0e300) ? std::sqrt(dtmin2) : 0.0;
+    report_dt();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the pair loop; UPDATE: advance the history (not in setup passes), EVFLAG:
+   energy/virial tallies requested, NEWTON_PAIR: newton on for pairs
+
+   Neighbour flags (firstflag, "touch") of the history fix: 0 = no history
+   (never bonded, shear force zero), 1 = history to keep, TOUCH_APART = a broken
+   bond apart whose shear force has been cleared. The history fix only tests
+   them for nonzero (and restores kept pairs as 1 after a rebuild), so far pairs
+   flagged 0 or TOUCH_APART cost one distance check and no history access.
+------------------------------------------------------------------------- */
+
+static constexpr int TOUCH_APART = 2;
+
+template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
+void PairBondgran::eval(int eflag, bool track_dt, double &dtmin2)
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -334,8 +376,8 @@ void PairBondgran::compute(int eflag, int vflag)
   int *mask = atom->mask;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   const double dtstep = update->dt;
+  const bool want_events = UPDATE && record_events > 0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -344,14 +386,12 @@ void PairBondgran::compute(int eflag, int vflag)
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
 
-  const bool track_dt = dt_report_pending != 0;
-  double dtmin2 = track_dt ? 1.0e300 : 0.0;
-
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double radi = radius[i];
     const int itype = type[i];
+    const Material *sidei = side[itype];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *touch = firsttouch[i];
@@ -359,7 +399,6 @@ void PairBondgran::compute(int eflag, int vflag)
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      double *h = &allhist[H_SIZE * jj];
 
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
@@ -367,29 +406,37 @@ void PairBondgran::compute(int eflag, int vflag)
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radj = radius[j];
       const double radsum = radi + radj;
+      double *h = &allhist[H_SIZE * jj];
 
-      // far unbonded pairs: nothing to do (history cleared unless it was a broken bond)
-      if (h[H_FLAG] != FLAG_BONDED && rsq >= radsum * radsum) {
-        if (h[H_FLAG] == FLAG_NONE) {
+      if (rsq >= radsum * radsum) {
+        // apart: nothing to do for pairs without history or with cleared shear
+        const int t = touch[jj];
+        if (t == 0 || t == TOUCH_APART) continue;
+        const double flag = h[H_FLAG];
+        if (flag == FLAG_NONE) {
           // a contact that just separated: its shear history is cleared
-          if (touch[jj]) {
-            touch[jj] = 0;
-            h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
-          }
-        } else if (update_history) {
+          touch[jj] = 0;
           h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+          continue;
         }
-        continue;
+        if (flag != FLAG_BONDED) {
+          // a broken bond apart: shear cleared, history kept (flag BROKEN)
+          if (UPDATE) {
+            h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+            touch[jj] = TOUCH_APART;
+          }
+          continue;
+        }
+        // an intact bond beyond contact: evaluated below
       }
       // (also catches NaN positions, for which every comparison is false)
       if (!(rsq > 0.0))
-        error->one(FLERR, "Pair bondgran: atoms {} and {} coincide or have non-finite positions at step {}",
+        error->one(FLERR,
+                   "Pair bondgran: atoms {} and {} coincide or have non-finite positions at "
+                   "step {}",
                    tag[i], tag[j], update->ntimestep);
 
       const int jtype = type[j];
-      const PairParams p =
-          make_params(side[itype][jtype], radi, side[jtype][itype], radj, false);
-
       const double r = std::sqrt(rsq);
       // one division for both 1/r and the lever arms r*R/(Ra+Rb)
       const double q = 1.0 / (r * radsum);
@@ -401,15 +448,15 @@ void PairBondgran::compute(int eflag, int vflag)
       const double rb = rsq * radj * q;
 
       // relative velocity of i w.r.t. j at the contact point
-      const double wx = ra * omega[i][0] + rb * omega[j][0];
-      const double wy = ra * omega[i][1] + rb * omega[j][1];
-      const double wz = ra * omega[i][2] + rb * omega[j][2];
-      double vr[3] = {v[i][0] - v[j][0] - (wy * n[2] - wz * n[1]),
-                      v[i][1] - v[j][1] - (wz * n[0] - wx * n[2]),
-                      v[i][2] - v[j][2] - (wx * n[1] - wy * n[0])};
-      const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
       double dus[3];
-      if (update_history) {
+      if (UPDATE) {
+        const double wx = ra * omega[i][0] + rb * omega[j][0];
+        const double wy = ra * omega[i][1] + rb * omega[j][1];
+        const double wz = ra * omega[i][2] + rb * omega[j][2];
+        const double vr[3] = {v[i][0] - v[j][0] - (wy * n[2] - wz * n[1]),
+                              v[i][1] - v[j][1] - (wz * n[0] - wx * n[2]),
+                              v[i][2] - v[j][2] - (wx * n[1] - wy * n[0])};
+        const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
         dus[0] = (vr[0] - vn * n[0]) * dtstep;
         dus[1] = (vr[1] - vn * n[1]) * dtstep;
         dus[2] = (vr[2] - vn * n[2]) * dtstep;
@@ -417,57 +464,73 @@ void PairBondgran::compute(int eflag, int vflag)
         dus[0] = dus[1] = dus[2] = 0.0;
       }
 
-      const double d0 = h[H_D0];
-      const Result res = evaluate(p, h, r, radsum, n, dus, update_history);
-      touch[jj] = res.active ? 1 : 0;
+      double fn, fs[3], kn, ks;
+      if (h[H_FLAG] == FLAG_BONDED) {
+        const PairParams p = make_params(sidei[jtype], radi, side[jtype][itype], radj, false);
+        const double d0 = h[H_D0];
+        const Result res = evaluate_bond(p, h, r, radsum, n, dus, UPDATE);
+        kn = p.kn;
+        ks = p.ks;
+        fn = res.fn;
+        fs[0] = res.fs[0];
+        fs[1] = res.fs[1];
+        fs[2] = res.fs[2];
+        if (UPDATE && res.broke != Break::NONE) {
+          if (NEWTON_PAIR || j < nlocal || tag[i] < tag[j]) {
+            nbreak_local++;
+            if (want_events) {
+              BondgranEvent e;
+              e.step = update->ntimestep;
+              e.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+              const bool iforward = tag[i] < tag[j];
+              e.id1 = iforward ? tag[i] : tag[j];
+              e.id2 = iforward ? tag[j] : tag[i];
+              e.mask1 = iforward ? mask[i] : mask[j];
+              e.mask2 = iforward ? mask[j] : mask[i];
+              e.mode = static_cast<int>(res.broke);
+              const double sgn = iforward ? 1.0 : -1.0;
+              for (int k = 0; k < 3; k++) e.n[k] = sgn * n[k];
+              e.x[0] = xi - ra * n[0];
+              e.x[1] = yi - ra * n[1];
+              e.x[2] = zi - ra * n[2];
+              e.fn = res.fn_pre;
+              e.fs = res.fs_pre;
+              e.d0 = d0;
+              e.energy = res.energy_pre;
+              events.push_back(e);
+            }
+          }
+        }
+      } else {
+        // unbonded (never bonded or broken) and touching: frictional contact
+        const PairParams p = make_contact_params(sidei[jtype], radi, side[jtype][itype], radj);
+        fn = contact(p, h, r, radsum, n, dus, UPDATE, fs);
+        kn = p.kn;
+        ks = p.ks;
+      }
+      // intact bonds and contacts carry a history worth keeping
+      touch[jj] = 1;
 
       if (track_dt) {
         const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-        const double t2 = meff / p.kn;
+        const double t2 = meff / kn;
         if (t2 < dtmin2) dtmin2 = t2;
       }
 
-      if (res.broke != Break::NONE && update_history) {
-        if (newton_pair || j < nlocal || tag[i] < tag[j]) {
-          nbreak_local++;
-          if (want_events) {
-            BondgranEvent e;
-            e.step = update->ntimestep;
-            e.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-            const bool iforward = tag[i] < tag[j];
-            e.id1 = iforward ? tag[i] : tag[j];
-            e.id2 = iforward ? tag[j] : tag[i];
-            e.mask1 = iforward ? mask[i] : mask[j];
-            e.mask2 = iforward ? mask[j] : mask[i];
-            e.mode = static_cast<int>(res.broke);
-            const double sgn = iforward ? 1.0 : -1.0;
-            for (int k = 0; k < 3; k++) e.n[k] = sgn * n[k];
-            e.x[0] = xi - ra * n[0];
-            e.x[1] = yi - ra * n[1];
-            e.x[2] = zi - ra * n[2];
-            e.fn = res.fn_pre;
-            e.fs = res.fs_pre;
-            e.d0 = d0;
-            e.energy = res.energy_pre;
-            events.push_back(e);
-          }
-        }
-      }
+      if (fn == 0.0 && fs[0] == 0.0 && fs[1] == 0.0 && fs[2] == 0.0) continue;
 
-      if (res.fn == 0.0 && res.fs[0] == 0.0 && res.fs[1] == 0.0 && res.fs[2] == 0.0) continue;
-
-      const double fx = res.fn * n[0] + res.fs[0];
-      const double fy = res.fn * n[1] + res.fs[1];
-      const double fz = res.fn * n[2] + res.fs[2];
+      const double fx = fn * n[0] + fs[0];
+      const double fy = fn * n[1] + fs[1];
+      const double fz = fn * n[2] + fs[2];
       if (!std::isfinite(fx + fy + fz))
         error->one(FLERR,
                    "Pair bondgran: non-finite force between atoms {} and {} at step {} (the "
                    "integration blew up: reduce the timestep)",
                    tag[i], tag[j], update->ntimestep);
       // n x fs
-      const double cx = n[1] * res.fs[2] - n[2] * res.fs[1];
-      const double cy = n[2] * res.fs[0] - n[0] * res.fs[2];
-      const double cz = n[0] * res.fs[1] - n[1] * res.fs[0];
+      const double cx = n[1] * fs[2] - n[2] * fs[1];
+      const double cy = n[2] * fs[0] - n[0] * fs[2];
+      const double cz = n[0] * fs[1] - n[1] * fs[0];
 
       f[i][0] += fx;
       f[i][1] += fy;
@@ -475,7 +538,7 @@ void PairBondgran::compute(int eflag, int vflag)
       torque[i][0] -= ra * cx;
       torque[i][1] -= ra * cy;
       torque[i][2] -= ra * cz;
-      if (newton_pair || j < nlocal) {
+      if (NEWTON_PAIR || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
@@ -484,16 +547,11 @@ void PairBondgran::compute(int eflag, int vflag)
         torque[j][2] -= rb * cz;
       }
 
-      if (evflag) {
-        const double evdwl = eflag ? elastic_energy(p, res.fn, res.fs) : 0.0;
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      if (EVFLAG) {
+        const double evdwl = eflag ? elastic_energy(kn, ks, fn, fs) : 0.0;
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
       }
     }
-  }
-
-  if (track_dt) {
-    dtcrit_local = (dtmin2 < 1.0e300) ? std::sqrt(dtmin2) : 0.0;
-    report_dt();
   }
 }
 

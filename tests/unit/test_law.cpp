@@ -280,3 +280,57 @@ TEST(Energy, ElasticEnergyFormula)
   EXPECT_NEAR(elastic_energy(b.p, 10.0, fs), 50.0 / b.p.kn + 12.5 / b.p.ks, 100 * EPS);
   EXPECT_NEAR(critical_dt(4.0, 2.0, 2.0), std::sqrt(1.0 / 4.0), 4 * EPS);
 }
+
+TEST(Split, ContactParamsMatchFullParams)
+{
+  Material a = rock(), b = rock();
+  b.E = 7e9;
+  b.ratio = 0.25;
+  b.tan_phir = std::tan(14.0 * PI / 180.0);
+  for (const Material *mb : {&a, &b}) {
+    const PairParams full = make_params(a, 0.6, *mb, 0.9, false);
+    const PairParams c = make_contact_params(a, 0.6, *mb, 0.9);
+    EXPECT_EQ(c.kn, full.kn);
+    EXPECT_EQ(c.ks, full.ks);
+    EXPECT_EQ(c.tan_phir, full.tan_phir);
+  }
+}
+
+// contact() and evaluate_bond() (the pair style's fast paths) give the same
+// forces and history, bit for bit, as evaluate() over a sequence of steps
+TEST(Split, FastPathsMatchEvaluate)
+{
+  const Material m = rock(2.0);
+  const PairParams p = make_params(m, 0.7, m, 0.9, false);
+  const PairParams pc = make_contact_params(m, 0.7, m, 0.9);
+  const double radsum = 1.6;
+  const double n[3] = {0.6, 0.0, 0.8};
+  for (const double flag : {FLAG_NONE, FLAG_BROKEN, FLAG_BONDED}) {
+    double h1[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0};
+    double h2[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0};
+    for (int step = 0; step < 40; step++) {
+      const double D = 1.6 - 1e-4 + 4e-6 * step;    // unloading through contact into tension
+      const double dus[3] = {2e-7 * step, 1e-3, -1.5e-7 * step};    // bond breaks in shear
+      const Result r1 = evaluate(p, h1, D, radsum, n, dus, true);
+      double fn2, fs2[3];
+      if (h2[H_FLAG] == FLAG_BONDED) {
+        const Result r2 = evaluate_bond(p, h2, D, radsum, n, dus, true);
+        EXPECT_EQ(r1.broke, r2.broke);
+        fn2 = r2.fn;
+        for (int k = 0; k < 3; k++) fs2[k] = r2.fs[k];
+      } else if (D < radsum) {
+        fn2 = contact(pc, h2, D, radsum, n, dus, true, fs2);
+      } else {
+        const Result r2 = evaluate_unbonded(pc, h2, D, radsum, n, dus, true);
+        fn2 = r2.fn;
+        for (int k = 0; k < 3; k++) fs2[k] = r2.fs[k];
+      }
+      EXPECT_EQ(r1.fn, fn2);
+      for (int k = 0; k < 3; k++) EXPECT_EQ(r1.fs[k], fs2[k]);
+      for (int k = 0; k < H_SIZE; k++) EXPECT_EQ(h1[k], h2[k]);
+    }
+    if (flag == FLAG_BONDED) {
+      EXPECT_EQ(h1[H_FLAG], FLAG_BROKEN);
+    }
+  }
+}
