@@ -5,7 +5,8 @@
 #   dump.sandbox.<step>, fractures.txt, sandbox.txt, log.lammps   (the run)
 #   strain/ fractures/ faults/                                   (PNG + VTK)
 # Environment: BONDGRAN_NP (MPI ranks, default 2), BONDGRAN_SANDBOX_ARGS
-# (extra lmp arguments, e.g. "-var scale paper").
+# (extra lmp arguments, e.g. "-var scale paper"), BONDGRAN_OUT (output
+# directory instead of out/sandbox).
 # SPDX-License-Identifier: GPL-2.0-only
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -16,10 +17,10 @@ if [ ! -x "$LMP" ]; then
   echo "run-main.sh: building (scripts/build.sh)"
   scripts/build.sh
 fi
-OUT="$ROOT/out/sandbox"
+OUT="${BONDGRAN_OUT:-$ROOT/out/sandbox}"
 mkdir -p "$OUT"
 NP="${BONDGRAN_NP:-2}"
-echo "run-main.sh: quick sandbox on $NP MPI ranks -> $OUT (a few minutes)"
+echo "run-main.sh: sandbox ${BONDGRAN_SANDBOX_ARGS:-(scale quick, a few minutes)} on $NP MPI ranks -> $OUT"
 start=$(date +%s)
 # shellcheck disable=SC2086
 mpirun -np "$NP" --oversubscribe --allow-run-as-root "$LMP" -in inputs/sandbox/in.sandbox \

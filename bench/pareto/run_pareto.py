@@ -1,0 +1,497 @@
+#!/usr/bin/python3
+# BONDGRAN - run time against error for the two decks (a Pareto study)
+# SPDX-License-Identifier: GPL-2.0-only
+"""Run time against error of the triaxial test and of the sandbox.
+
+  bench/pareto/run_pareto.py [triaxial|sandbox|all] [--jobs N] [--work DIR]
+
+Every run of a study starts from the same prepared sample: the decks' loading
+stage has its own time step fraction (dtfracl) and damping (dampl), so only the
+loading is changed. The reference is the most expensive run (smallest time step,
+slowest loading). The error of a run is measured against that reference:
+
+  triaxial (inputs/triaxial/in.triaxial, sigma_3 = 15 MPa, several samples):
+    |E - E_ref| / E_ref and |q_peak - q_peak_ref| / q_peak_ref
+  sandbox (inputs/sandbox/in.sandbox, scale quick):
+    fracture counts per 2% of shortening, sum |n - n_ref| / sum n_ref;
+    position of the deformation front (median distance of the new breaks
+    from the moving wall, per interval), rms difference in m;
+    faults (bondgran-analyze faults): mean |dip - dip_ref| of matched faults.
+
+The chaotic part of the error - what two runs of the same settings differ by
+when only round-off differs - is measured with the same settings on another
+number of MPI ranks (the samples do not depend on it): no setting can be more
+accurate than that floor.
+
+Cost: CPU seconds of the loading stage (LAMMPS loop times x ranks) and wall
+time of the whole run. Runs are kept in --work (default build/bench-pareto)
+and reused when complete; results go to bench/results/pareto_*.csv, pareto.md
+and pareto_*.png.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "inputs", "triaxial"))
+import analyze_triaxial as at  # noqa: E402
+
+LMP = os.environ.get("BONDGRAN_LMP", os.path.join(ROOT, "build", "lmp_bondgran"))
+BGA = os.environ.get("BONDGRAN_ANALYZE", os.path.join(ROOT, "build", "bondgran-analyze"))
+RES = os.path.join(ROOT, "bench", "results")
+MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+          "OMP_NUM_THREADS": "1"}
+
+# ----------------------------------------------------------------- the runs
+# triaxial: (dtfracl, erate, dampl, skin, np); default 0.15, 0.01, 0.2, 0.2
+TRI_DEFAULT = (0.15, 0.01, 0.2, 0.2, 1)
+TRI_REF = (0.05, 0.0025, 0.2, 0.2, 1)
+TRI_RUNS = [TRI_REF, TRI_DEFAULT,
+            (0.075, 0.01, 0.2, 0.2, 1), (0.3, 0.01, 0.2, 0.2, 1), (0.6, 0.01, 0.2, 0.2, 1),
+            (0.15, 0.0025, 0.2, 0.2, 1), (0.15, 0.005, 0.2, 0.2, 1), (0.15, 0.02, 0.2, 0.2, 1),
+            (0.15, 0.04, 0.2, 0.2, 1), (0.15, 0.08, 0.2, 0.2, 1),
+            (0.3, 0.02, 0.2, 0.2, 1), (0.3, 0.04, 0.2, 0.2, 1), (0.6, 0.04, 0.2, 0.2, 1),
+            (0.15, 0.01, 0.1, 0.2, 1), (0.15, 0.01, 0.4, 0.2, 1), (0.15, 0.01, 0.7, 0.2, 1),
+            (0.15, 0.01, 0.2, 0.1, 1), (0.15, 0.01, 0.2, 0.4, 1), (0.15, 0.01, 0.2, 0.8, 1),
+            (0.15, 0.01, 0.2, 0.2, 2)]   # round-off floor: same settings, 2 ranks
+TRI_SEEDS = (2293, 7411, 9127)           # three samples of the test scale (~400 spheres)
+TRI_PCONF = 15
+# the lowest pressure has the largest inertial number (I ~ erate sqrt(rho/p)):
+# the reference, the default and the cheap candidates again at 5 MPa
+TRI_CHECK_PCONF = 5
+TRI_CHECK = [TRI_REF, TRI_DEFAULT, (0.3, 0.02, 0.2, 0.2, 1), (0.3, 0.04, 0.2, 0.2, 1),
+             (0.6, 0.04, 0.2, 0.2, 1)]
+# recommended: cheapest time step and rate with both errors below 1% at both
+# pressures. The skin does not change the physics (the lists are rebuilt when
+# needed), only the order of the pair sums: its "error" is the round-off floor,
+# so it is chosen by cost alone.
+TRI_TOL = 0.01
+
+# sandbox: (vwall, dtfracl, dampl, skin, np); default 5, 0.2, 0.2, 0.2, 2
+SB_DEFAULT = (5.0, 0.2, 0.2, 0.2, 2)
+SB_REF = (1.0, 0.2, 0.2, 0.2, 2)
+SB_RUNS = [SB_REF, SB_DEFAULT,
+           (2.5, 0.2, 0.2, 0.2, 2), (10.0, 0.2, 0.2, 0.2, 2),
+           (5.0, 0.1, 0.2, 0.2, 2), (5.0, 0.4, 0.2, 0.2, 2), (5.0, 0.7, 0.2, 0.2, 2),
+           (2.5, 0.4, 0.2, 0.2, 2), (1.0, 0.4, 0.2, 0.2, 2),
+           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2),
+           (5.0, 0.2, 0.2, 0.1, 2), (5.0, 0.2, 0.2, 0.5, 2),
+           (5.0, 0.2, 0.2, 0.2, 1)]      # round-off floor: same settings, 1 rank
+SB_FLOOR_FACTOR = 1.5
+
+
+def tri_name(c, seed, pconf=TRI_PCONF):
+    pre = "" if pconf == TRI_PCONF else "p%g_" % pconf
+    return pre + "s%d_dt%g_er%g_d%g_sk%g_np%d" % ((seed,) + c)
+
+
+def sb_name(c):
+    return "v%g_dt%g_d%g_sk%g_np%d" % c
+
+
+# ----------------------------------------------------------------- running
+def run_lammps(d, deck, np_, variables, done_marker):
+    """Run one deck in directory d unless a finished run is there. Returns wall seconds."""
+    os.makedirs(d, exist_ok=True)
+    log = os.path.join(d, "log.lammps")
+    tfile = os.path.join(d, "wall.txt")
+    if os.path.exists(tfile) and os.path.exists(log) and done_marker in open(log).read():
+        return float(open(tfile).read())
+    cmd = [LMP, "-in", deck, "-echo", "none", "-screen", "none", "-log", "log.lammps"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    if np_ > 1:
+        cmd = ["mpirun", "-np", str(np_), "--oversubscribe"] + cmd
+    env = dict(os.environ)
+    env.update(MPIENV)
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=d, env=env, capture_output=True, text=True)
+    wall = time.time() - t0
+    if p.returncode != 0 or done_marker not in open(log).read():
+        raise RuntimeError(f"run in {d} failed (rc {p.returncode}); see {log}\n{p.stdout[-1500:]}{p.stderr[-1500:]}")
+    with open(tfile, "w") as f:
+        f.write("%.3f\n" % wall)
+    return wall
+
+
+def loop_cpu(log, after):
+    """CPU seconds (loop time x ranks) of the runs after the first line containing `after`."""
+    cpu, on = 0.0, False
+    for line in open(log):
+        if after in line:
+            on = True
+        m = re.match(r"Loop time of (\S+) on (\d+) procs", line)
+        if on and m:
+            cpu += float(m.group(1)) * int(m.group(2))
+    return cpu
+
+
+def pool_run(jobs, slots):
+    """jobs: list of (np, callable). Runs them with at most `slots` ranks busy."""
+    # simple: group by width; 1-rank jobs run `slots` at a time, wider ones alone
+    narrow = [f for n, f in jobs if n == 1]
+    wide = [f for n, f in jobs if n > 1]
+    out = []
+    for f in wide:
+        out.append(f())
+    with ThreadPoolExecutor(max_workers=slots) as ex:
+        out += list(ex.map(lambda f: f(), narrow))
+    return out
+
+
+# ----------------------------------------------------------------- triaxial
+def triaxial(work, slots):
+    deck = os.path.join(ROOT, "inputs", "triaxial", "in.triaxial")
+    studies = ((TRI_PCONF, TRI_RUNS), (TRI_CHECK_PCONF, TRI_CHECK))
+    jobs = []
+    for pconf, runs in studies:
+        for seed in TRI_SEEDS:
+            for c in runs:
+                d = os.path.join(work, "triaxial", tri_name(c, seed, pconf))
+                var = dict(scale="test", pconf=pconf, seed=seed, dtfracl=c[0], erate=c[1],
+                           dampl=c[2], skin=c[3], out="triax")
+                jobs.append((c[4], (lambda d=d, var=var, n=c[4]:
+                                    run_lammps(d, deck, n, var, "BONDGRAN-TRIAX: done"))))
+    pool_run(jobs, slots)
+    rows = []
+    for pconf, runs in studies:
+        for seed in TRI_SEEDS:
+            res = {}
+            for c in runs:
+                d = os.path.join(work, "triaxial", tri_name(c, seed, pconf))
+                meta, r = at.read_run(os.path.join(d, "triax.txt"))
+                E, _ = at.young(r)
+                ipk = int(np.argmax(r["q"]))
+                res[c] = dict(E=E / 1e3, qpk=r["q"][ipk], epk=r["eps1"][ipk], N=meta["N"],
+                              cpu=loop_cpu(os.path.join(d, "log.lammps"), "BONDGRAN-TRIAX: after bonding"),
+                              wall=float(open(os.path.join(d, "wall.txt")).read()))
+            for c in runs:
+                w = res[c]
+                # the other-rank-count run is compared with the same settings on the
+                # default rank count: the round-off floor
+                ref = res[TRI_REF] if c[4] == TRI_DEFAULT[4] else res[TRI_DEFAULT]
+                rows.append(dict(pconf=pconf, seed=seed, N=w["N"], dtfrac=c[0], erate=c[1], damp=c[2],
+                                 skin=c[3], np=c[4], E_GPa=w["E"], q_peak_MPa=w["qpk"],
+                                 eps1_peak=w["epk"],
+                                 err_E=abs(w["E"] - ref["E"]) / ref["E"],
+                                 err_q=abs(w["qpk"] - ref["qpk"]) / ref["qpk"],
+                                 cpu_load_s=w["cpu"], wall_s=w["wall"]))
+    return rows
+
+
+def tri_means(rows):
+    """Mean over the samples, per pressure and setting."""
+    out = []
+    seen = []
+    for r in rows:
+        k = (r["pconf"], r["dtfrac"], r["erate"], r["damp"], r["skin"], r["np"])
+        if k not in seen:
+            seen.append(k)
+    for k in seen:
+        sel = [r for r in rows if (r["pconf"], r["dtfrac"], r["erate"], r["damp"], r["skin"], r["np"]) == k]
+        m = dict(pconf=k[0], dtfrac=k[1], erate=k[2], damp=k[3], skin=k[4], np=k[5])
+        for f in ("E_GPa", "q_peak_MPa", "err_E", "err_q", "cpu_load_s", "wall_s"):
+            m[f] = float(np.mean([r[f] for r in sel]))
+        m["err_max"] = max(m["err_E"], m["err_q"])
+        m["sample_spread_E"] = float(np.std([r["E_GPa"] for r in sel]) / np.mean([r["E_GPa"] for r in sel]))
+        out.append(m)
+    return out
+
+
+def tri_recommend(mean):
+    """Cheapest setting (1 rank) whose mean errors are below TRI_TOL at both pressures."""
+    best = None
+    for c in TRI_CHECK:
+        if c[4] != 1:
+            continue
+        ms = [m for m in mean if (m["dtfrac"], m["erate"], m["damp"], m["skin"], m["np"]) == c]
+        if len(ms) < 2 or max(m["err_max"] for m in ms) > TRI_TOL:
+            continue
+        cost = sum(m["cpu_load_s"] for m in ms)
+        if best is None or cost < best[1]:
+            best = (c, cost, ms)
+    return best
+
+
+# ----------------------------------------------------------------- sandbox
+def read_fractures(path):
+    d = np.loadtxt(path, comments="#", usecols=(1, 4, 5), ndmin=2)   # time mode x
+    return d
+
+
+def sandbox_metrics(d, vwall, L):
+    hist = np.loadtxt(os.path.join(d, "sandbox.txt"), comments="#", ndmin=2)
+    t0 = hist[0, 1]
+    fr = read_fractures(os.path.join(d, "fractures.txt"))
+    shortening = vwall * (fr[:, 0] - t0) / L
+    xw = vwall * (fr[:, 0] - t0)
+    edges = np.linspace(0.0, 0.30, 16)          # 15 intervals of 2% shortening
+    k = np.clip(np.digitize(shortening, edges) - 1, 0, 14)
+    counts = np.bincount(k, minlength=15)
+    front = np.array([np.median(fr[k == i, 2] - xw[k == i]) if np.any(k == i) else np.nan
+                      for i in range(15)])
+    faults = []
+    fs = os.path.join(d, "faults", "faults_summary.csv")
+    if os.path.exists(fs):
+        with open(fs) as f:
+            for r in csv.DictReader(f):
+                faults.append((float(r["x_floor"]), float(r["dip_deg"]), int(r["dip_dir"])))
+    return dict(counts=counts, front=front, tensile=float(np.mean(fr[:, 1] == 1)),
+                n=len(fr), faults=faults)
+
+
+def analyse_sandbox(d):
+    if os.path.exists(os.path.join(d, "faults", "faults_summary.csv")):
+        return
+    dumps = sorted((f for f in os.listdir(d) if f.startswith("dump.sandbox.")),
+                   key=lambda f: int(f.split(".")[-1]))
+    dumps = [os.path.join(d, f) for f in dumps]
+    subprocess.run([BGA, "strain", "--increment", "--2d", "--out", os.path.join(d, "strain")] + dumps,
+                   check=True, capture_output=True)
+    subprocess.run([BGA, "faults", "--strain", os.path.join(d, "strain"), "--fractures",
+                    os.path.join(d, "fractures.txt"), "--out", os.path.join(d, "faults")],
+                   check=True, capture_output=True)
+
+
+def fault_error(run, ref):
+    """Mean |dip - dip_ref| and |x - x_ref| over the reference faults, each matched
+    to the run's nearest fault of the same dip direction (nan when none)."""
+    ddip, dx = [], []
+    for x0, dip0, s0 in ref:
+        cand = [(abs(x - x0), abs(dip - dip0)) for x, dip, s in run if s == s0]
+        if cand:
+            a, b = min(cand)
+            dx.append(a)
+            ddip.append(b)
+    if not ddip:
+        return float("nan"), float("nan")
+    return float(np.mean(ddip)), float(np.mean(dx))
+
+
+def sandbox(work):
+    deck = os.path.join(ROOT, "inputs", "sandbox", "in.sandbox")
+    L = 300.0
+    jobs = []
+    for c in SB_RUNS:
+        d = os.path.join(work, "sandbox", sb_name(c))
+        var = dict(scale="quick", vwall=c[0], dtfracl=c[1], dampl=c[2], skin=c[3], out=".")
+        jobs.append((c[4], (lambda d=d, var=var, n=c[4]:
+                            run_lammps(d, deck, n, var, "BONDGRAN-SANDBOX: done"))))
+    # all sequential: 2-rank runs use both cores; the 1-rank floor run too
+    for _, f in jobs:
+        f()
+    met = {}
+    for c in SB_RUNS:
+        d = os.path.join(work, "sandbox", sb_name(c))
+        analyse_sandbox(d)
+        m = sandbox_metrics(d, c[0], L)
+        m["cpu"] = loop_cpu(os.path.join(d, "log.lammps"), "BONDGRAN-SANDBOX: shortening starts")
+        m["wall"] = float(open(os.path.join(d, "wall.txt")).read())
+        met[c] = m
+    rows = []
+    for c in SB_RUNS:
+        m = met[c]
+        # the other-rank-count run is compared with the same settings on the
+        # default rank count: the round-off floor
+        ref = met[SB_REF] if c[4] == SB_DEFAULT[4] else met[SB_DEFAULT]
+        ec = float(np.sum(np.abs(m["counts"] - ref["counts"])) / np.sum(ref["counts"]))
+        ok = np.isfinite(m["front"]) & np.isfinite(ref["front"])
+        ef = float(np.sqrt(np.mean((m["front"][ok] - ref["front"][ok]) ** 2)))
+        edip, ex = fault_error(m["faults"], ref["faults"])
+        rows.append(dict(vwall=c[0], dtfrac=c[1], damp=c[2], skin=c[3], np=c[4], breaks=m["n"],
+                         tensile_share=m["tensile"], faults=len(m["faults"]),
+                         err_counts=ec, err_front_m=ef, err_dip_deg=edip, err_fault_x_m=ex,
+                         cpu_load_s=m["cpu"], wall_s=m["wall"]))
+    return rows
+
+
+# ----------------------------------------------------------------- output
+def write_csv(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (("%.6g" % v) if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def pareto_front(cost, err):
+    idx = np.argsort(cost)
+    front, best = [], math.inf
+    for i in idx:
+        if err[i] < best:
+            front.append(i)
+            best = err[i]
+    return front
+
+
+def plot(path, rows, errkeys, label, title):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(errkeys), figsize=(5.5 * len(errkeys), 4.5))
+    axes = np.atleast_1d(axes)
+    for ax, (key, name) in zip(axes, errkeys):
+        cost = np.array([r["cpu_load_s"] for r in rows])
+        err = np.array([r[key] for r in rows])
+        for i, r in enumerate(rows):
+            ax.scatter(cost[i], max(err[i], 1e-4), s=18, color="C0" if r["np"] == rows[1]["np"] else "C3")
+            ax.annotate(label(r), (cost[i], max(err[i], 1e-4)), fontsize=6, xytext=(3, 2),
+                        textcoords="offset points")
+        fin = np.isfinite(err)
+        fr = [i for i in pareto_front(np.where(fin, cost, np.inf), np.where(fin, err, np.inf)) if fin[i]]
+        ax.plot(cost[fr], np.maximum(err[fr], 1e-4), "-", color="C1", label="Pareto front")
+        floor = [r[key] for r in rows if r["np"] != rows[1]["np"]]
+        if floor and np.isfinite(np.mean(floor)):
+            ax.axhline(max(np.mean(floor), 1e-4), color="C3", ls="--", lw=0.8,
+                       label="round-off floor (other rank count)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("CPU time of the loading stage (s)")
+        ax.set_ylabel(name)
+        ax.legend(fontsize=7)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+
+
+def md_table(rows, cols):
+    out = ["| " + " | ".join(cols) + " |", "| " + " | ".join("---" for _ in cols) + " |"]
+    for r in rows:
+        out.append("| " + " | ".join(("%.4g" % r[c]) if isinstance(r[c], float) else str(r[c])
+                                     for c in cols) + " |")
+    return "\n".join(out)
+
+
+def header():
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    return "%s UTC, commit %s, %d cores, load %s" % (
+        time.strftime("%Y-%m-%d %H:%M", time.gmtime()), commit, os.cpu_count() or 1,
+        " ".join(open("/proc/loadavg").read().split()[:3]))
+
+
+def write_md_triaxial(path, mean, rec):
+    L = ["# Run time against error: triaxial test", "",
+         "`/usr/bin/python3 bench/pareto/run_pareto.py triaxial`  ", header(), "",
+         "Test scale (about 400 spheres), %d samples (seeds %s); every run of a sample starts "
+         "from the same bonded sample and changes only the loading stage: time step fraction "
+         "`dtfracl`, strain rate `erate` (1/s), damping `dampl`, neighbour skin (Rmin units; "
+         "the skin is also used in the preparation) and the rank count. Reference: dtfrac "
+         "%g, erate %g. Errors are means over the samples; the 2-rank row is compared with the "
+         "same settings on 1 rank (the round-off floor: the same sample, another order of the "
+         "sums, amplified by the chaotic preparation); `sample_spread_E` is the "
+         "seed-to-seed spread of E (std/mean), the statistical error of one such sample." %
+         (len(TRI_SEEDS), ", ".join(map(str, TRI_SEEDS)), TRI_REF[0], TRI_REF[1]), ""]
+    cols = ["pconf", "dtfrac", "erate", "damp", "skin", "np", "E_GPa", "q_peak_MPa", "err_E",
+            "err_q", "cpu_load_s", "sample_spread_E"]
+    for p in (TRI_PCONF, TRI_CHECK_PCONF):
+        L += ["## sigma_3 = %g MPa" % p, "", md_table([m for m in mean if m["pconf"] == p], cols), ""]
+    if rec:
+        c, cost, ms = rec
+        dflt = sum(m["cpu_load_s"] for m in mean if m["np"] == 1 and
+                   (m["dtfrac"], m["erate"], m["damp"], m["skin"], m["np"]) == TRI_DEFAULT)
+        L += ["## Recommended loading settings", "",
+              "Cheapest setting with both errors below %g%% at both pressures: dtfrac %g, erate %g, "
+              "damping %g, skin %g: errors %s; loading cost %.3g of the previous default "
+              "(dtfrac %g, erate %g)." % (100 * TRI_TOL, c[0], c[1], c[2], c[3],
+                                          ", ".join("%g MPa: E %.2f%%, q %.2f%%" % (m["pconf"], 100 * m["err_E"], 100 * m["err_q"]) for m in ms),
+                                          cost / dflt if dflt else float("nan"), TRI_DEFAULT[0], TRI_DEFAULT[1]), ""]
+    sk = sorted((m["cpu_load_s"], m["skin"]) for m in mean if m["pconf"] == TRI_PCONF and
+                (m["dtfrac"], m["erate"], m["damp"], m["np"]) == (TRI_DEFAULT[0], TRI_DEFAULT[1], TRI_DEFAULT[2], 1))
+    if sk:
+        L += ["Neighbour skin (cost only; its differences are the round-off floor): " +
+              ", ".join("skin %g: %.3g s" % (k, c) for c, k in sk) + "; cheapest skin %g." % sk[0][1], ""]
+    L += ["Plot: `pareto_triaxial.png` (%g MPa)." % TRI_PCONF, ""]
+    open(path, "w").write("\n".join(L))
+
+
+def sb_recommend(rows):
+    """Cheapest setting whose three errors are all within SB_FLOOR_FACTOR x the
+    round-off floor (the same settings on another rank count)."""
+    floor = [r for r in rows if r["np"] != SB_DEFAULT[4]][0]
+    keys = ("err_counts", "err_front_m", "err_dip_deg")
+    ok = []
+    for r in rows:
+        if r["np"] != SB_DEFAULT[4]:
+            continue
+        if all(np.isfinite(r[k]) and r[k] <= SB_FLOOR_FACTOR * floor[k] for k in keys):
+            ok.append(r)
+    return floor, (min(ok, key=lambda r: r["cpu_load_s"]) if ok else None)
+
+
+def write_md_sandbox(path, rows):
+    floor, rec = sb_recommend(rows)
+    L = ["# Run time against error: sandbox", "",
+         "`/usr/bin/python3 bench/pareto/run_pareto.py sandbox`  ", header(), "",
+         "Scale quick (300 m box), 2 MPI ranks; every run starts from the same bonded layer and "
+         "changes only the shortening stage: wall speed `vwall` (m/s), time step fraction "
+         "`dtfracl`, damping `dampl`; the skin (Rmin units) and the rank count also change the "
+         "preparation's round-off. Reference: vwall %g m/s, dtfrac %g (the study's wall speed). "
+         "Errors against it: `err_counts` = sum |n - n_ref| / sum n_ref of the breaks per 2%% "
+         "of shortening; `err_front_m` = rms difference of the median distance of new breaks "
+         "from the moving wall, per 2%% interval; `err_dip_deg`, `err_fault_x_m` = mean "
+         "difference of dip and floor position of the reference's faults, each matched to "
+         "the nearest fault of the same vergence (`bondgran-analyze faults`). "
+         "Cost: CPU seconds of the shortening run (loop time x ranks)." % (SB_REF[0], SB_REF[1]), "",
+         md_table(rows, ["vwall", "dtfrac", "damp", "skin", "np", "breaks", "tensile_share", "faults",
+                         "err_counts", "err_front_m", "err_dip_deg", "err_fault_x_m", "cpu_load_s"]),
+         "",
+         "Round-off floor (the default settings on %d rank(s) instead of %d: same sample, "
+         "different order of the sums): counts %.3g, front %.3g m, dip %.3g deg." %
+         (floor["np"], SB_DEFAULT[4], floor["err_counts"], floor["err_front_m"], floor["err_dip_deg"]), ""]
+    if rec:
+        L += ["Cheapest setting within %g x that floor on all three errors: vwall %g m/s, dtfrac %g, "
+              "damping %g, skin %g (%.3g CPU s, %.3g of the reference's)." %
+              (SB_FLOOR_FACTOR, rec["vwall"], rec["dtfrac"], rec["damp"], rec["skin"], rec["cpu_load_s"],
+               rec["cpu_load_s"] / rows[0]["cpu_load_s"]), ""]
+    L += ["Plot: `pareto_sandbox.png`.", ""]
+    open(path, "w").write("\n".join(L))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("what", nargs="?", default="all", choices=["triaxial", "sandbox", "all"])
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--work", default=os.path.join(ROOT, "build", "bench-pareto"))
+    a = ap.parse_args()
+    os.makedirs(RES, exist_ok=True)
+    if a.what in ("triaxial", "all"):
+        rows = triaxial(a.work, a.jobs)
+        write_csv(os.path.join(RES, "pareto_triaxial.csv"), rows)
+        mean = tri_means(rows)
+        write_csv(os.path.join(RES, "pareto_triaxial_mean.csv"), mean)
+        m15 = [m for m in mean if m["pconf"] == TRI_PCONF]
+        plot(os.path.join(RES, "pareto_triaxial.png"), m15,
+             [("err_E", "|E - E_ref| / E_ref"), ("err_q", "|q_peak - q_ref| / q_ref")],
+             lambda r: "dt%g er%g d%g sk%g%s" % (r["dtfrac"], r["erate"], r["damp"], r["skin"],
+                                                 "" if r["np"] == 1 else " np%d" % r["np"]),
+             "Triaxial (test scale, sigma3 = %g MPa, mean of %d samples): run time against error"
+             % (TRI_PCONF, len(TRI_SEEDS)))
+        rec = tri_recommend(mean)
+        write_md_triaxial(os.path.join(RES, "pareto_triaxial.md"), mean, rec)
+        print("triaxial: %d runs -> bench/results/pareto_triaxial*.csv, .md, .png" % len(rows))
+    if a.what in ("sandbox", "all"):
+        rows = sandbox(a.work)
+        write_csv(os.path.join(RES, "pareto_sandbox.csv"), rows)
+        plot(os.path.join(RES, "pareto_sandbox.png"), rows,
+             [("err_counts", "fracture counts per 2% shortening, L1 rel."),
+              ("err_front_m", "deformation front position, rms (m)"),
+              ("err_dip_deg", "fault dip, mean abs. difference (deg)")],
+             lambda r: "v%g dt%g d%g sk%g%s" % (r["vwall"], r["dtfrac"], r["damp"], r["skin"],
+                                                "" if r["np"] == 2 else " np%d" % r["np"]),
+             "Sandbox (quick scale): run time against error")
+        write_md_sandbox(os.path.join(RES, "pareto_sandbox.md"), rows)
+        print("sandbox: %d runs -> bench/results/pareto_sandbox.csv, .md, .png" % len(rows))
+
+
+if __name__ == "__main__":
+    main()
