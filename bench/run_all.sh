@@ -20,4 +20,6 @@ else
   echo "== bench/bpm skipped: needs the LAMMPS 4Feb2025 build of tests/modern-lammps.sh --lammps-only"
 fi
 run bash bench/mpi/run_mpi.sh quick
+run /usr/bin/python3 bench/pareto/run_pareto.py all
+run bash bench/paper/run_paper.sh
 run /usr/bin/python3 bench/summarize.py

@@ -23,6 +23,15 @@ HEADLINES = [
     ("analysis.csv", "text_parse_rate_stream", "analysis_text_parse_rate"),
     ("mpi.csv", "sandbox_quick_mpi_speedup_2ranks", "sandbox_quick_mpi_speedup_2ranks"),
     ("mpi.csv", "sandbox_quick_wall_np2", "sandbox_quick_wall_np2"),
+    ("paper.csv", "sandbox_paper_wall_total", "sandbox_paper_wall_total_2ranks"),
+    ("paper.csv", "sandbox_paper_wall_shortening", "sandbox_paper_wall_shortening_2ranks"),
+    ("pareto.csv", "pareto_triaxial_recommended_err_E", "pareto_triaxial_default_err_E"),
+    ("pareto.csv", "pareto_triaxial_recommended_err_qpeak", "pareto_triaxial_default_err_qpeak"),
+    ("pareto.csv", "pareto_triaxial_recommended_cost_vs_baseline", "pareto_triaxial_default_cost_vs_baseline"),
+    ("pareto.csv", "pareto_triaxial_roundoff_floor_err_E", "pareto_triaxial_roundoff_floor_err_E"),
+    ("pareto.csv", "pareto_sandbox_recommended_err_counts", "pareto_sandbox_default_err_counts"),
+    ("pareto.csv", "pareto_sandbox_recommended_err_dip", "pareto_sandbox_default_err_dip"),
+    ("pareto.csv", "pareto_sandbox_roundoff_floor_err_counts", "pareto_sandbox_roundoff_floor_err_counts"),
 ]
 
 

@@ -52,7 +52,8 @@ MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
           "OMP_NUM_THREADS": "1"}
 
 # ----------------------------------------------------------------- the runs
-# triaxial: (dtfracl, erate, dampl, skin, np); default 0.15, 0.01, 0.2, 0.2
+# triaxial: (dtfracl, erate, dampl, skin, np); baseline = the first calibration's
+# settings 0.15, 0.01, 0.2, 0.2 (the deck's defaults before this study)
 TRI_DEFAULT = (0.15, 0.01, 0.2, 0.2, 1)
 TRI_REF = (0.05, 0.0025, 0.2, 0.2, 1)
 TRI_RUNS = [TRI_REF, TRI_DEFAULT,
@@ -79,13 +80,12 @@ TRI_TOL = 0.01
 # sandbox: (vwall, dtfracl, dampl, skin, np); default 5, 0.2, 0.2, 0.2, 2
 SB_DEFAULT = (5.0, 0.2, 0.2, 0.2, 2)
 SB_REF = (1.0, 0.2, 0.2, 0.2, 2)
-SB_RUNS = [SB_REF, SB_DEFAULT,
-           (2.5, 0.2, 0.2, 0.2, 2), (10.0, 0.2, 0.2, 0.2, 2),
-           (5.0, 0.1, 0.2, 0.2, 2), (5.0, 0.4, 0.2, 0.2, 2), (5.0, 0.7, 0.2, 0.2, 2),
-           (2.5, 0.4, 0.2, 0.2, 2), (1.0, 0.4, 0.2, 0.2, 2),
-           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2),
-           (5.0, 0.2, 0.2, 0.1, 2), (5.0, 0.2, 0.2, 0.5, 2),
-           (5.0, 0.2, 0.2, 0.2, 1)]      # round-off floor: same settings, 1 rank
+# (in order of importance: the runs go one after the other)
+SB_RUNS = [SB_REF, (1.0, 0.4, 0.2, 0.2, 2), SB_DEFAULT, (5.0, 0.4, 0.2, 0.2, 2),
+           (5.0, 0.2, 0.2, 0.2, 1),      # round-off floor: same settings, 1 rank
+           (2.5, 0.2, 0.2, 0.2, 2), (10.0, 0.2, 0.2, 0.2, 2), (5.0, 0.7, 0.2, 0.2, 2),
+           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2), (5.0, 0.2, 0.2, 0.5, 2),
+           (5.0, 0.1, 0.2, 0.2, 2)]
 SB_FLOOR_FACTOR = 1.5
 
 
@@ -201,7 +201,7 @@ def tri_means(rows):
         m = dict(pconf=k[0], dtfrac=k[1], erate=k[2], damp=k[3], skin=k[4], np=k[5])
         for f in ("E_GPa", "q_peak_MPa", "err_E", "err_q", "cpu_load_s", "wall_s"):
             m[f] = float(np.mean([r[f] for r in sel]))
-        m["err_max"] = max(m["err_E"], m["err_q"])
+        m["err_max"] = max(m["err_E"], m["err_q"]) if np.isfinite(m["err_E"]) else float("nan")
         m["sample_spread_E"] = float(np.std([r["E_GPa"] for r in sel]) / np.mean([r["E_GPa"] for r in sel]))
         out.append(m)
     return out
@@ -214,7 +214,8 @@ def tri_recommend(mean):
         if c[4] != 1:
             continue
         ms = [m for m in mean if (m["dtfrac"], m["erate"], m["damp"], m["skin"], m["np"]) == c]
-        if len(ms) < 2 or max(m["err_max"] for m in ms) > TRI_TOL:
+        # a nan error (E not measurable: too few points in the fit window) fails
+        if len(ms) < 2 or not all(m["err_max"] <= TRI_TOL for m in ms):
             continue
         cost = sum(m["cpu_load_s"] for m in ms)
         if best is None or cost < best[1]:
@@ -277,7 +278,12 @@ def fault_error(run, ref):
     return float(np.mean(ddip)), float(np.mean(dx))
 
 
-def sandbox(work):
+def is_done(d, marker):
+    log = os.path.join(d, "log.lammps")
+    return os.path.exists(os.path.join(d, "wall.txt")) and os.path.exists(log) and marker in open(log).read()
+
+
+def sandbox(work, only_done=False):
     deck = os.path.join(ROOT, "inputs", "sandbox", "in.sandbox")
     L = 300.0
     jobs = []
@@ -287,11 +293,14 @@ def sandbox(work):
         jobs.append((c[4], (lambda d=d, var=var, n=c[4]:
                             run_lammps(d, deck, n, var, "BONDGRAN-SANDBOX: done"))))
     # all sequential: 2-rank runs use both cores; the 1-rank floor run too
-    for _, f in jobs:
-        f()
+    if not only_done:
+        for _, f in jobs:
+            f()
     met = {}
     for c in SB_RUNS:
         d = os.path.join(work, "sandbox", sb_name(c))
+        if only_done and not is_done(d, "BONDGRAN-SANDBOX: done"):
+            continue
         analyse_sandbox(d)
         m = sandbox_metrics(d, c[0], L)
         m["cpu"] = loop_cpu(os.path.join(d, "log.lammps"), "BONDGRAN-SANDBOX: shortening starts")
@@ -299,10 +308,12 @@ def sandbox(work):
         met[c] = m
     rows = []
     for c in SB_RUNS:
+        if c not in met:
+            continue
         m = met[c]
         # the other-rank-count run is compared with the same settings on the
         # default rank count: the round-off floor
-        ref = met[SB_REF] if c[4] == SB_DEFAULT[4] else met[SB_DEFAULT]
+        ref = met[SB_REF] if c[4] == SB_DEFAULT[4] else met.get(SB_DEFAULT, met[SB_REF])
         ec = float(np.sum(np.abs(m["counts"] - ref["counts"])) / np.sum(ref["counts"]))
         ok = np.isfinite(m["front"]) & np.isfinite(ref["front"])
         ef = float(np.sqrt(np.mean((m["front"][ok] - ref["front"][ok]) ** 2)))
@@ -333,23 +344,28 @@ def pareto_front(cost, err):
     return front
 
 
-def plot(path, rows, errkeys, label, title):
+def plot(path, rows, errkeys, label, title, default_np):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(errkeys), figsize=(5.5 * len(errkeys), 4.5))
     axes = np.atleast_1d(axes)
+    allrows = rows
     for ax, (key, name) in zip(axes, errkeys):
+        rows = allrows
+        # the reference (error 0 by definition) is drawn as a vertical line
+        ax.axvline(rows[0]["cpu_load_s"], color="0.5", ls=":", lw=0.8, label="reference run")
+        rows = rows[1:]
         cost = np.array([r["cpu_load_s"] for r in rows])
         err = np.array([r[key] for r in rows])
         for i, r in enumerate(rows):
-            ax.scatter(cost[i], max(err[i], 1e-4), s=18, color="C0" if r["np"] == rows[1]["np"] else "C3")
+            ax.scatter(cost[i], max(err[i], 1e-4), s=18, color="C0" if r["np"] == default_np else "C3")
             ax.annotate(label(r), (cost[i], max(err[i], 1e-4)), fontsize=6, xytext=(3, 2),
                         textcoords="offset points")
         fin = np.isfinite(err)
         fr = [i for i in pareto_front(np.where(fin, cost, np.inf), np.where(fin, err, np.inf)) if fin[i]]
         ax.plot(cost[fr], np.maximum(err[fr], 1e-4), "-", color="C1", label="Pareto front")
-        floor = [r[key] for r in rows if r["np"] != rows[1]["np"]]
+        floor = [r[key] for r in rows if r["np"] != default_np]
         if floor and np.isfinite(np.mean(floor)):
             ax.axhline(max(np.mean(floor), 1e-4), color="C3", ls="--", lw=0.8,
                        label="round-off floor (other rank count)")
@@ -377,6 +393,21 @@ def header():
     return "%s UTC, commit %s, %d cores, load %s" % (
         time.strftime("%Y-%m-%d %H:%M", time.gmtime()), commit, os.cpu_count() or 1,
         " ".join(open("/proc/loadavg").read().split()[:3]))
+
+
+def update_headlines(rows):
+    """Merge rows (metric, value, unit, target) into bench/results/pareto.csv."""
+    path = os.path.join(RES, "pareto.csv")
+    old = {}
+    if os.path.exists(path):
+        with open(path) as f:
+            old = {r["metric"]: r for r in csv.DictReader(f)}
+    for m, v, u, t, cmd in rows:
+        old[m] = dict(metric=m, value="%.4g" % v, unit=u, target=t, command=cmd)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["metric", "value", "unit", "target", "command"])
+        w.writeheader()
+        w.writerows(old.values())
 
 
 def write_md_triaxial(path, mean, rec):
@@ -417,7 +448,10 @@ def write_md_triaxial(path, mean, rec):
 def sb_recommend(rows):
     """Cheapest setting whose three errors are all within SB_FLOOR_FACTOR x the
     round-off floor (the same settings on another rank count)."""
-    floor = [r for r in rows if r["np"] != SB_DEFAULT[4]][0]
+    fl = [r for r in rows if r["np"] != SB_DEFAULT[4]]
+    if not fl:
+        return None, None
+    floor = fl[0]
     keys = ("err_counts", "err_front_m", "err_dip_deg")
     ok = []
     for r in rows:
@@ -430,6 +464,8 @@ def sb_recommend(rows):
 
 def write_md_sandbox(path, rows):
     floor, rec = sb_recommend(rows)
+    if floor is None:
+        floor = {k: float("nan") for k in ("np", "err_counts", "err_front_m", "err_dip_deg")}
     L = ["# Run time against error: sandbox", "",
          "`/usr/bin/python3 bench/pareto/run_pareto.py sandbox`  ", header(), "",
          "Scale quick (300 m box), 2 MPI ranks; every run starts from the same bonded layer and "
@@ -462,6 +498,8 @@ def main():
     ap.add_argument("what", nargs="?", default="all", choices=["triaxial", "sandbox", "all"])
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "bench-pareto"))
+    ap.add_argument("--only-done", action="store_true",
+                    help="sandbox: analyse the finished runs only, start none")
     a = ap.parse_args()
     os.makedirs(RES, exist_ok=True)
     if a.what in ("triaxial", "all"):
@@ -475,12 +513,25 @@ def main():
              lambda r: "dt%g er%g d%g sk%g%s" % (r["dtfrac"], r["erate"], r["damp"], r["skin"],
                                                  "" if r["np"] == 1 else " np%d" % r["np"]),
              "Triaxial (test scale, sigma3 = %g MPa, mean of %d samples): run time against error"
-             % (TRI_PCONF, len(TRI_SEEDS)))
+             % (TRI_PCONF, len(TRI_SEEDS)), TRI_DEFAULT[4])
         rec = tri_recommend(mean)
         write_md_triaxial(os.path.join(RES, "pareto_triaxial.md"), mean, rec)
+        if rec:
+            c, cost, ms = rec
+            base = sum(m["cpu_load_s"] for m in mean if
+                       (m["dtfrac"], m["erate"], m["damp"], m["skin"], m["np"]) == TRI_DEFAULT)
+            cmd = "bench/pareto/run_pareto.py triaxial"
+            update_headlines([
+                ("pareto_triaxial_recommended_dtfrac", c[0], "x estimate", "", cmd),
+                ("pareto_triaxial_recommended_erate", c[1], "1/s", "", cmd),
+                ("pareto_triaxial_recommended_err_E", max(m["err_E"] for m in ms), "relative", "<=0.01", cmd),
+                ("pareto_triaxial_recommended_err_qpeak", max(m["err_q"] for m in ms), "relative", "<=0.01", cmd),
+                ("pareto_triaxial_recommended_cost_vs_baseline", cost / base, "ratio", "", cmd),
+                ("pareto_triaxial_roundoff_floor_err_E",
+                 float(np.mean([m["err_E"] for m in mean if m["np"] != 1])), "relative", "", cmd)])
         print("triaxial: %d runs -> bench/results/pareto_triaxial*.csv, .md, .png" % len(rows))
     if a.what in ("sandbox", "all"):
-        rows = sandbox(a.work)
+        rows = sandbox(a.work, a.only_done)
         write_csv(os.path.join(RES, "pareto_sandbox.csv"), rows)
         plot(os.path.join(RES, "pareto_sandbox.png"), rows,
              [("err_counts", "fracture counts per 2% shortening, L1 rel."),
@@ -488,8 +539,20 @@ def main():
               ("err_dip_deg", "fault dip, mean abs. difference (deg)")],
              lambda r: "v%g dt%g d%g sk%g%s" % (r["vwall"], r["dtfrac"], r["damp"], r["skin"],
                                                 "" if r["np"] == 2 else " np%d" % r["np"]),
-             "Sandbox (quick scale): run time against error")
+             "Sandbox (quick scale): run time against error", SB_DEFAULT[4])
         write_md_sandbox(os.path.join(RES, "pareto_sandbox.md"), rows)
+        floor, rec = sb_recommend(rows)
+        cmd = "bench/pareto/run_pareto.py sandbox"
+        if floor is not None:
+            update_headlines([("pareto_sandbox_roundoff_floor_err_counts", floor["err_counts"], "relative", "", cmd),
+                              ("pareto_sandbox_roundoff_floor_err_dip", floor["err_dip_deg"], "deg", "", cmd)])
+        if rec:
+            update_headlines([("pareto_sandbox_recommended_vwall", rec["vwall"], "m/s", "", cmd),
+                              ("pareto_sandbox_recommended_dtfrac", rec["dtfrac"], "x estimate", "", cmd),
+                              ("pareto_sandbox_recommended_err_counts", rec["err_counts"], "relative", "", cmd),
+                              ("pareto_sandbox_recommended_err_dip", rec["err_dip_deg"], "deg", "", cmd),
+                              ("pareto_sandbox_recommended_cost_vs_reference",
+                               rec["cpu_load_s"] / rows[0]["cpu_load_s"], "ratio", "", cmd)])
         print("sandbox: %d runs -> bench/results/pareto_sandbox.csv, .md, .png" % len(rows))
 
 
