@@ -13,8 +13,10 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-LMP = os.path.join(ROOT, "build", "lmp_bondgran")
-WORK = os.path.join(ROOT, "build", "bench-pair")
+# BONDGRAN_BUILD: the build directory whose lmp_bondgran runs (default build/)
+BUILD = os.path.abspath(os.environ.get("BONDGRAN_BUILD") or os.path.join(ROOT, "build"))
+LMP = os.path.join(BUILD, "lmp_bondgran")
+WORK = os.path.join(BUILD, "bench-pair")
 N = int(os.environ.get("BENCH_N", "20000"))
 STEPS = int(os.environ.get("BENCH_STEPS", "2000"))
 REPEATS = int(os.environ.get("BENCH_REPEATS", "3"))

@@ -5,7 +5,8 @@
 # second Verlet::setup), inclusive of everything compute() calls. Repeatable on
 # a shared machine, unlike wall times.
 #   bench/pair/callgrind_pair.sh [N] [STEPS]     (default 5000 atoms, 400 steps)
-# Environment: BONDGRAN_BUILD (default build/), the build whose lmp_bondgran runs.
+# Environment: BONDGRAN_BUILD (default build/), the build whose lmp_bondgran runs;
+# STYLES (default "hooke bondgran"), LOADS (default "rest load").
 # SPDX-License-Identifier: GPL-2.0-only
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -22,8 +23,8 @@ if [ ! -f "$RESTART" ]; then
   mv packing.restart "$RESTART"
 fi
 printf "%-6s %-10s %16s\n" load style "Ir(compute)"
-for load in rest load; do
-  for style in hooke bondgran; do
+for load in ${LOADS:-rest load}; do
+  for style in ${STYLES:-hooke bondgran}; do
     case $style in
       hooke) fn='LAMMPS_NS::PairGranHookeHistory::compute(int, int)' ;;
       bondgran) fn='LAMMPS_NS::PairBondgran::compute(int, int)' ;;
