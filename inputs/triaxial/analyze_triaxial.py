@@ -88,7 +88,17 @@ def main():
             ipk = int(np.argmax(r["q"]))
             E, nfit = young(r)
             err = np.maximum(np.abs(r["sxx"] - meta["pconf"]), np.abs(r["syy"] - meta["pconf"])) / meta["pconf"]
-            rows.append(dict(p=meta["pconf"], N=meta["N"], seed=meta["seed"], erate=meta["erate"],
+            # bonds per sphere at creation, from the run's log
+            Z = float("nan")
+            logp = os.path.join(os.path.dirname(files[len(rows)]), "log.lammps")
+            if os.path.exists(logp):
+                mb = re.search(r"bondgran/create: (\d+) bonds created", open(logp).read())
+                if mb:
+                    Z = 2.0 * int(mb.group(1)) / meta["N"]
+            k70 = int(np.argmax(r["q"] >= 0.7 * r["q"][ipk]))
+            b70 = int(r["nt"][k70] + r["ns"][k70])
+            rows.append(dict(b70=b70, t70=(r["nt"][k70] / b70) if b70 else 0.0,
+                             p=meta["pconf"], N=meta["N"], Z=Z, seed=meta["seed"], erate=meta["erate"],
                              E=E, nfit=nfit, qpk=r["q"][ipk], s1pk=r["s1"][ipk], s3pk=s3[ipk],
                              epk=r["eps1"][ipk], nt=int(r["nt"][ipk]), ns=int(r["ns"][ipk]),
                              ntf=int(r["nt"][-1]), nsf=int(r["ns"][-1]), efinal=r["eps1"][-1],
@@ -167,9 +177,11 @@ def main():
                  f"{fit2[2]:.1f} deg, cohesion {fit2[3]:.2f} MPa (rms {fit2[4]:.2f} MPa).")
     L.append("")
     L.append("## How far from the study, and why\n")
+    zs = [w["Z"] for w in rows if np.isfinite(w["Z"])]
+    zlo, zhi = (min(zs), max(zs)) if zs else (float("nan"), float("nan"))
     L.append(f"- **Young's modulus: {Emean:.2f} GPa against 15.34 GPa, {Emean / STUDY['E_GPa']:.2f} of it.** "
              f"Ours is {Emean / 5.0:.2f} x the particles' Eeq = 5 GPa. With the stated law (kn = 2 Eeq Ra Rb/(Ra+Rb), "
-             "i.e. Eeq R for equal radii, ks = kn/3) and gamma_int = 1.01 (7-8 bonds per sphere) a "
+             f"i.e. Eeq R for equal radii, ks = kn/3) and gamma_int = 1.01 ({zlo:.1f}-{zhi:.1f} bonds per sphere, measured) a "
              "bonded packing is softer than its particles. The affine (Voigt) estimate, an upper "
              "bound: K = (Nc/V) <kn d^2>/9, G = (Nc/V) <kn d^2> (2 + 3 ks/kn)/30 with d = Ra + Rb, "
              "Nc/V = Z phi / (2 <4/3 pi R^3>) = 1.19 bonds per m3 for Z = 7.5, phi = 0.62, radii "
@@ -183,7 +195,7 @@ def main():
              "at that confinement: denser, more bonds per sphere.")
     L.append(f"- **Friction angle: {phi:.1f} deg (all pressures)"
              + (f", {fit2[2]:.1f} deg without the unpeaked run" if fit2 is not None else "")
-             + " against 28.06 deg**: within 2 deg. The macro friction comes mostly from the "
+             + f" against 28.06 deg**: within {max(abs(phi - STUDY['phi_deg']), abs(fit2[2] - STUDY['phi_deg']) if fit2 is not None else 0.0):.1f} deg. The macro friction comes mostly from the "
              "contact friction (18 deg) plus interlocking, so it is the least sensitive to the "
              "lost parameters.")
     L.append(f"- **Cohesion: {c:.2f} MPa"
@@ -191,11 +203,16 @@ def main():
              + " against 0.5 MPa.** The intercept of a straight envelope fitted over 5-75 MPa is "
              "the most uncertain number of the calibration: a 1 MPa change of one peak moves it by "
              "about as much as the whole difference. The bonds' own cohesion is 5 MPa; the macro "
-             "cohesion is an order of magnitude lower because bonds fail progressively "
-             "(tensile first, see the break counts), as in the study.")
+             "cohesion is an order of magnitude lower because bonds fail progressively, "
+             "long before the peak: when q first reaches 70% of its peak, "
+             + ", ".join(f"{w['b70']} bonds have broken at {w['p']:g} MPa ({w['t70']:.0%} tensile)" for w in rows)
+             + ". Tensile ruptures dominate only at the lowest confinement; the higher the "
+             "confinement, the more the failure is shear.")
     L.append("- Setup differences that also matter: periodic cell instead of walls (no wall "
              "friction or boundary layer), "
-             f"{rows[0]['N']} spheres instead of 10,000 (scale `{a.scale}`), frictionless "
+             + (f"{rows[0]['N']} spheres instead of 10,000 (scale `{a.scale}`), " if a.scale != "full" else
+                f"about 10,000 spheres as in the study ({min(w['N'] for w in rows)}-{max(w['N'] for w in rows)}), ")
+             + "frictionless "
              "compaction (the study's compaction procedure is not described), radii [0.5, 1] m "
              "(the study's lost).\n")
     L.append("## Per pressure\n")

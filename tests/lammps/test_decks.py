@@ -5,7 +5,7 @@ spheres, a few thousand steps) asserting physics:
   - triaxial: the lateral servo holds sigma_3 within 1% during loading; no bond
     breaks before the axial loading starts (bar the isotropic re-loading after
     bonding, at most 1% of the bonds) and none in the early elastic part; the
-    elastic slope of a 400-sphere sample agrees with the 2,000-sphere value
+    elastic slope of a 400-sphere sample agrees with the 10,000-sphere value
     within a tolerance derived from the seed-to-seed spread of small samples;
   - sandbox: the left wall moves at the commanded speed and pushes the layer
     (leftmost sphere stays in contact), no sphere leaves the box or sinks into
@@ -28,7 +28,7 @@ SANDBOX = os.path.join(SRC, "inputs", "sandbox", "in.sandbox")
 
 # Elastic slope dq/deps1 over eps1 in [0, 0.002] at sigma_3 = 15 MPa.
 # Large-sample value: fitted, with the same window, to the committed curve of
-# the 2,000-sphere calibration sample at 15 MPa (inputs/triaxial/results/curves.csv).
+# the 10,000-sphere calibration sample at 15 MPa (inputs/triaxial/results/curves.csv).
 CURVES = os.path.join(SRC, "inputs", "triaxial", "results", "curves.csv")
 
 
@@ -41,12 +41,13 @@ def large_sample_slope(pconf=15.0, emax=0.002):
 
 # Seed-to-seed spread of 400-sphere samples (six seeds 11..66, same fit), in
 # MPa: standard deviation measured while writing this test (mean 1513, values
-# 1481-1604). A single small
-# sample should lie within 3 sigma of the large-sample value (3 sigma: a 0.3%
-# false-failure rate for a normal spread); the large sample's own scatter
-# (sigma/sqrt(5) for 5x more spheres) is added in quadrature.
+# 1481-1604; bench/pareto finds the same 4% for three other seeds). A single
+# small sample should lie within 3 sigma of the large-sample value (3 sigma: a
+# 0.3% false-failure rate for a normal spread); the large sample's own scatter
+# (sigma/sqrt(25) for the 25x more spheres of the committed full-scale
+# calibration) is added in quadrature.
 E_SMALL_SD = 48.0
-E_TOL = 3.0 * float(np.hypot(E_SMALL_SD, E_SMALL_SD / np.sqrt(5.0)))
+E_TOL = 3.0 * float(np.hypot(E_SMALL_SD, E_SMALL_SD / np.sqrt(25.0)))
 
 
 def deck_text(path):
