@@ -61,7 +61,8 @@ def main():
               f"ns/atom-step, ratio {b/h:.3f}")
     out = os.path.join(ROOT, "bench", "results")
     os.makedirs(out, exist_ok=True)
-    cmd = f"BENCH_N={N} BENCH_STEPS={STEPS} bench/pair/bench_pair.py"
+    cmd = f"BENCH_N={N} BENCH_STEPS={STEPS} " + (f"BENCH_REPEATS={REPEATS} " if REPEATS != 3 else "") + \
+        "bench/pair/bench_pair.py"
     with open(os.path.join(out, "pair.csv"), "w") as f:
         f.write("metric,value,unit,target,command\n")
         for load, b, h, r in rows:
