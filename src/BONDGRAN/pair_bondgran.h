@@ -103,7 +103,8 @@ class PairBondgran : public Pair {
   class FixDummy *fix_dummy;
 
   void allocate();
-  template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void eval(int eflag, bool track_dt, double &dtmin2);
+  template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
+  void eval(int eflag, bool track_dt, double &dtmin2);
   template <typename F> void for_each_bond(F f) const;
   bigint count_intact_local() const;
   void check_bond_count();
