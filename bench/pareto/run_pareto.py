@@ -64,6 +64,8 @@ TRI_RUNS = [TRI_REF, TRI_DEFAULT,
             (0.15, 0.01, 0.1, 0.2, 1), (0.15, 0.01, 0.4, 0.2, 1), (0.15, 0.01, 0.7, 0.2, 1),
             (0.15, 0.01, 0.2, 0.1, 1), (0.15, 0.01, 0.2, 0.4, 1), (0.15, 0.01, 0.2, 0.8, 1),
             (0.15, 0.01, 0.2, 0.2, 2)]   # round-off floor: same settings, 2 ranks
+TRI_PREP_DTFRAC = 0.15                   # time step fraction of the preparation
+TRI_NOUT = 100                           # output interval of the loading [steps]
 TRI_SEEDS = (2293, 7411, 9127)           # three samples of the test scale (~400 spheres)
 TRI_PCONF = 15
 # the lowest pressure has the largest inertial number (I ~ erate sqrt(rho/p)):
@@ -87,6 +89,7 @@ SB_RUNS = [SB_REF, (1.0, 0.4, 0.2, 0.2, 2), SB_DEFAULT, (5.0, 0.4, 0.2, 0.2, 2),
            (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2), (5.0, 0.2, 0.2, 0.5, 2),
            (5.0, 0.1, 0.2, 0.2, 2)]
 SB_FLOOR_FACTOR = 1.5
+SB_PREP_DTFRAC = 0.2                     # time step fraction of the preparation
 
 
 def tri_name(c, seed, pconf=TRI_PCONF):
@@ -157,8 +160,12 @@ def triaxial(work, slots):
         for seed in TRI_SEEDS:
             for c in runs:
                 d = os.path.join(work, "triaxial", tri_name(c, seed, pconf))
-                var = dict(scale="test", pconf=pconf, seed=seed, dtfracl=c[0], erate=c[1],
-                           dampl=c[2], skin=c[3], out="triax")
+                # the preparation (compaction, bonding) at the baseline time step, the
+                # output interval of the runs recorded here (the deck's defaults have
+                # since moved to this study's choices)
+                var = dict(scale="test", pconf=pconf, seed=seed, dtfrac=TRI_PREP_DTFRAC,
+                           nout=TRI_NOUT, dtfracl=c[0], erate=c[1], dampl=c[2], skin=c[3],
+                           out="triax")
                 jobs.append((c[4], (lambda d=d, var=var, n=c[4]:
                                     run_lammps(d, deck, n, var, "BONDGRAN-TRIAX: done"))))
     pool_run(jobs, slots)
@@ -230,6 +237,7 @@ def read_fractures(path):
 
 
 def sandbox_metrics(d, vwall, L):
+    """Fracture counts and front per 2% of shortening, persistent faults."""
     hist = np.loadtxt(os.path.join(d, "sandbox.txt"), comments="#", ndmin=2)
     t0 = hist[0, 1]
     fr = read_fractures(os.path.join(d, "fractures.txt"))
@@ -245,7 +253,10 @@ def sandbox_metrics(d, vwall, L):
     if os.path.exists(fs):
         with open(fs) as f:
             for r in csv.DictReader(f):
-                faults.append((float(r["x_floor"]), float(r["dip_deg"]), int(r["dip_dir"])))
+                # persistent faults only: active in 3 or more intervals, rooted on the
+                # floor inside the box (the tool also reports short-lived segments)
+                if int(r["n_active"]) >= 3 and 0.0 < float(r["x_floor"]) < L:
+                    faults.append((float(r["x_floor"]), float(r["dip_deg"]), int(r["dip_dir"])))
     return dict(counts=counts, front=front, tensile=float(np.mean(fr[:, 1] == 1)),
                 n=len(fr), faults=faults)
 
@@ -289,7 +300,9 @@ def sandbox(work, only_done=False):
     jobs = []
     for c in SB_RUNS:
         d = os.path.join(work, "sandbox", sb_name(c))
-        var = dict(scale="quick", vwall=c[0], dtfracl=c[1], dampl=c[2], skin=c[3], out=".")
+        # the preparation (settling, bonding) at the baseline time step
+        var = dict(scale="quick", vwall=c[0], dtfrac=SB_PREP_DTFRAC, dtfracl=c[1], dampl=c[2],
+                   skin=c[3], out=".")
         jobs.append((c[4], (lambda d=d, var=var, n=c[4]:
                             run_lammps(d, deck, n, var, "BONDGRAN-SANDBOX: done"))))
     # all sequential: 2-rank runs use both cores; the 1-rank floor run too
@@ -465,7 +478,8 @@ def sb_recommend(rows):
 def write_md_sandbox(path, rows):
     floor, rec = sb_recommend(rows)
     if floor is None:
-        floor = {k: float("nan") for k in ("np", "err_counts", "err_front_m", "err_dip_deg")}
+        floor = {k: float("nan") for k in ("err_counts", "err_front_m", "err_dip_deg")}
+        floor["np"] = 1
     L = ["# Run time against error: sandbox", "",
          "`/usr/bin/python3 bench/pareto/run_pareto.py sandbox`  ", header(), "",
          "Scale quick (300 m box), 2 MPI ranks; every run starts from the same bonded layer and "
@@ -476,7 +490,8 @@ def write_md_sandbox(path, rows):
          "of shortening; `err_front_m` = rms difference of the median distance of new breaks "
          "from the moving wall, per 2%% interval; `err_dip_deg`, `err_fault_x_m` = mean "
          "difference of dip and floor position of the reference's faults, each matched to "
-         "the nearest fault of the same vergence (`bondgran-analyze faults`). "
+         "the nearest fault of the same vergence (`bondgran-analyze faults`; persistent faults "
+         "only: active in 3 or more dump intervals, rooted inside the box). "
          "Cost: CPU seconds of the shortening run (loop time x ranks)." % (SB_REF[0], SB_REF[1]), "",
          md_table(rows, ["vwall", "dtfrac", "damp", "skin", "np", "breaks", "tensile_share", "faults",
                          "err_counts", "err_front_m", "err_dip_deg", "err_fault_x_m", "cpu_load_s"]),

@@ -31,8 +31,11 @@ using namespace LAMMPS_NS;
 using namespace BondGran;
 
 static constexpr double DEG2RAD = BondGran::PI / 180.0;
-// warn when the time step exceeds this fraction of min sqrt(m_eff/kn)
-static constexpr double DT_SAFE_FRACTION = 0.2;
+// warn when the time step exceeds this fraction of min sqrt(m_eff/kn): the
+// damped quasi-static decks lose no accuracy up to 0.4-0.6 of it (their errors
+// stay below 1% or at the round-off floor, bench/pareto); an undamped block
+// at 0.5 keeps its energy within 7% (bench/stability)
+static constexpr double DT_SAFE_FRACTION = 0.5;
 
 /* ---------------------------------------------------------------------- */
 
@@ -695,7 +698,7 @@ void PairBondgran::report_dt()
     error->all(FLERR,
                "Pair bondgran: timestep {:.6g} exceeds the critical time step estimate "
                "min sqrt(m_eff/kn) = {:.6g} ({:.3g} of it): the integration is unstable; use "
-               "at most 0.2 of the estimate",
+               "at most 0.5 of the estimate",
                update->dt, glob, update->dt / glob);
   if (comm->me != 0) return;
   if (glob >= 1.0e300) {

@@ -243,10 +243,17 @@ class CriticalStep(unittest.TestCase):
         got = float(re.search(r"min sqrt\(m_eff/kn\) = ([0-9.eE+-]+)", run.out).group(1))
         self.assertLess(abs(got - expect), 1e-5 * expect)   # printed with 6 digits
         self.assertNotIn("WARNING: Pair bondgran: timestep", run.out)
-        big = deck.replace(f"timestep {DT}", f"timestep {0.5 * expect}")
+        # above the warning fraction (0.5) but below the estimate: a warning
+        big = deck.replace(f"timestep {DT}", f"timestep {0.7 * expect}")
         run2 = bgtest.run_lmp(big, name="dtcrit-warn")
         self.assertEqual(run2.rc, 0, run2.out[-2000:])
         self.assertIn("WARNING: Pair bondgran: timestep", run2.out)
+        # at 0.45 of it (the decks' range): no warning
+        ok = deck.replace(f"timestep {DT}", f"timestep {0.45 * expect}")
+        run4 = bgtest.run_lmp(ok, name="dtcrit-ok")
+        self.assertEqual(run4.rc, 0, run4.out[-2000:])
+        self.assertNotIn("WARNING: Pair bondgran: timestep", run4.out)
+        bgtest.cleanup(run4.cwd)
         # beyond the estimate: refused with a clear error
         over = deck.replace(f"timestep {DT}", f"timestep {1.5 * expect}")
         run3 = bgtest.run_lmp(over, name="dtcrit-err")
