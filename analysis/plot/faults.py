@@ -8,7 +8,8 @@ Writes into DIR:
   faults.<step>.png          the frame's strain map (shear_grid.<step>.csv, cell means,
                              log colour scale) with the faults drawn: solid = active,
                              dashed = inactive, thin = not detected in this frame
-                             (last/next known geometry), labelled with the fault id
+                             (last/next known geometry), labelled with the fault id;
+                             each line is clipped to the material (valid grid cells)
   faults_activity.png        shear share of every fault through the frames
                              (filled markers = active)
   fault_fracture_density.png fracture density against distance from each fault
@@ -42,6 +43,24 @@ def read_grid(path):
     return x0, z0, h, vals, float(meta[5])
 
 
+def clip_to_material(r, x0, z0, h, v):
+    """Part of the fault segment (x0,z0)-(x1,z1) of row r between its first and
+    last point inside a valid grid cell (finite value: inside the material at this
+    step); None when it crosses none (e.g. an old fault where the material is gone)."""
+    t = np.linspace(0.0, 1.0, 201)
+    xs = r["x0"] + (r["x1"] - r["x0"]) * t
+    zs = r["z0"] + (r["z1"] - r["z0"]) * t
+    i = np.floor((xs - x0) / h).astype(int)
+    k = np.floor((zs - z0) / h).astype(int)
+    inside = (i >= 0) & (i < v.shape[1]) & (k >= 0) & (k < v.shape[0])
+    ok = np.zeros_like(inside)
+    ok[inside] = np.isfinite(v[k[inside], i[inside]])
+    if not ok.any():
+        return None
+    a, b = np.flatnonzero(ok)[[0, -1]]
+    return xs[a], zs[a], xs[b], zs[b]
+
+
 def main(argv):
     if len(argv) != 1:
         sys.stderr.write(__doc__)
@@ -72,8 +91,11 @@ def main(argv):
                 c = cmap((int(r["fault"]) - 1) % 10)
                 ls = "-" if r["active"] else "--"
                 lw = 2.2 if r["detected"] else 0.8
-                ax.plot([r["x0"], r["x1"]], [r["z0"], r["z1"]], ls=ls, lw=lw, color=c)
-                ax.annotate("f%d" % r["fault"], (r["x1"], r["z1"]), color=c, fontsize=9,
+                seg = clip_to_material(r, x0, z0, h, v)
+                if seg is None:
+                    continue
+                ax.plot([seg[0], seg[2]], [seg[1], seg[3]], ls=ls, lw=lw, color=c)
+                ax.annotate("f%d" % r["fault"], (seg[2], seg[3]), color=c, fontsize=9,
                             xytext=(2, 2), textcoords="offset points")
         ax.set_title("step %d: faults (solid active, dashed inactive, thin not detected)" % step,
                      fontsize=9)
