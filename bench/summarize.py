@@ -29,8 +29,10 @@ HEADLINES = [
     ("pareto.csv", "pareto_triaxial_recommended_err_qpeak", "pareto_triaxial_default_err_qpeak"),
     ("pareto.csv", "pareto_triaxial_recommended_cost_vs_baseline", "pareto_triaxial_default_cost_vs_baseline"),
     ("pareto.csv", "pareto_triaxial_roundoff_floor_err_E", "pareto_triaxial_roundoff_floor_err_E"),
-    ("pareto.csv", "pareto_sandbox_recommended_err_counts", "pareto_sandbox_default_err_counts"),
-    ("pareto.csv", "pareto_sandbox_recommended_err_dip", "pareto_sandbox_default_err_dip"),
+    ("pareto.csv", "pareto_sandbox_recommended_err_counts", "pareto_sandbox_paper_settings_err_counts"),
+    ("pareto.csv", "pareto_sandbox_recommended_err_dip", "pareto_sandbox_paper_settings_err_dip"),
+    ("pareto.csv", "pareto_sandbox_quick_default_err_counts", "pareto_sandbox_quick_default_err_counts"),
+    ("pareto.csv", "pareto_sandbox_quick_default_err_front", "pareto_sandbox_quick_default_err_front"),
     ("pareto.csv", "pareto_sandbox_roundoff_floor_err_counts", "pareto_sandbox_roundoff_floor_err_counts"),
 ]
 

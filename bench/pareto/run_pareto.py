@@ -86,10 +86,12 @@ SB_REF = (1.0, 0.2, 0.2, 0.2, 2)
 SB_RUNS = [SB_REF, (1.0, 0.4, 0.2, 0.2, 2), SB_DEFAULT, (5.0, 0.4, 0.2, 0.2, 2),
            (5.0, 0.2, 0.2, 0.2, 1),      # round-off floor: same settings, 1 rank
            (2.5, 0.2, 0.2, 0.2, 2), (10.0, 0.2, 0.2, 0.2, 2), (5.0, 0.7, 0.2, 0.2, 2),
-           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2), (5.0, 0.2, 0.2, 0.5, 2),
-           (5.0, 0.1, 0.2, 0.2, 2)]
+           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2), (5.0, 0.1, 0.2, 0.2, 2)]
+# (no skin runs: the neighbour lists take 1.9% of the paper-scale shortening run,
+# bench/results/paper.md, so the skin cannot change the sandbox's cost much)
 SB_FLOOR_FACTOR = 1.5
 SB_PREP_DTFRAC = 0.2                     # time step fraction of the preparation
+SB_QUICK_DEFAULT = (5.0, 0.4, 0.2, 0.2, 2)  # the deck's quick-scale defaults (from this study)
 
 
 def tri_name(c, seed, pconf=TRI_PCONF):
@@ -136,6 +138,19 @@ def loop_cpu(log, after):
         if on and m:
             cpu += float(m.group(1)) * int(m.group(2))
     return cpu
+
+
+def loop_atom_steps(log, after):
+    """Sphere-steps (steps x spheres) of the runs after the first line containing
+    `after`: the cost independent of the machine's load."""
+    n, on = 0, False
+    for line in open(log):
+        if after in line:
+            on = True
+        m = re.match(r"Loop time of \S+ on \d+ procs for (\d+) steps with (\d+) atoms", line)
+        if on and m:
+            n += int(m.group(1)) * int(m.group(2))
+    return n
 
 
 def pool_run(jobs, slots):
@@ -317,6 +332,7 @@ def sandbox(work, only_done=False):
         analyse_sandbox(d)
         m = sandbox_metrics(d, c[0], L)
         m["cpu"] = loop_cpu(os.path.join(d, "log.lammps"), "BONDGRAN-SANDBOX: shortening starts")
+        m["asteps"] = loop_atom_steps(os.path.join(d, "log.lammps"), "BONDGRAN-SANDBOX: shortening starts")
         m["wall"] = float(open(os.path.join(d, "wall.txt")).read())
         met[c] = m
     rows = []
@@ -334,7 +350,7 @@ def sandbox(work, only_done=False):
         rows.append(dict(vwall=c[0], dtfrac=c[1], damp=c[2], skin=c[3], np=c[4], breaks=m["n"],
                          tensile_share=m["tensile"], faults=len(m["faults"]),
                          err_counts=ec, err_front_m=ef, err_dip_deg=edip, err_fault_x_m=ex,
-                         cpu_load_s=m["cpu"], wall_s=m["wall"]))
+                         sphere_steps=float(m["asteps"]), cpu_load_s=m["cpu"], wall_s=m["wall"]))
     return rows
 
 
@@ -357,7 +373,8 @@ def pareto_front(cost, err):
     return front
 
 
-def plot(path, rows, errkeys, label, title, default_np):
+def plot(path, rows, errkeys, label, title, default_np, costkey="cpu_load_s",
+         costlabel="CPU time of the loading stage (s)"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -367,15 +384,16 @@ def plot(path, rows, errkeys, label, title, default_np):
     for ax, (key, name) in zip(axes, errkeys):
         rows = allrows
         # the reference (error 0 by definition) is drawn as a vertical line
-        ax.axvline(rows[0]["cpu_load_s"], color="0.5", ls=":", lw=0.8, label="reference run")
+        ax.axvline(rows[0][costkey], color="0.5", ls=":", lw=0.8, label="reference run")
         rows = rows[1:]
-        cost = np.array([r["cpu_load_s"] for r in rows])
+        cost = np.array([r[costkey] for r in rows])
         err = np.array([r[key] for r in rows])
         for i, r in enumerate(rows):
             ax.scatter(cost[i], max(err[i], 1e-4), s=18, color="C0" if r["np"] == default_np else "C3")
             ax.annotate(label(r), (cost[i], max(err[i], 1e-4)), fontsize=6, xytext=(3, 2),
                         textcoords="offset points")
-        fin = np.isfinite(err)
+        # the front over the runs compared with the reference (not the floor run)
+        fin = np.isfinite(err) & np.array([r["np"] == default_np for r in rows])
         fr = [i for i in pareto_front(np.where(fin, cost, np.inf), np.where(fin, err, np.inf)) if fin[i]]
         ax.plot(cost[fr], np.maximum(err[fr], 1e-4), "-", color="C1", label="Pareto front")
         floor = [r[key] for r in rows if r["np"] != default_np]
@@ -384,7 +402,7 @@ def plot(path, rows, errkeys, label, title, default_np):
                        label="round-off floor (other rank count)")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("CPU time of the loading stage (s)")
+        ax.set_xlabel(costlabel)
         ax.set_ylabel(name)
         ax.legend(fontsize=7)
     fig.suptitle(title)
@@ -472,7 +490,7 @@ def sb_recommend(rows):
             continue
         if all(np.isfinite(r[k]) and r[k] <= SB_FLOOR_FACTOR * floor[k] for k in keys):
             ok.append(r)
-    return floor, (min(ok, key=lambda r: r["cpu_load_s"]) if ok else None)
+    return floor, (min(ok, key=lambda r: r["sphere_steps"]) if ok else None)
 
 
 def write_md_sandbox(path, rows):
@@ -492,18 +510,21 @@ def write_md_sandbox(path, rows):
          "difference of dip and floor position of the reference's faults, each matched to "
          "the nearest fault of the same vergence (`bondgran-analyze faults`; persistent faults "
          "only: active in 3 or more dump intervals, rooted inside the box). "
-         "Cost: CPU seconds of the shortening run (loop time x ranks)." % (SB_REF[0], SB_REF[1]), "",
+         "Cost: sphere-steps of the shortening run (steps x spheres; the run time is about "
+         "0.2 microseconds of CPU per sphere-step on this machine); `cpu_load_s` = loop time x "
+         "ranks as measured, inflated by whatever else ran on the 2 cores at the time." % (SB_REF[0], SB_REF[1]), "",
          md_table(rows, ["vwall", "dtfrac", "damp", "skin", "np", "breaks", "tensile_share", "faults",
-                         "err_counts", "err_front_m", "err_dip_deg", "err_fault_x_m", "cpu_load_s"]),
+                         "err_counts", "err_front_m", "err_dip_deg", "err_fault_x_m", "sphere_steps",
+                         "cpu_load_s"]),
          "",
          "Round-off floor (the default settings on %d rank(s) instead of %d: same sample, "
          "different order of the sums): counts %.3g, front %.3g m, dip %.3g deg." %
          (floor["np"], SB_DEFAULT[4], floor["err_counts"], floor["err_front_m"], floor["err_dip_deg"]), ""]
     if rec:
         L += ["Cheapest setting within %g x that floor on all three errors: vwall %g m/s, dtfrac %g, "
-              "damping %g, skin %g (%.3g CPU s, %.3g of the reference's)." %
-              (SB_FLOOR_FACTOR, rec["vwall"], rec["dtfrac"], rec["damp"], rec["skin"], rec["cpu_load_s"],
-               rec["cpu_load_s"] / rows[0]["cpu_load_s"]), ""]
+              "damping %g, skin %g (%.3g sphere-steps, %.3g of the reference's)." %
+              (SB_FLOOR_FACTOR, rec["vwall"], rec["dtfrac"], rec["damp"], rec["skin"], rec["sphere_steps"],
+               rec["sphere_steps"] / rows[0]["sphere_steps"]), ""]
     L += ["Plot: `pareto_sandbox.png`.", ""]
     open(path, "w").write("\n".join(L))
 
@@ -554,20 +575,27 @@ def main():
               ("err_dip_deg", "fault dip, mean abs. difference (deg)")],
              lambda r: "v%g dt%g d%g sk%g%s" % (r["vwall"], r["dtfrac"], r["damp"], r["skin"],
                                                 "" if r["np"] == 2 else " np%d" % r["np"]),
-             "Sandbox (quick scale): run time against error", SB_DEFAULT[4])
+             "Sandbox (quick scale): run time against error", SB_DEFAULT[4],
+             costkey="sphere_steps", costlabel="sphere-steps of the shortening (about 0.2 us of CPU each)")
         write_md_sandbox(os.path.join(RES, "pareto_sandbox.md"), rows)
         floor, rec = sb_recommend(rows)
         cmd = "bench/pareto/run_pareto.py sandbox"
         if floor is not None:
             update_headlines([("pareto_sandbox_roundoff_floor_err_counts", floor["err_counts"], "relative", "", cmd),
                               ("pareto_sandbox_roundoff_floor_err_dip", floor["err_dip_deg"], "deg", "", cmd)])
+        for r in rows:
+            if (r["vwall"], r["dtfrac"], r["damp"], r["skin"], r["np"]) == SB_QUICK_DEFAULT:
+                update_headlines([("pareto_sandbox_quick_default_err_counts", r["err_counts"], "relative", "", cmd),
+                                  ("pareto_sandbox_quick_default_err_front", r["err_front_m"], "m", "", cmd),
+                                  ("pareto_sandbox_quick_default_cost_vs_reference",
+                                   r["sphere_steps"] / rows[0]["sphere_steps"], "ratio", "", cmd)])
         if rec:
             update_headlines([("pareto_sandbox_recommended_vwall", rec["vwall"], "m/s", "", cmd),
                               ("pareto_sandbox_recommended_dtfrac", rec["dtfrac"], "x estimate", "", cmd),
                               ("pareto_sandbox_recommended_err_counts", rec["err_counts"], "relative", "", cmd),
                               ("pareto_sandbox_recommended_err_dip", rec["err_dip_deg"], "deg", "", cmd),
                               ("pareto_sandbox_recommended_cost_vs_reference",
-                               rec["cpu_load_s"] / rows[0]["cpu_load_s"], "ratio", "", cmd)])
+                               rec["sphere_steps"] / rows[0]["sphere_steps"], "ratio", "", cmd)])
         print("sandbox: %d runs -> bench/results/pareto_sandbox.csv, .md, .png" % len(rows))
 
 

@@ -256,14 +256,14 @@ EXPAND = 0.5
 SQUEEZE = 0.95 / (1.0 + EXPAND) - 1.0
 
 
-def extreme_case(name, p, steps1, steps2, nthermo, np=1):
+def extreme_case(name, p, steps1, steps2, nthermo, np=1, steps3=0):
     est = sd.estimate(name=f"x-{name}-est", **p)
     dt = FRAC * est[0]
     erate = EXPAND / (steps1 * dt)
     erate2 = SQUEEZE / (steps2 * dt)
     t0 = time.time()
     r = sd.run_case(FRAC, steps1, np=np, est=est, name=f"x-{name}", fracture=1,
-                    nthermo=nthermo, erate=erate, erate2=erate2, steps2=steps2, **p)
+                    nthermo=nthermo, erate=erate, erate2=erate2, steps2=steps2, steps3=steps3, **p)
     bad = sd.counter_checks(r, all_broken=True)
     if r.run.rc != 0:
         bad.insert(0, f"rc {r.run.rc}: {r.error}")
@@ -278,7 +278,7 @@ def extreme_case(name, p, steps1, steps2, nthermo, np=1):
     allb = next((s - steps[0] for s, a in zip(steps, f1) if a == est[1]), None) if steps else None
     row = dict(case=name, E=p.get("E"), t=p.get("t"), c=p.get("c"), zeta=p.get("zeta", 0),
                phib=p.get("phib", 18.0), phir=p.get("phir", 10.0), rr=p.get("rr", 1),
-               steps=steps1 + steps2, ranks=np, bonds=est[1], estimate=est[0], dt=dt,
+               steps=steps1 + steps2 + steps3, ranks=np, bonds=est[1], estimate=est[0], dt=dt,
                broken=f1[-1] if f1 else "", tensile=(r.col("f_fr[2]") or [""])[-1],
                shear=(r.col("f_fr[3]") or [""])[-1], intact=(r.col("f_fr[4]") or [""])[-1],
                all_broken_step=allb, emax_over_e0=(max(r.etot) / r.etot[0]) if r.etot else "",
@@ -305,10 +305,13 @@ def extreme(long_steps, log):
         for name, p in CASES:
             if name not in LONG:
                 continue
-            # the same fast expansion (every bond broken), then the rest of the 1e6
-            # steps compressing the pieces into a dense frictional packing
-            n1 = 5000
-            row, s = extreme_case(name, p, n1, long_steps - n1, 1000)
+            # the short case's expansion and compression (every bond broken), then
+            # the rest of the 1e6 steps holding the broken pieces in the dense
+            # frictional packing. (Compressing over the whole 1e6 steps instead left
+            # 2 of the 648 zeta = 10 bonds intact: softened bonds break during the
+            # compression, and a 200x slower one never stresses them enough.)
+            n1 = n2 = 5000
+            row, s = extreme_case(name, p, n1, n2, 1000, steps3=long_steps - n1 - n2)
             row["case"] = name + "_long"
             rows.append(row)
             long_series[name] = s
@@ -330,7 +333,7 @@ def extreme(long_steps, log):
     if long_series:
         for name, (s, b) in long_series.items():
             ax[0][1].plot(s, b, lw=0.8, label=name)
-        ax[0][1].set_xlabel("step (1e6-step runs: expansion over 5000 steps, then compression)")
+        ax[0][1].set_xlabel("step (1e6-step runs: expansion and compression as the short runs, then hold)")
         ax[0][1].set_xscale("log")
         ax[0][1].legend(fontsize=7)
         ax[0][1].set_title("Long runs")

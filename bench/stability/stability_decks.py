@@ -36,7 +36,7 @@ C_REF = 5e6
 DENSITY = 2650.0
 
 DEFAULTS = dict(n=6, rr=1, E=E_REF, ratio=0.333333333, t=T_REF, c=C_REF, phib=18.0,
-                phir=10.0, zeta=0.0, v0=0.01, erate=0.0, erate2=0.0, steps2=0,
+                phir=10.0, zeta=0.0, v0=0.01, erate=0.0, erate2=0.0, steps2=0, steps3=0,
                 nthermo=100, fracture=0, dump_every=0, boundary="p p p")
 
 PACK_RR1 = """
@@ -142,6 +142,13 @@ def deck(dt, steps, **kw):
             e = p["erate2"]
             text += f"fix def2 all deform 1 x erate {e} y erate {e} z erate {e} remap x\n"
         text += f"run {p['steps2']}\n"
+    if p["steps3"]:
+        # hold: the box stays as it is
+        if p["steps2"] and p["erate2"]:
+            text += "unfix def2\n"
+        elif p["erate"] and not p["steps2"]:
+            text += "unfix def\n"
+        text += f"run {p['steps3']}\n"
     return text
 
 
