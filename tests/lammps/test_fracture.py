@@ -369,6 +369,62 @@ class FractureRestart(unittest.TestCase):
         bgtest.cleanup(cwd)
 
 
+class FractureMinimize(unittest.TestCase):
+    """A bond broken during an energy minimisation is logged (the fix takes the
+    events after each force evaluation: minimisation has no end_of_step)."""
+
+    def test_bond_broken_by_minimizer_is_logged(self):
+        E, ratio, t, c = 5e9, 0.333333, 4.5e6, 5e6
+        R, d0 = 1.0, 2.01
+        kn = E * R            # kn = 2 E Ra Rb / (Ra + Rb) for equal radii
+        A = math.pi * R * R
+        F = 2.0 * t * A       # a pull twice the tensile strength: no equilibrium
+        dmax = 1.0e-5         # largest move of an atom per iteration [m]
+        deck = f"""
+units si
+atom_style sphere
+boundary f f f
+comm_modify vel yes
+region box block -10 10 -10 10 -10 10
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {d0} 0 0
+set atom * diameter {2 * R}
+set atom * density 2650
+pair_style bondgran
+pair_coeff * * {E} {ratio} {t} {c} 18 18
+neighbor 0.05 bin
+neigh_modify every 1 delay 0 check yes
+bondgran/create all gamma 1.01
+group a id 1
+group b id 2
+fix fr all bondgran/fracture 1 events.txt
+fix hold a setforce 0.0 0.0 0.0
+fix pull b addforce {F} 0.0 0.0
+# FIRE moves the atoms like damped dynamics with time step <= 10 dt
+timestep 1.0e-4
+min_style fire
+min_modify dmax {dmax}
+thermo 100
+minimize 0.0 0.0 3000 3000
+print "BROKEN $(f_fr[1]) TENSILE $(f_fr[2]) INTACT $(f_fr[4])"
+"""
+        r = run_ok(self, deck, name="fracture-min")
+        try:
+            self.assertIn("BROKEN 1 TENSILE 1 INTACT 0", r.out)
+            _, ev, _ = events_of(r.cwd)
+            self.assertEqual(len(ev), 1, ev)
+            e = ev[0]
+            self.assertEqual(sorted((int(e[2]), int(e[3]))), [1, 2])
+            self.assertEqual(int(e[4]), 1)                 # tensile
+            # the normal force just before rupture is the strength t*A, within
+            # one iteration's largest stretch (kn * dmax)
+            fn = e[11]
+            self.assertLess(abs(fn - t * A), kn * dmax + 1e-9 * t * A, e)
+        finally:
+            bgtest.cleanup(r.cwd)
+
+
 class FractureErrors(unittest.TestCase):
     BASE = ("units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
             "region box block 0 1 0 1 0 1\ncreate_box 1 box\n"
