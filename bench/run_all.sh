@@ -10,6 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 run() { echo "== $*"; "$@"; }
 run /usr/bin/python3 bench/pair/bench_pair.py
 run /usr/bin/python3 bench/fracture/bench.py
+run /usr/bin/python3 bench/features/bench_features.py
 run bash bench/analysis/run.sh
 if [ -f bench/stability/run_stability.py ]; then
   run /usr/bin/python3 bench/stability/run_stability.py
