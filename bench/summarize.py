@@ -23,6 +23,7 @@ HEADLINES = [
     ("analysis.csv", "text_parse_rate_stream", "analysis_text_parse_rate"),
     ("mpi.csv", "sandbox_quick_mpi_speedup_2ranks", "sandbox_quick_mpi_speedup_2ranks"),
     ("mpi.csv", "sandbox_quick_wall_np2", "sandbox_quick_wall_np2"),
+    ("mpi.csv", "sandbox_quick_wall_np1", "sandbox_quick_wall_np1"),
     ("mpi_paper.csv", "sandbox_paper_mpi_speedup_2ranks", "sandbox_paper_mpi_speedup_2ranks_3pct"),
     ("features.csv", "feature_cost_softening_keyword_zeta0", "feature_cost_softening_off"),
     ("features.csv", "feature_cost_energy_tally_every_step", "feature_cost_energy_tally_every_step"),
