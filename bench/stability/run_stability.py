@@ -29,7 +29,7 @@ CMD = "/usr/bin/python3 bench/stability/run_stability.py"
 
 # fraction of the critical estimate used by the tests (0.1); the triaxial deck
 # uses 0.15, the sandbox 0.2 (the fraction above which the pair style warns)
-DRIFT_FRACS = (0.1, 0.15, 0.2)
+DRIFT_FRACS = (0.1, 0.15, 0.2, 0.3, 0.4)   # 0.3: the triaxial deck, 0.4: the sandbox deck
 SWEEP_FRACS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.2, 1.4, 2.0, 3.0, 5.0)
 
 
@@ -422,10 +422,19 @@ def report(res, mach, a, drift_steps):
                  target="<1e-4", command=cmd + " (216 spheres, dt = 0.1 estimate)"),
             dict(metric="energy_max_fluct_1e6_steps", value=fmt(r0["max_fluct"]), unit="relative",
                  target="", command=cmd + " (216 spheres, dt = 0.1 estimate)")]
-        r2 = next(r for r in rows if r["fraction"] == 0.2)
-        summary.append(dict(metric="energy_drift_1e6_steps_dt0.2", value=fmt(abs(r2["drift"])),
-                            unit="relative", target="<1e-4",
-                            command=cmd + " (dt = 0.2 estimate, the sandbox deck's)"))
+        for frac, what in ((0.2, "the pair style's former warning level"),
+                           (0.3, "the triaxial deck's"), (0.4, "the sandbox deck's")):
+            rr = next((r for r in rows if r["fraction"] == frac), None)
+            if rr is not None and rr["drift"] is not None:
+                summary.append(dict(metric=f"energy_drift_1e6_steps_dt{frac}", value=fmt(abs(rr["drift"])),
+                                    unit="relative", target="<1e-4",
+                                    command=cmd + f" (dt = {frac} estimate, {what})"))
+                # the secular part (least-squares slope x run length): the tenth-mean
+                # difference above also carries the bounded fluctuation, which grows
+                # as dt^2 (max_fluct)
+                summary.append(dict(metric=f"energy_fit_drift_1e6_steps_dt{frac}",
+                                    value=fmt(abs(rr["fit_drift"])), unit="relative", target="<1e-4",
+                                    command=cmd + f" (dt = {frac} estimate, {what}; slope x run length)"))
     if "sweep" in res:
         rows = res["sweep"]
         md.append("\n## Time-step sweep\n")
