@@ -128,29 +128,19 @@ def run_lammps(d, deck, np_, variables, done_marker):
     return wall
 
 
-def loop_cpu(log, after):
-    """CPU seconds (loop time x ranks) of the runs after the first line containing `after`."""
-    cpu, on = 0.0, False
+def loop_totals(log, after):
+    """Totals of the runs after the first line containing `after`: CPU seconds
+    (loop time x ranks, as measured) and sphere-steps (steps x spheres, the cost
+    independent of the machine's load)."""
+    cpu, n, on = 0.0, 0, False
     for line in open(log):
         if after in line:
             on = True
-        m = re.match(r"Loop time of (\S+) on (\d+) procs", line)
+        m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
         if on and m:
             cpu += float(m.group(1)) * int(m.group(2))
-    return cpu
-
-
-def loop_atom_steps(log, after):
-    """Sphere-steps (steps x spheres) of the runs after the first line containing
-    `after`: the cost independent of the machine's load."""
-    n, on = 0, False
-    for line in open(log):
-        if after in line:
-            on = True
-        m = re.match(r"Loop time of \S+ on \d+ procs for (\d+) steps with (\d+) atoms", line)
-        if on and m:
-            n += int(m.group(1)) * int(m.group(2))
-    return n
+            n += int(m.group(3)) * int(m.group(4))
+    return cpu, n
 
 
 def pool_run(jobs, slots):
@@ -194,7 +184,7 @@ def triaxial(work, slots):
                 E, _ = at.young(r)
                 ipk = int(np.argmax(r["q"]))
                 res[c] = dict(E=E / 1e3, qpk=r["q"][ipk], epk=r["eps1"][ipk], N=meta["N"],
-                              cpu=loop_cpu(os.path.join(d, "log.lammps"), "BONDGRAN-TRIAX: after bonding"),
+                              cpu=loop_totals(os.path.join(d, "log.lammps"), "BONDGRAN-TRIAX: after bonding")[0],
                               wall=float(open(os.path.join(d, "wall.txt")).read()))
             for c in runs:
                 w = res[c]
@@ -331,8 +321,8 @@ def sandbox(work, only_done=False):
             continue
         analyse_sandbox(d)
         m = sandbox_metrics(d, c[0], L)
-        m["cpu"] = loop_cpu(os.path.join(d, "log.lammps"), "BONDGRAN-SANDBOX: shortening starts")
-        m["asteps"] = loop_atom_steps(os.path.join(d, "log.lammps"), "BONDGRAN-SANDBOX: shortening starts")
+        m["cpu"], m["asteps"] = loop_totals(os.path.join(d, "log.lammps"),
+                                            "BONDGRAN-SANDBOX: shortening starts")
         m["wall"] = float(open(os.path.join(d, "wall.txt")).read())
         met[c] = m
     rows = []

@@ -92,14 +92,21 @@ inline void compute_limits(PairParams &p)
 
 // With limits = false the tensile openings d_el, d_r are left for evaluate()
 // to compute when a bond is actually in tension (saves a division per pair).
-inline PairParams make_params(const Material &ma, double Ra, const Material &mb, double Rb,
-                              bool limits = true)
+// kn and ks of a pair (what both bonds and contacts need)
+inline void set_stiffness(PairParams &p, const Material &ma, double Ra, const Material &mb,
+                          double Rb)
 {
-  PairParams p;
   p.kn = harmonic2(ma.E * Ra, mb.E * Rb);
   // one ratio on both sides (the usual case): ks = ratio kn exactly, no division
   p.ks = (ma.ratio == mb.ratio) ? ma.ratio * p.kn
                                 : harmonic2(ma.ratio * ma.E * Ra, mb.ratio * mb.E * Rb);
+}
+
+inline PairParams make_params(const Material &ma, double Ra, const Material &mb, double Rb,
+                              bool limits = true)
+{
+  PairParams p;
+  set_stiffness(p, ma, Ra, mb, Rb);
   const double r = (Ra < Rb) ? Ra : Rb;
   p.A = PI * r * r;
   const double t = (ma.tensile < mb.tensile) ? ma.tensile : mb.tensile;
@@ -122,9 +129,7 @@ inline PairParams make_params(const Material &ma, double Ra, const Material &mb,
 inline PairParams make_contact_params(const Material &ma, double Ra, const Material &mb, double Rb)
 {
   PairParams p;
-  p.kn = harmonic2(ma.E * Ra, mb.E * Rb);
-  p.ks = (ma.ratio == mb.ratio) ? ma.ratio * p.kn
-                                : harmonic2(ma.ratio * ma.E * Ra, mb.ratio * mb.E * Rb);
+  set_stiffness(p, ma, Ra, mb, Rb);
   p.tan_phir = (ma.tan_phir < mb.tan_phir) ? ma.tan_phir : mb.tan_phir;
   return p;
 }
