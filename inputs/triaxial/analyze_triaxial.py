@@ -79,7 +79,7 @@ def main():
     rows = []
     with open(os.path.join(a.outdir, "curves.csv"), "w") as f:
         f.write("pconf_MPa,step,eps1,epsv,sigma1_MPa,sigma3_MPa,q_MPa,broken_tensile,broken_shear,intact\n")
-        for meta, r in runs:
+        for path, (meta, r) in zip(files, runs):
             s3 = 0.5 * (r["sxx"] + r["syy"])
             for k in range(len(r["step"])):
                 f.write(f"{meta['pconf']:g},{int(r['step'][k])},{r['eps1'][k]:.6e},{r['epsv'][k]:.6e},"
@@ -90,7 +90,7 @@ def main():
             err = np.maximum(np.abs(r["sxx"] - meta["pconf"]), np.abs(r["syy"] - meta["pconf"])) / meta["pconf"]
             # bonds per sphere at creation, from the run's log
             Z = float("nan")
-            logp = os.path.join(os.path.dirname(files[len(rows)]), "log.lammps")
+            logp = os.path.join(os.path.dirname(path), "log.lammps")
             if os.path.exists(logp):
                 mb = re.search(r"bondgran/create: (\d+) bonds created", open(logp).read())
                 if mb:
