@@ -237,6 +237,33 @@ class BadVariables(unittest.TestCase):
         self.check(TRIAX, {"pconf": -5}, "ERROR: pconf must be a positive")
         self.check(SANDBOX, {"scale": "tiny"}, "ERROR: scale must be quick, paper or test")
         self.check(SANDBOX, {"vwall": 0}, "ERROR: vwall must be a positive")
+        self.check(SANDBOX, {"maxpen": 0}, "ERROR: maxpen must be a positive")
+
+    def test_wall_depth_limit_stops_the_run(self):
+        # maxpen 1e-3 Rmin = 0.5 mm. The wall starts at vwall = 5 m/s against
+        # spheres at rest: the first it meets goes about v sqrt(m/kw) deep
+        # (kw = 3.75e9 N/m, m = 2,500-20,000 kg: 4-12 mm), so the halt must fire
+        # at the first check, with an error naming the step and the depth
+        run = bgtest.run_lmp(deck_text(SANDBOX), variables={"scale": "test", "maxpen": 0.001,
+                                                            "out": "pen"}, name="maxpen")
+        try:
+            self.assertNotEqual(run.rc, 0)
+            m = re.search(r"Fix halt condition for fix-id wallpen met on step (\d+) with value (\S+)",
+                          run.out)
+            self.assertIsNotNone(m, run.out[-2000:])
+            depth = float(m.group(2))
+            self.assertGreater(depth, 0.001 * 0.5)
+            # at most twice the impact depth of the heaviest sphere
+            mmax = 4.0 / 3.0 * np.pi * 1.0 ** 3 * 4800.0
+            self.assertLess(depth, 2.0 * 5.0 * np.sqrt(mmax / 3.75e9))
+            # checked every nthermo (= the fracture fix's interval) steps
+            every = re.search(r"fix bondgran/fracture frac: .* every (\d+) steps", run.out)
+            self.assertIsNotNone(every)
+            self.assertEqual(int(m.group(1)) % int(every.group(1)), 0)
+            # the bookkeeping written so far is kept
+            self.assertTrue(os.path.exists(os.path.join(run.cwd, "pen", "fractures.txt")))
+        finally:
+            bgtest.cleanup(run.cwd)
 
 
 if __name__ == "__main__":
