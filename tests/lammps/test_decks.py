@@ -238,6 +238,7 @@ class BadVariables(unittest.TestCase):
         self.check(SANDBOX, {"scale": "tiny"}, "ERROR: scale must be quick, paper or test")
         self.check(SANDBOX, {"vwall": 0}, "ERROR: vwall must be a positive")
         self.check(SANDBOX, {"maxpen": 0}, "ERROR: maxpen must be a positive")
+        self.check(SANDBOX, {"ffb": -1}, "ERROR: ffb must be a friction angle")
 
     def test_wall_depth_limit_stops_the_run(self):
         # maxpen 1e-3 Rmin = 0.5 mm. The wall starts at vwall = 5 m/s against
