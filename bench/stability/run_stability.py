@@ -27,6 +27,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import stability_decks as sd  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, ".."))
+from benchinfo import cpu_model, source_commit  # noqa: E402
 
 ROOT = sd.ROOT
 RESULTS = os.path.join(ROOT, "bench", "results")
@@ -45,19 +47,8 @@ SWEEP_FRACS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.2, 1.4, 2.0, 3.0, 5.0)
 
 
 def machine():
-    cpu = ""
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
-                            capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "src"],
-                           capture_output=True, text=True).stdout.strip()
-    return dict(host=platform.node(), cpu=cpu, ncpu=os.cpu_count(),
+    commit, dirty = source_commit(ROOT)
+    return dict(host=platform.node(), cpu=cpu_model(), ncpu=os.cpu_count(),
                 load=" ".join(f"{x:.2f}" for x in os.getloadavg()),
                 date=datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
                 commit=commit + (" (src/ modified)" if dirty else ""),
@@ -502,7 +493,7 @@ def load_csv(name):
 
 def report(res, mach, a, drift_steps):
     cmd = CMD + (" --quick" if a.quick else "")
-    md = [f"# Numerical stability stress tests\n",
+    md = ["# Numerical stability stress tests\n",
           f"`{cmd}`  \n{mach['date']}, commit {mach['commit']}, host {mach['host']} "
           f"({mach['cpu']}, {mach['ncpu']} cores shared, load {mach['load']}), "
           f"LAMMPS {mach['lammps']}\n"]

@@ -23,6 +23,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(HERE, ".."))
+from benchinfo import cpu_model, source_commit  # noqa: E402
 # BONDGRAN_BUILD: the build directory whose lmp_bondgran runs (default build/)
 BUILD = os.path.abspath(os.environ.get("BONDGRAN_BUILD") or os.path.join(ROOT, "build"))
 LMP = os.path.join(BUILD, "lmp_bondgran")
@@ -194,20 +196,7 @@ def spread(xs):
 
 
 def machine():
-    cpu = "?"
-    try:
-        for ln in open("/proc/cpuinfo"):
-            if ln.startswith("model name"):
-                cpu = ln.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{platform.system()} {platform.release()}, {cpu}, {os.cpu_count()} cores"
-
-
-def git(*args):
-    return subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True,
-                          text=True).stdout.strip()
+    return f"{platform.system()} {platform.release()}, {cpu_model() or '?'}, {os.cpu_count()} cores"
 
 
 def run_n(n):
@@ -364,8 +353,7 @@ def write_results(sums, notes):
 
 
 def write_md(sums, notes, cmd):
-    commit = git("rev-parse", "--short", "HEAD")
-    dirty = git("status", "--porcelain", "--untracked-files=no", "--", "src")
+    commit, dirty = source_commit(ROOT)
     lmp_time = time.strftime("%Y-%m-%d %H:%M", time.gmtime(os.path.getmtime(LMP)))
     yv = subprocess.run([YADE, "--version"], capture_output=True, text=True).stdout.strip()
     yv = yv.splitlines()[-1] if yv else "?"

@@ -179,19 +179,13 @@ BONDGRAN_INLINE void stiffness(const PairMix &m, double Ra, double Rb, double in
   ks = m.one_ratio ? m.ratio_a * kn : harmonic2(m.ratio_a * m.Ea * Ra, m.ratio_b * m.Eb * Rb);
 }
 
-BONDGRAN_INLINE void set_stiffness(PairParams &p, const PairMix &m, double Ra, double Rb,
-                                   double inv_radsum)
-{
-  stiffness(m, Ra, Rb, inv_radsum, p.kn, p.ks);
-}
-
 // make_params from a type-pair mix: the same values as make_params(ma, Ra, mb, Rb)
 // up to the rounding of kn (the unit tests compare them).
 BONDGRAN_INLINE PairParams make_params(const PairMix &m, double Ra, double Rb, double inv_radsum,
                                        bool limits = true)
 {
   PairParams p;
-  set_stiffness(p, m, Ra, Rb, inv_radsum);
+  stiffness(m, Ra, Rb, inv_radsum, p.kn, p.ks);
   const double r = (Ra < Rb) ? Ra : Rb;
   const double r2 = r * r;
   p.A = PI * r2;
@@ -212,7 +206,7 @@ BONDGRAN_INLINE PairParams make_contact_params(const PairMix &m, double Ra, doub
                                                double inv_radsum)
 {
   PairParams p;
-  set_stiffness(p, m, Ra, Rb, inv_radsum);
+  stiffness(m, Ra, Rb, inv_radsum, p.kn, p.ks);
   p.tan_phir = m.tan_phir;
   return p;
 }
@@ -442,9 +436,6 @@ BONDGRAN_INLINE Result bond_law(const PairParams &p, double *h, double D, double
   return r;
 }
 
-// Intact bond (h[H_FLAG] == FLAG_BONDED): see evaluate(). A bond in compression
-// that never opened (the usual case) needs no tensile limits; otherwise those
-// that make_params(..., false) left out are computed here.
 // The common case of an intact bond on its own, with the few parameters it
 // needs: undamaged (umax = 0), in compression or in tension within the elastic
 // range (kn u <= ft), not breaking in shear. Returns true with bond_law's
@@ -476,6 +467,9 @@ BONDGRAN_INLINE bool bond_needs_limits(const double *h, double D)
   return D > h[H_D0] || h[H_UMAX] > 0.0;
 }
 
+// Intact bond (h[H_FLAG] == FLAG_BONDED): see evaluate(). A bond in compression
+// that never opened (the usual case) needs no tensile limits; otherwise those
+// that make_params(..., false) left out are computed here.
 BONDGRAN_INLINE Result evaluate_bond(const PairParams &p, double *h, double D, double radsum,
                                      const double *n, const double *dus, bool update)
 {

@@ -282,8 +282,11 @@ double PairBondgran::init_one(int i, int j)
 
 BondGran::PairParams PairBondgran::params(int i, int j) const
 {
-  const int it = atom->type[i], jt = atom->type[j];
-  return make_params(side[it][jt], atom->radius[i], side[jt][it], atom->radius[j]);
+  // the pair loop's own table (filled in init_one), so that single(), the
+  // bond creation and the lost-bond check use the loop's parameters to the bit
+  const int nt = allocated_types + 1;
+  const double Ra = atom->radius[i], Rb = atom->radius[j];
+  return make_params(mix[(size_t) atom->type[i] * nt + atom->type[j]], Ra, Rb, 1.0 / (Ra + Rb));
 }
 
 bool PairBondgran::type_pair_can_bond(int itype, int jtype) const
@@ -634,10 +637,10 @@ double PairBondgran::min_dt2_evaluated_pairs() const
       const bool bonded = touch[jj] != 0 && touch[jj] != TOUCH_APART &&
           allhist[H_SIZE * jj + H_FLAG] == FLAG_BONDED;
       if (!(dx * dx + dy * dy + dz * dz < radsum * radsum) && !bonded) continue;
-      PairParams p;
-      set_stiffness(p, mix[(size_t) type[i] * nt + type[j]], radius[i], radius[j], 1.0 / radsum);
-      if (!(p.kn > 0.0)) continue;
-      const double t2 = rmass[i] * rmass[j] / (rmass[i] + rmass[j]) / p.kn;
+      double kn, ks;
+      stiffness(mix[(size_t) type[i] * nt + type[j]], radius[i], radius[j], 1.0 / radsum, kn, ks);
+      if (!(kn > 0.0)) continue;
+      const double t2 = rmass[i] * rmass[j] / (rmass[i] + rmass[j]) / kn;
       if (t2 < dtmin2) dtmin2 = t2;
     }
   }
