@@ -21,6 +21,7 @@
 #include "BONDGRAN/fix_bondgran_fracture.h"
 #include "BONDGRAN/fix_bondgran_history.h"
 #include "BONDGRAN/fix_damping_cundall.h"
+#include "BONDGRAN/fix_wall_bondgran.h"
 #include "BONDGRAN/pair_bondgran.h"
 
 using namespace LAMMPS_NS;
@@ -36,6 +37,7 @@ extern "C" int bondgran_register(void *handle)
   (*lmp->modify->fix_map)["NEIGH_HISTORY/BONDGRAN"] = &fix_creator<FixBondgranHistory>;
   (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;
   (*lmp->modify->fix_map)["bondgran/fracture"] = &fix_creator<FixBondgranFracture>;
+  (*lmp->modify->fix_map)["wall/bondgran"] = &fix_creator<FixWallBondgran>;
   // a newer LAMMPS ships its own damping/cundall (GRANULAR): keep the host's
   if (lmp->modify->fix_map->find("damping/cundall") == lmp->modify->fix_map->end()) {
     (*lmp->modify->fix_map)["damping/cundall"] = &fix_creator<FixDampingCundall>;
@@ -44,7 +46,7 @@ extern "C" int bondgran_register(void *handle)
   if (lmp->comm->me == 0)
     utils::logmesg(lmp,
                    "BONDGRAN styles registered: pair bondgran, bondgran/create, "
-                   "fix bondgran/fracture{}\n",
+                   "fix bondgran/fracture, fix wall/bondgran{}\n",
                    registered_damping ? ", fix damping/cundall"
                                       : " (damping/cundall: the host's own)");
   return 0;

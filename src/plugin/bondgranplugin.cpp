@@ -5,6 +5,7 @@
    Entry point of bondgranplugin.so for LAMMPS built with the PLUGIN
    package:   plugin load bondgranplugin.so
    registers pair bondgran, command bondgran/create, fix bondgran/fracture,
+   fix wall/bondgran,
    fix damping/cundall (unless the host LAMMPS has its own, e.g. from the
    GRANULAR package of newer versions) and the internal history fix
    NEIGH_HISTORY/BONDGRAN.
@@ -22,6 +23,7 @@
 #include "fix_bondgran_fracture.h"
 #include "fix_bondgran_history.h"
 #include "fix_damping_cundall.h"
+#include "fix_wall_bondgran.h"
 #include "pair_bondgran.h"
 #include "bondgran_creators.h"
 
@@ -66,6 +68,8 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc_ptr)
       reinterpret_cast<lammpsplugin_factory2 *>(&fix_creator<FixBondgranHistory>));
   add(regfunc, ptr, handle, "fix", "bondgran/fracture", "BONDGRAN fix bondgran/fracture",
       nullptr, reinterpret_cast<lammpsplugin_factory2 *>(&fix_creator<FixBondgranFracture>));
+  add(regfunc, ptr, handle, "fix", "wall/bondgran", "BONDGRAN fix wall/bondgran",
+      nullptr, reinterpret_cast<lammpsplugin_factory2 *>(&fix_creator<FixWallBondgran>));
   // newer LAMMPS ship their own fix damping/cundall (GRANULAR package, same syntax):
   // keep the host's and do not load ours
   if (lmp->modify->fix_map->find("damping/cundall") == lmp->modify->fix_map->end()) {

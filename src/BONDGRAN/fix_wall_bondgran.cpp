@@ -1,0 +1,387 @@
+/* ----------------------------------------------------------------------
+   BONDGRAN - bonded-granular rock mechanics for LAMMPS
+   SPDX-License-Identifier: GPL-2.0-only
+
+   fix ID group-ID wall/bondgran face coord kn kt mu [face coord kn kt mu ...]
+
+   Plane walls normal to the coordinate axes for spheres: a Hookean normal
+   spring, and on frictional faces a tangential spring with a Coulomb limit
+   whose displacement is kept per atom (bondgran_wall_law.h). All faces are
+   handled in one pass over the atoms; a face's position may be an
+   equal-style variable (a moving wall). The global vector gives, per face,
+   its position, the normal force it exerts, its contacts and the deepest
+   overlap.
+------------------------------------------------------------------------- */
+
+#include "fix_wall_bondgran.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+const char *const FACE_NAMES[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+int face_index(const char *s)
+{
+  for (int k = 0; k < 6; k++)
+    if (strcmp(s, FACE_NAMES[k]) == 0) return k;
+  return -1;
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), nface(0), nhist(0), hist(nullptr), touch(nullptr), reduced_step(-1)
+{
+  if (narg < 8)
+    error->all(FLERR,
+               "Illegal fix wall/bondgran command: expected at least one face: "
+               "fix ID group wall/bondgran face coord kn kt mu ...");
+  if (!atom->radius_flag) error->all(FLERR, "fix wall/bondgran requires atom attribute radius");
+
+  int used[6] = {0, 0, 0, 0, 0, 0};
+  int iarg = 3;
+  while (iarg < narg) {
+    const int k = face_index(arg[iarg]);
+    if (k < 0)
+      error->all(FLERR,
+                 "Illegal fix wall/bondgran command: argument {} is '{}', expected a face "
+                 "(xlo xhi ylo yhi zlo zhi)",
+                 iarg + 1, arg[iarg]);
+    if (used[k]) error->all(FLERR, "fix wall/bondgran: face {} is given twice", arg[iarg]);
+    used[k] = 1;
+    if (iarg + 5 > narg)
+      error->all(FLERR, "Illegal fix wall/bondgran command: face {} needs coord kn kt mu",
+                 arg[iarg]);
+    Face &w = face[nface];
+    w.axis = k / 2;
+    w.sign = (k % 2 == 0) ? 1.0 : -1.0;
+    if (w.axis == 2 && domain->dimension == 2)
+      error->all(FLERR, "fix wall/bondgran: face {} in a 2d simulation", arg[iarg]);
+    if (domain->periodicity[w.axis])
+      error->all(FLERR, "fix wall/bondgran: face {} on a periodic dimension", arg[iarg]);
+
+    const char *c = arg[iarg + 1];
+    w.ivar = -1;
+    if (strcmp(c, "EDGE") == 0) {
+      w.coord = (k % 2 == 0) ? domain->boxlo[w.axis] : domain->boxhi[w.axis];
+    } else if (strncmp(c, "v_", 2) == 0) {
+      w.var = c + 2;
+      if (w.var.empty())
+        error->all(FLERR, "fix wall/bondgran: face {}: empty variable name", arg[iarg]);
+      w.coord = 0.0;
+    } else {
+      w.coord = utils::numeric(FLERR, c, false, lmp);
+      if (!std::isfinite(w.coord))
+        error->all(FLERR, "fix wall/bondgran: face {}: position {} is not finite", arg[iarg], c);
+    }
+    const char *names[3] = {"kn", "kt", "mu"};
+    double val[3];
+    for (int m = 0; m < 3; m++) {
+      val[m] = utils::numeric(FLERR, arg[iarg + 2 + m], false, lmp);
+      if (!std::isfinite(val[m]) || val[m] < 0.0 || (m == 0 && val[m] == 0.0))
+        error->all(FLERR, "fix wall/bondgran: face {}: {} = {} must be finite and {}", arg[iarg],
+                   names[m], arg[iarg + 2 + m], m == 0 ? "> 0" : ">= 0");
+    }
+    w.law.kn = val[0];
+    w.law.kt = val[1];
+    w.law.mu = val[2];
+    w.hslot = -1;
+    if (w.law.frictional()) {
+      w.hslot = nhist;
+      nhist += 3;
+    }
+    nface++;
+    iarg += 5;
+  }
+
+  // fixed faces of one axis must leave room between them
+  for (int a = 0; a < nface; a++)
+    for (int b = 0; b < nface; b++)
+      if (face[a].axis == face[b].axis && face[a].sign > 0.0 && face[b].sign < 0.0 &&
+          face[a].var.empty() && face[b].var.empty() && face[a].coord >= face[b].coord)
+        error->all(FLERR, "fix wall/bondgran: the {}lo wall ({}) is not below the {}hi wall ({})",
+                   "xyz"[face[a].axis], face[a].coord, "xyz"[face[a].axis], face[b].coord);
+
+  if (nhist > 0 && (!atom->omega_flag || !atom->torque_flag))
+    error->all(FLERR, "fix wall/bondgran with friction requires atom attributes omega and torque "
+                      "(atom_style sphere)");
+
+  vector_flag = 1;
+  size_vector = NVALUES * nface;
+  global_freq = 1;
+  extvector = -1;    // per element: extlist
+  ext.assign(size_vector, 0);
+  for (int f = 0; f < nface; f++) {
+    ext[NVALUES * f + 1] = 1;    // normal force
+    ext[NVALUES * f + 2] = 1;    // contacts
+  }                              // position, deepest overlap: intensive
+  extlist = ext.data();
+  dynamic_group_allow = 1;
+  for (int f = 0; f < MAXFACE; f++)
+    for (int m = 0; m < 3; m++) local[f][m] = global[f][m] = 0.0;
+
+  // tangential displacements migrate with the atoms and go into restart files
+  if (nhist > 0) {
+    restart_peratom = 1;
+    maxexchange = nhist;
+    grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+    for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixWallBondgran::~FixWallBondgran()
+{
+  if (copymode) return;
+  if (nhist > 0 && atom) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
+  memory->destroy(hist);
+  memory->destroy(touch);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixWallBondgran::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallBondgran::init()
+{
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "fix wall/bondgran does not support run_style respa");
+  for (int f = 0; f < nface; f++) {
+    Face &w = face[f];
+    if (w.var.empty()) continue;
+    w.ivar = input->variable->find(w.var.c_str());
+    if (w.ivar < 0)
+      error->all(FLERR, "fix wall/bondgran: variable {} (face {}) does not exist", w.var,
+                 FACE_NAMES[2 * w.axis + (w.sign > 0.0 ? 0 : 1)]);
+    if (!input->variable->equalstyle(w.ivar))
+      error->all(FLERR, "fix wall/bondgran: variable {} (face {}) is not equal-style", w.var,
+                 FACE_NAMES[2 * w.axis + (w.sign > 0.0 ? 0 : 1)]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+// setup: the force of the stored displacements, no increment (as wall/gran)
+void FixWallBondgran::setup(int /*vflag*/)
+{
+  evaluate(false);
+}
+
+void FixWallBondgran::post_force(int /*vflag*/)
+{
+  evaluate(true);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallBondgran::update_positions()
+{
+  bool any = false;
+  for (int f = 0; f < nface; f++)
+    if (face[f].ivar >= 0) any = true;
+  if (!any) return;
+  modify->clearstep_compute();
+  for (int f = 0; f < nface; f++) {
+    Face &w = face[f];
+    if (w.ivar < 0) continue;
+    w.coord = input->variable->compute_equal(w.ivar);
+    if (!std::isfinite(w.coord))
+      error->all(FLERR, "fix wall/bondgran: variable {} gives face {} the position {} on step {}",
+                 w.var, FACE_NAMES[2 * w.axis + (w.sign > 0.0 ? 0 : 1)], w.coord,
+                 update->ntimestep);
+  }
+  modify->addstep_compute(update->ntimestep + 1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallBondgran::evaluate(bool update_history)
+{
+  update_positions();
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const int nf = nface;
+
+  double sum_fn[MAXFACE], count[MAXFACE], deepest[MAXFACE];
+  for (int k = 0; k < nf; k++) sum_fn[k] = count[k] = deepest[k] = 0.0;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i];
+    const double *xi = x[i];
+    for (int k = 0; k < nf; k++) {
+      const Face &w = face[k];
+      const double d = w.sign * (xi[w.axis] - w.coord);
+      if (d < r) {
+        double *u = nullptr;
+        if (w.hslot >= 0) {
+          u = hist[i] + w.hslot;
+          touch[i] |= 1 << k;
+        }
+        const double fn =
+            BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], u ? omega[i] : nullptr, u,
+                                   dt, update_history, f[i], u ? torque[i] : nullptr);
+        sum_fn[k] += fn;
+        count[k] += 1.0;
+        if (r - d > deepest[k]) deepest[k] = r - d;
+      } else if (w.hslot >= 0 && (touch[i] & (1 << k))) {
+        double *u = hist[i] + w.hslot;
+        u[0] = u[1] = u[2] = 0.0;
+        touch[i] &= ~(1 << k);
+      }
+    }
+  }
+
+  for (int k = 0; k < nf; k++) {
+    local[k][0] = sum_fn[k];
+    local[k][1] = count[k];
+    local[k][2] = deepest[k];
+  }
+  reduced_step = -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+// per face: position, normal force on the group, contacts, deepest overlap
+double FixWallBondgran::compute_vector(int n)
+{
+  const int k = n / NVALUES;
+  const int m = n % NVALUES;
+  if (m == 0) return face[k].coord;
+  if (reduced_step != update->ntimestep) {
+    double sums[2 * MAXFACE], sumall[2 * MAXFACE], mx[MAXFACE], mxall[MAXFACE];
+    for (int j = 0; j < nface; j++) {
+      sums[2 * j] = local[j][0];
+      sums[2 * j + 1] = local[j][1];
+      mx[j] = local[j][2];
+    }
+    MPI_Allreduce(sums, sumall, 2 * nface, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(mx, mxall, nface, MPI_DOUBLE, MPI_MAX, world);
+    for (int j = 0; j < nface; j++) {
+      global[j][0] = sumall[2 * j];
+      global[j][1] = sumall[2 * j + 1];
+      global[j][2] = mxall[j];
+    }
+    reduced_step = update->ntimestep;
+  }
+  return global[k][m - 1];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWallBondgran::set_touch(int i)
+{
+  int bits = 0;
+  for (int k = 0; k < nface; k++) {
+    if (face[k].hslot < 0) continue;
+    const double *u = hist[i] + face[k].hslot;
+    if (u[0] != 0.0 || u[1] != 0.0 || u[2] != 0.0) bits |= 1 << k;
+  }
+  touch[i] = bits;
+}
+
+void FixWallBondgran::grow_arrays(int nmax)
+{
+  memory->grow(hist, nmax, nhist, "wall/bondgran:hist");
+  memory->grow(touch, nmax, "wall/bondgran:touch");
+}
+
+void FixWallBondgran::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int m = 0; m < nhist; m++) hist[j][m] = hist[i][m];
+  touch[j] = touch[i];
+}
+
+void FixWallBondgran::set_arrays(int i)
+{
+  for (int m = 0; m < nhist; m++) hist[i][m] = 0.0;
+  touch[i] = 0;
+}
+
+int FixWallBondgran::pack_exchange(int i, double *buf)
+{
+  for (int m = 0; m < nhist; m++) buf[m] = hist[i][m];
+  return nhist;
+}
+
+int FixWallBondgran::unpack_exchange(int nlocal, double *buf)
+{
+  for (int m = 0; m < nhist; m++) hist[nlocal][m] = buf[m];
+  set_touch(nlocal);
+  return nhist;
+}
+
+int FixWallBondgran::pack_restart(int i, double *buf)
+{
+  buf[0] = nhist + 1;    // count first: other fixes skip past it
+  for (int m = 0; m < nhist; m++) buf[m + 1] = hist[i][m];
+  return nhist + 1;
+}
+
+void FixWallBondgran::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
+  if (stored != nhist)
+    error->one(FLERR,
+               "fix wall/bondgran {}: the restart file holds {} history values per atom, this "
+               "fix has {} (3 per frictional face): define the same frictional faces",
+               id, stored, nhist);
+  m++;
+  for (int k = 0; k < nhist; k++) hist[nlocal][k] = extra[nlocal][m++];
+  set_touch(nlocal);
+}
+
+int FixWallBondgran::size_restart(int /*nlocal*/)
+{
+  return nhist + 1;
+}
+
+int FixWallBondgran::maxsize_restart()
+{
+  return nhist + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixWallBondgran::memory_usage()
+{
+  if (nhist == 0) return 0.0;
+  return (double) atom->nmax * (nhist * sizeof(double) + sizeof(int));
+}
