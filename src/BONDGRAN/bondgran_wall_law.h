@@ -37,6 +37,15 @@ struct WallParams {
   bool frictional() const { return kt > 0.0 && mu > 0.0; }
 };
 
+// Normal force magnitude kn max(R - d, 0): zero when the sphere does not touch.
+// Written without a branch for the frictionless faces, which in a thin slot
+// touch about half of the spheres (a branch there is mispredicted).
+inline double wall_normal_force(double kn, double R, double d)
+{
+  const double overlap = R - d;
+  return kn * (overlap > 0.0 ? overlap : 0.0);
+}
+
 // Force and torque of one wall on one touching sphere (the caller checks
 // d < R). axis 0..2 and sign +-1 give the wall normal n. v, omega: velocity and
 // angular velocity of the sphere. u: the tangential displacement (3 values,
@@ -47,7 +56,7 @@ inline double wall_contact(const WallParams &p, int axis, double sign, double R,
                            const double *v, const double *omega, double *u, double dt,
                            bool update, double *f, double *t)
 {
-  const double fn = p.kn * (R - d);
+  const double fn = wall_normal_force(p.kn, R, d);
   f[axis] += sign * fn;
   if (!u) return fn;
 

@@ -243,22 +243,28 @@ void FixWallBondgran::evaluate(bool update_history)
     if (!(mask[i] & groupbit)) continue;
     const double r = radius[i];
     const double *xi = x[i];
+    double *fi = f[i];
     for (int k = 0; k < nf; k++) {
       const Face &w = face[k];
       const double d = w.sign * (xi[w.axis] - w.coord);
+      if (w.hslot < 0) {
+        // frictionless: the normal force only, without a branch on the contact
+        const double fn = BondGran::wall_normal_force(w.law.kn, r, d);
+        fi[w.axis] += w.sign * fn;
+        sum_fn[k] += fn;
+        count[k] += (d < r) ? 1.0 : 0.0;
+        deepest[k] = (r - d > deepest[k]) ? r - d : deepest[k];
+        continue;
+      }
       if (d < r) {
-        double *u = nullptr;
-        if (w.hslot >= 0) {
-          u = hist[i] + w.hslot;
-          touch[i] |= 1 << k;
-        }
-        const double fn =
-            BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], u ? omega[i] : nullptr, u,
-                                   dt, update_history, f[i], u ? torque[i] : nullptr);
+        double *u = hist[i] + w.hslot;
+        touch[i] |= 1 << k;
+        const double fn = BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], omega[i], u,
+                                                 dt, update_history, fi, torque[i]);
         sum_fn[k] += fn;
         count[k] += 1.0;
         if (r - d > deepest[k]) deepest[k] = r - d;
-      } else if (w.hslot >= 0 && (touch[i] & (1 << k))) {
+      } else if (touch[i] & (1 << k)) {
         double *u = hist[i] + w.hslot;
         u[0] = u[1] = u[2] = 0.0;
         touch[i] &= ~(1 << k);
