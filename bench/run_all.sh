@@ -25,6 +25,7 @@ if command -v yade >/dev/null 2>&1; then
 else
   echo "== bench/yade skipped: needs YADE (apt-get install yade)"
 fi
+run /usr/bin/python3 bench/walls/bench_walls.py --repeats 3
 run bash bench/mpi/run_mpi.sh quick
 run /usr/bin/python3 bench/pareto/run_pareto.py all
 run bash bench/paper/run_paper.sh

@@ -30,6 +30,8 @@ HEADLINES = [
     ("features.csv", "feature_cost_softening_keyword_zeta0", "feature_cost_softening_off"),
     ("features.csv", "feature_cost_energy_tally_every_step", "feature_cost_energy_tally_every_step"),
     ("features.csv", "feature_cost_fracture_fix", "feature_cost_fracture_fix"),
+    ("walls.csv", "walls_loop_ratio_vs_wall_gran", "sandbox_quick_walls_loop_ratio_vs_wall_gran"),
+    ("walls.csv", "walls_modify_ratio_vs_wall_gran", "sandbox_quick_walls_modify_ratio_vs_wall_gran"),
     ("paper.csv", "sandbox_paper_wall_total", "sandbox_paper_wall_total_2ranks"),
     ("paper.csv", "sandbox_paper_wall_shortening", "sandbox_paper_wall_shortening_2ranks"),
     ("pareto.csv", "pareto_triaxial_recommended_err_E", "pareto_triaxial_default_err_E"),

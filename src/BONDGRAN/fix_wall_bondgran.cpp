@@ -16,6 +16,7 @@
 #include "fix_wall_bondgran.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "input.h"
@@ -26,6 +27,7 @@
 #include "variable.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -137,6 +139,7 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
 
   // tangential displacements migrate with the atoms and go into restart files
   if (nhist > 0) {
+    restart_global = 1;    // which faces the per-atom values belong to
     restart_peratom = 1;
     maxexchange = nhist;
     grow_arrays(atom->nmax);
@@ -367,11 +370,58 @@ void FixWallBondgran::unpack_restart(int nlocal, int nth)
   if (stored != nhist)
     error->one(FLERR,
                "fix wall/bondgran {}: the restart file holds {} history values per atom, this "
-               "fix has {} (3 per frictional face): define the same frictional faces",
+               "fix has {} (3 per frictional face): define the same frictional faces, or use "
+               "another fix ID",
                id, stored, nhist);
   m++;
   for (int k = 0; k < nhist; k++) hist[nlocal][k] = extra[nlocal][m++];
   set_touch(nlocal);
+}
+
+// global restart record: the frictional faces, in the order of their history
+// columns (the per-atom values are meaningless for another set of faces)
+std::string FixWallBondgran::frictional_faces() const
+{
+  std::string s;
+  for (int k = 0; k < nface; k++)
+    if (face[k].hslot >= 0) {
+      if (!s.empty()) s += " ";
+      s += FACE_NAMES[2 * face[k].axis + (face[k].sign > 0.0 ? 0 : 1)];
+    }
+  return s.empty() ? "none" : s;
+}
+
+void FixWallBondgran::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[1 + MAXFACE];
+  int n = 0;
+  list[n++] = nhist / 3;
+  for (int k = 0; k < nface; k++)
+    if (face[k].hslot >= 0) list[n++] = 2 * face[k].axis + (face[k].sign > 0.0 ? 0 : 1);
+  const int size = n * sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), n, fp);
+}
+
+void FixWallBondgran::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  const int n = static_cast<int>(list[0]);
+  std::string stored;
+  for (int j = 0; j < n && j < MAXFACE; j++) {
+    const int code = static_cast<int>(list[1 + j]);
+    if (!stored.empty()) stored += " ";
+    stored += (code >= 0 && code < 6) ? FACE_NAMES[code] : "?";
+  }
+  if (stored.empty()) stored = "none";
+  const std::string mine = frictional_faces();
+  if (stored != mine)
+    error->all(FLERR,
+               "fix wall/bondgran {}: the restart file's frictional faces are '{}', this fix "
+               "has '{}': define the same frictional faces in the same order, or use another "
+               "fix ID to start without the stored displacements",
+               id, stored, mine);
 }
 
 int FixWallBondgran::size_restart(int /*nlocal*/)

@@ -39,6 +39,8 @@ class FixWallBondgran : public Fix {
   void unpack_restart(int, int) override;
   int size_restart(int) override;
   int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   static constexpr int MAXFACE = 6;
   static constexpr int NVALUES = 4;    // per face in the global vector
@@ -69,6 +71,7 @@ class FixWallBondgran : public Fix {
   void update_positions();
   void evaluate(bool update_history);
   void set_touch(int i);
+  std::string frictional_faces() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -331,13 +331,16 @@ run 1500
             self.assertEqual(max_diff(fa, fb, ("x", "y", "z", "vx", "vy", "vz", "omegax",
                                                "omegay", "omegaz")), 0.0, f"np {np}")
 
-            # the same restart with fewer frictional faces is refused
-            bad = b_deck.replace(f"zlo 0.0 {KN} {KT} {MU}", f"zlo 0.0 {KN} {KT} 0.0")
-            r = bgtest.run_lmp(bad, np=np)
-            self.addCleanup(bgtest.cleanup, r.cwd)
-            self.assertNotEqual(r.rc, 0)
-            self.assertIn("restart file holds 9 history values per atom, this fix has 6",
-                          r.out + r.err)
+            # the same restart with other frictional faces is refused: fewer,
+            # or as many but others (the per-atom values would be mapped wrongly)
+            fewer = b_deck.replace(f"zlo 0.0 {KN} {KT} {MU}", f"zlo 0.0 {KN} {KT} 0.0")
+            other = fewer.replace(f"ylo 0.0 {KN} {KT} 0.0", f"ylo 0.0 {KN} {KT} {MU}")
+            for bad, have in ((fewer, "xlo xhi"), (other, "xlo xhi ylo")):
+                r = bgtest.run_lmp(bad, np=np)
+                self.addCleanup(bgtest.cleanup, r.cwd)
+                self.assertNotEqual(r.rc, 0)
+                self.assertIn(f"the restart file's frictional faces are 'xlo xhi zlo', this fix "
+                              f"has '{have}'", r.out + r.err)
 
 
 # ---------------------------------------------------------------------------
