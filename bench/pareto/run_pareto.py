@@ -82,17 +82,21 @@ TRI_TOL = 0.01
 # sandbox: (vwall, dtfracl, dampl, skin, np); default 5, 0.2, 0.2, 0.2, 2
 SB_DEFAULT = (5.0, 0.2, 0.2, 0.2, 2)
 SB_REF = (1.0, 0.2, 0.2, 0.2, 2)
+# the reference's own reproducibility: its settings on 1 rank (the floor that the
+# errors against the reference are compared with)
+SB_FLOOR = (1.0, 0.2, 0.2, 0.2, 1)
 # (in order of importance: the runs go one after the other)
 SB_RUNS = [SB_REF, (1.0, 0.4, 0.2, 0.2, 2), (1.0, 0.5, 0.2, 0.2, 2), (1.0, 0.6, 0.2, 0.2, 2),
            SB_DEFAULT, (5.0, 0.4, 0.2, 0.2, 2), (5.0, 0.5, 0.2, 0.2, 2),
-           (5.0, 0.2, 0.2, 0.2, 1),      # round-off floor: same settings, 1 rank
+           (5.0, 0.2, 0.2, 0.2, 1),      # round-off floor at 5 m/s: same settings, 1 rank
            (2.5, 0.2, 0.2, 0.2, 2), (10.0, 0.2, 0.2, 0.2, 2), (5.0, 0.7, 0.2, 0.2, 2),
-           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2), (5.0, 0.1, 0.2, 0.2, 2)]
+           (5.0, 0.2, 0.1, 0.2, 2), (5.0, 0.2, 0.4, 0.2, 2), (5.0, 0.1, 0.2, 0.2, 2),
+           SB_FLOOR]
 # (no skin runs: the neighbour lists take 1.9% of the paper-scale shortening run,
 # bench/results/paper.md, so the skin cannot change the sandbox's cost much)
 SB_FLOOR_FACTOR = 1.5
 SB_PREP_DTFRAC = 0.2                     # time step fraction of the preparation
-SB_QUICK_DEFAULT = (5.0, 0.4, 0.2, 0.2, 2)  # the deck's quick-scale defaults (from this study)
+SB_QUICK_DEFAULT = (5.0, 0.5, 0.2, 0.2, 2)  # the deck's quick-scale defaults (from this study)
 
 
 def tri_name(c, seed, pconf=TRI_PCONF):
@@ -300,6 +304,9 @@ def is_done(d, marker):
     return os.path.exists(os.path.join(d, "wall.txt")) and os.path.exists(log) and marker in open(log).read()
 
 
+PAIRWISE = []    # filled by sandbox(): differences between runs of one wall speed
+
+
 def sandbox(work, only_done=False):
     deck = os.path.join(ROOT, "inputs", "sandbox", "in.sandbox")
     L = 300.0
@@ -326,14 +333,30 @@ def sandbox(work, only_done=False):
                                             "BONDGRAN-SANDBOX: shortening starts")
         m["wall"] = float(open(os.path.join(d, "wall.txt")).read())
         met[c] = m
+    PAIRWISE.clear()
+    done = [c for c in SB_RUNS if c in met and c[2] == SB_REF[2] and c[3] == SB_REF[3]]
+    for i, a in enumerate(done):
+        for b in done[i + 1:]:
+            if a[0] != b[0]:
+                continue
+            ea, eb = met[a], met[b]
+            ec = float(np.sum(np.abs(ea["counts"] - eb["counts"])) / np.sum(eb["counts"]))
+            ok = np.isfinite(ea["front"]) & np.isfinite(eb["front"])
+            ef = float(np.sqrt(np.mean((ea["front"][ok] - eb["front"][ok]) ** 2)))
+            d1, _ = fault_error(ea["faults"], eb["faults"])
+            d2, _ = fault_error(eb["faults"], ea["faults"])
+            PAIRWISE.append(dict(vwall=a[0], a="dt %g np %d" % (a[1], a[4]),
+                                 b="dt %g np %d" % (b[1], b[4]), err_counts=ec, err_front_m=ef,
+                                 err_dip_deg=0.5 * (d1 + d2)))
     rows = []
     for c in SB_RUNS:
         if c not in met:
             continue
         m = met[c]
-        # the other-rank-count run is compared with the same settings on the
-        # default rank count: the round-off floor
-        ref = met[SB_REF] if c[4] == SB_DEFAULT[4] else met.get(SB_DEFAULT, met[SB_REF])
+        # an other-rank-count run is compared with the same settings on the
+        # default rank count: the round-off floor at that wall speed
+        same = (c[0], c[1], c[2], c[3], SB_DEFAULT[4])
+        ref = met[SB_REF] if c[4] == SB_DEFAULT[4] else met.get(same, met[SB_REF])
         ec = float(np.sum(np.abs(m["counts"] - ref["counts"])) / np.sum(ref["counts"]))
         ok = np.isfinite(m["front"]) & np.isfinite(ref["front"])
         ef = float(np.sqrt(np.mean((m["front"][ok] - ref["front"][ok]) ** 2)))
@@ -473,7 +496,9 @@ def sb_recommend(rows):
     fl = [r for r in rows if r["np"] != SB_DEFAULT[4]]
     if not fl:
         return None, None
-    floor = fl[0]
+    # the reference's own floor (1 m/s) when it has been run, else the first one
+    at_ref = [r for r in fl if r["vwall"] == SB_REF[0]]
+    floor = at_ref[0] if at_ref else fl[0]
     keys = ("err_counts", "err_front_m", "err_dip_deg")
     ok = []
     for r in rows:
@@ -508,9 +533,19 @@ def write_md_sandbox(path, rows):
                          "err_counts", "err_front_m", "err_dip_deg", "err_fault_x_m", "sphere_steps",
                          "cpu_load_s"]),
          "",
-         "Round-off floor (the default settings on %d rank(s) instead of %d: same sample, "
-         "different order of the sums): counts %.3g, front %.3g m, dip %.3g deg." %
-         (floor["np"], SB_DEFAULT[4], floor["err_counts"], floor["err_front_m"], floor["err_dip_deg"]), ""]
+         "Round-off floor (vwall %g m/s, dtfrac %g on %d rank(s) instead of %d: same sample, "
+         "different order of the sums; rows with np %d are compared with their settings on %d "
+         "ranks): counts %.3g, front %.3g m, dip %.3g deg." %
+         (floor.get("vwall", float("nan")), floor.get("dtfrac", float("nan")), floor["np"],
+          SB_DEFAULT[4], floor["np"], SB_DEFAULT[4], floor["err_counts"], floor["err_front_m"],
+          floor["err_dip_deg"]), ""]
+    if PAIRWISE:
+        L += ["Pairwise differences between runs of one wall speed and damping (each run "
+              "against each other one; dip: mean of both directions). Runs that differ only "
+              "in the time step differ from one another about as much as from the reference "
+              "when the time step does not matter:", "",
+              md_table(PAIRWISE, ["vwall", "a", "b", "err_counts", "err_front_m",
+                                  "err_dip_deg"]), ""]
     if rec:
         L += ["Cheapest setting within %g x that floor on all three errors: vwall %g m/s, dtfrac %g, "
               "damping %g, skin %g (%.3g sphere-steps, %.3g of the reference's)." %
