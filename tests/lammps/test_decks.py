@@ -145,6 +145,16 @@ class SandboxTest(unittest.TestCase):
         gap = xmin[moving] - xw[moving]
         self.assertGreater(float(gap.min()), 0.0)
         self.assertLess(float(gap.max()), 1.0 + 0.05)
+        # columns 15, 16: normal force of the moving wall and its deepest overlap
+        # (fix wall/bondgran's vector). The force sums kw delta over the wall's
+        # contacts, so it is at least kw times the deepest one (kw = E (Rmin+Rmax)/2
+        # = 3.75e9 N/m; both printed to 6 digits); the wall touches the layer while
+        # it pushes
+        fw, ov = self.d[:, 15], self.d[:, 16]
+        self.assertTrue(np.all(np.isfinite(fw)) and np.all(np.isfinite(ov)))
+        self.assertGreater(float(fw[moving].min()), 0.0)
+        self.assertGreater(float(ov[moving].min()), 0.0)
+        self.assertTrue(np.all(fw >= 3.75e9 * ov * (1.0 - 2e-6)))
 
     def test_no_sphere_leaves_the_box(self):
         d = self.d
