@@ -35,13 +35,13 @@ RESULTS = os.path.join(ROOT, "bench", "results")
 CMD = "/usr/bin/python3 bench/stability/run_stability.py"
 
 # fractions of the critical estimate for the energy drift: 0.1 (the tests),
-# 0.2, 0.3 (the triaxial deck's default) and 0.4 (the sandbox deck's default)
-DRIFT_FRACS = (0.1, 0.2, 0.3, 0.4)
+# 0.2, 0.3 (the triaxial deck's default), 0.4 and 0.5 (the sandbox deck's default)
+DRIFT_FRACS = (0.1, 0.2, 0.3, 0.4, 0.5)
 # the same block 10 x hotter and 10 x colder than the drift runs' v0 = 0.01 m/s
 # (strain amplitude ~5e-6): how the remaining drift scales with the amplitude;
 # then the hot block at 0.4 without the shear force (ks/kn 1e-6) and with the
 # orientations frozen (fix nve): which part of the law the drift comes from
-AMP_CASES = ([(f, 0.1, {}) for f in DRIFT_FRACS] + [(0.3, 0.001, {}), (0.4, 0.001, {})]
+AMP_CASES = ([(f, 0.1, {}) for f in DRIFT_FRACS if f <= 0.4] + [(0.3, 0.001, {}), (0.4, 0.001, {})]
              + [(0.4, 0.1, dict(ratio=1e-6)), (0.4, 0.1, dict(spin=0))])
 SWEEP_FRACS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.2, 1.4, 2.0, 3.0, 5.0)
 
@@ -530,7 +530,7 @@ def report(res, mach, a, drift_steps):
                   "`erot_share` = erot / (ke + erot) in the first block and over the run "
                   "(the block starts with zero spin). Plot: `stability_energy.png`.\n")
         label = {0.1: "the tests'", 0.2: "", 0.3: "the triaxial deck's default",
-                 0.4: "the sandbox deck's default"}
+                 0.5: "the sandbox deck's default"}
         for rr in rows:
             frac = rr["fraction"]
             if rr.get("drift") in (None, ""):
