@@ -97,6 +97,7 @@ SB_RUNS = [SB_REF, (1.0, 0.4, 0.2, 0.2, 2), (1.0, 0.5, 0.2, 0.2, 2), (1.0, 0.6, 
 SB_FLOOR_FACTOR = 1.5
 SB_PREP_DTFRAC = 0.2                     # time step fraction of the preparation
 SB_QUICK_DEFAULT = (5.0, 0.5, 0.2, 0.2, 2)  # the deck's quick-scale defaults (from this study)
+SB_PAPER_DEFAULT = (1.0, 0.5, 0.2, 0.2, 2)  # the deck's paper-scale shortening settings
 
 
 def tri_name(c, seed, pconf=TRI_PCONF):
@@ -551,6 +552,11 @@ def write_md_sandbox(path, rows):
               "damping %g, skin %g (%.3g sphere-steps, %.3g of the reference's)." %
               (SB_FLOOR_FACTOR, rec["vwall"], rec["dtfrac"], rec["damp"], rec["skin"], rec["sphere_steps"],
                rec["sphere_steps"] / rows[0]["sphere_steps"]), ""]
+    L += ["The deck's defaults: vwall %g m/s, dtfrac %g at the quick scale and vwall %g m/s, "
+          "dtfrac %g at the paper scale; the time step is the largest fraction at which "
+          "pair bondgran does not warn (0.5), not the rule's cheapest (reasons: "
+          "`inputs/sandbox/README.md`, \"Run time against error\")." %
+          (SB_QUICK_DEFAULT[0], SB_QUICK_DEFAULT[1], SB_PAPER_DEFAULT[0], SB_PAPER_DEFAULT[1]), ""]
     L += ["Plot: `pareto_sandbox.png`.", ""]
     open(path, "w").write("\n".join(L))
 
@@ -608,8 +614,13 @@ def main():
         cmd = "bench/pareto/run_pareto.py sandbox"
         if floor is not None:
             update_headlines([("pareto_sandbox_roundoff_floor_err_counts", floor["err_counts"], "relative", "", cmd),
+                              ("pareto_sandbox_roundoff_floor_err_front", floor["err_front_m"], "m", "", cmd),
                               ("pareto_sandbox_roundoff_floor_err_dip", floor["err_dip_deg"], "deg", "", cmd)])
         for r in rows:
+            if (r["vwall"], r["dtfrac"], r["damp"], r["skin"], r["np"]) == SB_PAPER_DEFAULT:
+                update_headlines([("pareto_sandbox_paper_default_err_counts", r["err_counts"], "relative", "", cmd),
+                                  ("pareto_sandbox_paper_default_err_front", r["err_front_m"], "m", "", cmd),
+                                  ("pareto_sandbox_paper_default_err_dip", r["err_dip_deg"], "deg", "", cmd)])
             if (r["vwall"], r["dtfrac"], r["damp"], r["skin"], r["np"]) == SB_QUICK_DEFAULT:
                 update_headlines([("pareto_sandbox_quick_default_err_counts", r["err_counts"], "relative", "", cmd),
                                   ("pareto_sandbox_quick_default_err_front", r["err_front_m"], "m", "", cmd),

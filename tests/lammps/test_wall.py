@@ -263,11 +263,40 @@ def max_diff(fa, fb, names):
 
 
 class TestAgainstWallGran(Base):
+    def stock_holds_stick_force(self):
+        """The reference is only a reference where it gives the analytic stick
+        displacement F / kt for F = mu m g / 2 (test_stick_displacement with
+        wall/gran hooke/history instead). LAMMPS 29Sep2021 does; 4Feb2025's
+        rewritten classic model lets the sphere slide (doc/modern_lammps.md)."""
+        R = 0.5
+        m = mass(R)
+        F = 0.5 * MU * m * G
+        deck = HEAD.format(newton="on") + f"""
+create_atoms 1 single 10 2 {R - m * G / KN!r} units box
+set atom 1 diameter {2 * R} density {RHO}
+timestep 1.0e-4
+fix g all gravity {G} vector 0 0 -1
+fix n all nve
+fix w all wall/gran hooke/history {KN} {KT} 1e-300 0.0 {MU} 1 zplane 0.0 NULL
+fix a all addforce {F!r} 0 0
+fix d all damping/cundall 0.5 0.5
+dump o all custom 30000 out.dump id x
+{FMT.format(id='o')}
+run 30000
+"""
+        r = self.run_ok(deck)
+        x = col(frames(r, "out.dump")[-1], 1, "x") - 10.0
+        return abs(x / (F / KT) - 1.0) < 1e-6, x, F / KT
+
     def test_same_trajectories(self):
         """Independent spheres bouncing, sliding and rolling on the floor, the
         fixed and the moving x walls and the frictionless y walls for 3000
         steps: wall/bondgran and the stock fixes give the same positions,
         velocities and spins to 1e-9 (round-off, growing linearly)."""
+        ok, x, expect = self.stock_holds_stick_force()
+        if not ok:
+            self.skipTest(f"this LAMMPS's wall/gran hooke/history is no reference: under "
+                          f"F = mu m g / 2 the sphere moved {x:.3g} m, not F/kt = {expect:.3g} m")
         a = self.run_ok(scene(walls="bondgran"))
         b = self.run_ok(scene(walls="stock"))
         fa, fb = frames(a, "out.dump"), frames(b, "out.dump")
