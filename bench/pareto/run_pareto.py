@@ -305,7 +305,14 @@ def is_done(d, marker):
     return os.path.exists(os.path.join(d, "wall.txt")) and os.path.exists(log) and marker in open(log).read()
 
 
-PAIRWISE = []    # filled by sandbox(): differences between runs of one wall speed
+def sb_errors(m, ref):
+    """Errors of run m against run ref: counts per interval (L1, relative), front
+    position (rms, m), dip and floor position of ref's faults matched in m."""
+    ec = float(np.sum(np.abs(m["counts"] - ref["counts"])) / np.sum(ref["counts"]))
+    ok = np.isfinite(m["front"]) & np.isfinite(ref["front"])
+    ef = float(np.sqrt(np.mean((m["front"][ok] - ref["front"][ok]) ** 2)))
+    edip, ex = fault_error(m["faults"], ref["faults"])
+    return ec, ef, edip, ex
 
 
 def sandbox(work, only_done=False):
@@ -334,19 +341,15 @@ def sandbox(work, only_done=False):
                                             "BONDGRAN-SANDBOX: shortening starts")
         m["wall"] = float(open(os.path.join(d, "wall.txt")).read())
         met[c] = m
-    PAIRWISE.clear()
+    pairwise = []
     done = [c for c in SB_RUNS if c in met and c[2] == SB_REF[2] and c[3] == SB_REF[3]]
     for i, a in enumerate(done):
         for b in done[i + 1:]:
             if a[0] != b[0]:
                 continue
-            ea, eb = met[a], met[b]
-            ec = float(np.sum(np.abs(ea["counts"] - eb["counts"])) / np.sum(eb["counts"]))
-            ok = np.isfinite(ea["front"]) & np.isfinite(eb["front"])
-            ef = float(np.sqrt(np.mean((ea["front"][ok] - eb["front"][ok]) ** 2)))
-            d1, _ = fault_error(ea["faults"], eb["faults"])
-            d2, _ = fault_error(eb["faults"], ea["faults"])
-            PAIRWISE.append(dict(vwall=a[0], a="dt %g np %d" % (a[1], a[4]),
+            ec, ef, d1, _ = sb_errors(met[a], met[b])
+            d2 = sb_errors(met[b], met[a])[2]
+            pairwise.append(dict(vwall=a[0], a="dt %g np %d" % (a[1], a[4]),
                                  b="dt %g np %d" % (b[1], b[4]), err_counts=ec, err_front_m=ef,
                                  err_dip_deg=0.5 * (d1 + d2)))
     rows = []
@@ -358,15 +361,12 @@ def sandbox(work, only_done=False):
         # default rank count: the round-off floor at that wall speed
         same = (c[0], c[1], c[2], c[3], SB_DEFAULT[4])
         ref = met[SB_REF] if c[4] == SB_DEFAULT[4] else met.get(same, met[SB_REF])
-        ec = float(np.sum(np.abs(m["counts"] - ref["counts"])) / np.sum(ref["counts"]))
-        ok = np.isfinite(m["front"]) & np.isfinite(ref["front"])
-        ef = float(np.sqrt(np.mean((m["front"][ok] - ref["front"][ok]) ** 2)))
-        edip, ex = fault_error(m["faults"], ref["faults"])
+        ec, ef, edip, ex = sb_errors(m, ref)
         rows.append(dict(vwall=c[0], dtfrac=c[1], damp=c[2], skin=c[3], np=c[4], breaks=m["n"],
                          tensile_share=m["tensile"], faults=len(m["faults"]),
                          err_counts=ec, err_front_m=ef, err_dip_deg=edip, err_fault_x_m=ex,
                          sphere_steps=float(m["asteps"]), cpu_load_s=m["cpu"], wall_s=m["wall"]))
-    return rows
+    return rows, pairwise
 
 
 # ----------------------------------------------------------------- output
@@ -510,7 +510,7 @@ def sb_recommend(rows):
     return floor, (min(ok, key=lambda r: r["sphere_steps"]) if ok else None)
 
 
-def write_md_sandbox(path, rows):
+def write_md_sandbox(path, rows, pairwise):
     floor, rec = sb_recommend(rows)
     if floor is None:
         floor = {k: float("nan") for k in ("err_counts", "err_front_m", "err_dip_deg")}
@@ -540,12 +540,12 @@ def write_md_sandbox(path, rows):
          (floor.get("vwall", float("nan")), floor.get("dtfrac", float("nan")), floor["np"],
           SB_DEFAULT[4], floor["np"], SB_DEFAULT[4], floor["err_counts"], floor["err_front_m"],
           floor["err_dip_deg"]), ""]
-    if PAIRWISE:
+    if pairwise:
         L += ["Pairwise differences between runs of one wall speed and damping (each run "
               "against each other one; dip: mean of both directions). Runs that differ only "
               "in the time step differ from one another about as much as from the reference "
               "when the time step does not matter:", "",
-              md_table(PAIRWISE, ["vwall", "a", "b", "err_counts", "err_front_m",
+              md_table(pairwise, ["vwall", "a", "b", "err_counts", "err_front_m",
                                   "err_dip_deg"]), ""]
     if rec:
         L += ["Cheapest setting within %g x that floor on all three errors: vwall %g m/s, dtfrac %g, "
@@ -599,7 +599,7 @@ def main():
                  float(np.mean([m["err_E"] for m in mean if m["np"] != 1])), "relative", "", cmd)])
         print("triaxial: %d runs -> bench/results/pareto_triaxial*.csv, .md, .png" % len(rows))
     if a.what in ("sandbox", "all"):
-        rows = sandbox(a.work, a.only_done)
+        rows, pairwise = sandbox(a.work, a.only_done)
         write_csv(os.path.join(RES, "pareto_sandbox.csv"), rows)
         plot(os.path.join(RES, "pareto_sandbox.png"), rows,
              [("err_counts", "fracture counts per 2% shortening, L1 rel."),
@@ -609,7 +609,7 @@ def main():
                                                 "" if r["np"] == 2 else " np%d" % r["np"]),
              "Sandbox (quick scale): run time against error", SB_DEFAULT[4],
              costkey="sphere_steps", costlabel="sphere-steps of the shortening (about 0.2 us of CPU each)")
-        write_md_sandbox(os.path.join(RES, "pareto_sandbox.md"), rows)
+        write_md_sandbox(os.path.join(RES, "pareto_sandbox.md"), rows, pairwise)
         floor, rec = sb_recommend(rows)
         cmd = "bench/pareto/run_pareto.py sandbox"
         if floor is not None:

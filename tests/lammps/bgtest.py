@@ -8,6 +8,7 @@ import re
 import shutil
 import subprocess
 import tempfile
+import unittest
 
 BUILD = os.environ.get("BONDGRAN_BUILD") or os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "build")
@@ -113,6 +114,26 @@ def read_dump(path):
         else:
             i += 1
     return frames
+
+
+def dump_frames(run, name):
+    """All frames of the dump file `name` in the run's work dir (see read_dump)."""
+    return read_dump(os.path.join(run.cwd, name))
+
+
+def col(frame, atom_id, name):
+    """Column `name` of atom `atom_id` in a frame of read_dump."""
+    step, cols, rows = frame
+    return rows[atom_id][cols.index(name)]
+
+
+class TestCase(unittest.TestCase):
+    def run_ok(self, deck, **kw):
+        """run_lmp, asserting success; the work dir is removed after the test."""
+        r = run_lmp(deck, **kw)
+        self.assertEqual(r.rc, 0, f"LAMMPS failed:\n{r.out[-3000:]}\n{r.err[-3000:]}")
+        self.addCleanup(cleanup, r.cwd)
+        return r
 
 
 def cleanup(d):

@@ -36,13 +36,10 @@ def single_deck(style="sphere", ntypes=1, newton="on", boundary="p p p"):
 
 
 def last_frame(run, name):
-    frames = bgtest.read_dump(os.path.join(run.cwd, name))
-    return frames[-1]
+    return bgtest.dump_frames(run, name)[-1]
 
 
-def col(frame, atom_id, name):
-    step, cols, rows = frame
-    return rows[atom_id][cols.index(name)]
+col = bgtest.col
 
 
 def verlet_const_force(F, m, n, dt, gamma_of_step, v0=0.0):
@@ -62,12 +59,7 @@ def verlet_const_force(F, m, n, dt, gamma_of_step, v0=0.0):
     return x, v
 
 
-class Base(unittest.TestCase):
-    def run_ok(self, deck, **kw):
-        r = bgtest.run_lmp(deck, **kw)
-        self.assertEqual(r.rc, 0, f"LAMMPS failed:\n{r.out[-3000:]}\n{r.err[-3000:]}")
-        self.addCleanup(bgtest.cleanup, r.cwd)
-        return r
+Base = bgtest.TestCase
 
 
 # ---------------------------------------------------------------------------

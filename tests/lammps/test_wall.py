@@ -43,34 +43,41 @@ def mass(R):
     return 4.0 / 3.0 * math.pi * R ** 3 * RHO
 
 
-def frames(run, name):
-    return bgtest.read_dump(os.path.join(run.cwd, name))
+frames = bgtest.dump_frames
+col = bgtest.col
+Base = bgtest.TestCase
+
+DT = 1.0e-4
+R1 = 0.5    # the single sphere's radius
+FLOOR = f"fix w all wall/bondgran zlo 0.0 {KN} {KT} {MU}"
+FLOOR_STOCK = f"fix w all wall/gran hooke/history {KN} {KT} 1e-300 0.0 {MU} 1 zplane 0.0 NULL"
 
 
-def col(frame, atom_id, name):
-    step, cols, rows = frame
-    return rows[atom_id][cols.index(name)]
+def resting_sphere(extra):
+    """One sphere of radius R1 at x = 10 resting on the floor at its static
+    overlap m g / kn, under gravity; `extra` follows."""
+    return HEAD.format(newton="on") + f"""
+create_atoms 1 single 10 2 {R1 - mass(R1) * G / KN!r} units box
+set atom 1 diameter {2 * R1} density {RHO}
+timestep {DT}
+fix g all gravity {G} vector 0 0 -1
+""" + extra
 
 
-class Base(unittest.TestCase):
-    def run_ok(self, deck, **kw):
-        r = bgtest.run_lmp(deck, **kw)
-        self.assertEqual(r.rc, 0, f"LAMMPS failed:\n{r.out[-3000:]}\n{r.err[-3000:]}")
-        self.addCleanup(bgtest.cleanup, r.cwd)
-        return r
+def pushed_sphere(floor, F, nsteps, every, damped):
+    """The resting sphere pushed along x by F, without rotation (fix nve)."""
+    damp = "fix d all damping/cundall 0.5 0.5\n" if damped else ""
+    return resting_sphere(f"""fix n all nve
+{floor}
+fix a all addforce {F!r} 0 0
+{damp}dump o all custom {every} out.dump id x z vx
+{FMT.format(id='o')}
+run {nsteps}
+""")
 
 
 # ---------------------------------------------------------------------------
 class TestSingleSphere(Base):
-    DT = 1.0e-4
-
-    def one_sphere(self, R, z, extra, newton="on"):
-        return HEAD.format(newton=newton) + f"""
-create_atoms 1 single 10 2 {z!r} units box
-set atom 1 diameter {2 * R} density {RHO}
-timestep {self.DT}
-fix g all gravity {G} vector 0 0 -1
-""" + extra
 
     def test_static_overlap_and_vector(self):
         """Three spheres settle on the floor (damped): the overlap is m g / kn
@@ -79,7 +86,7 @@ fix g all gravity {G} vector 0 0 -1
         static equilibrium is exact; the damping leaves a residual far below
         the 1e-8 tolerance after 60 periods of sqrt(m/kn)."""
         radii = (0.5, 0.4, 0.3)
-        deck = HEAD.format(newton="on") + f"timestep {self.DT}\n"
+        deck = HEAD.format(newton="on") + f"timestep {DT}\n"
         for k, R in enumerate(radii):
             deck += f"create_atoms 1 single {4 + 4 * k} 2 {R} units box\n"
             deck += f"set atom {k + 1} diameter {2 * R} density {RHO}\n"
@@ -118,46 +125,24 @@ run 40000
         """Without rotation (fix nve) a horizontal force F = mu m g / 2 below
         the Coulomb limit is held by the tangential spring: x - x0 = F / kt
         once damped."""
-        R = 0.5
-        m = mass(R)
-        z0 = R - m * G / KN
+        m = mass(R1)
         F = 0.5 * MU * m * G
-        deck = self.one_sphere(R, z0, f"""
-fix n all nve
-fix w all wall/bondgran zlo 0.0 {KN} {KT} {MU}
-fix a all addforce {F!r} 0 0
-fix d all damping/cundall 0.5 0.5
-dump o all custom 30000 out.dump id x z vx
-{FMT.format(id='o')}
-run 30000
-""")
-        r = self.run_ok(deck)
+        r = self.run_ok(pushed_sphere(FLOOR, F, 30000, 30000, damped=True))
         fr = frames(r, "out.dump")[-1]
         self.assertLess(abs((col(fr, 1, "x") - 10.0) / (F / KT) - 1.0), 1e-8)
-        self.assertLess(abs((R - col(fr, 1, "z")) / (m * G / KN) - 1.0), 1e-8)
+        self.assertLess(abs((R1 - col(fr, 1, "z")) / (m * G / KN) - 1.0), 1e-8)
 
     def test_sliding_at_the_limit(self):
         """F = 2 mu m g exceeds the limit: once the spring saturates, the net
         force is F - mu m g, so between two later frames the velocity gains
         exactly mu g dt per step (velocity Verlet under a constant force)."""
-        R = 0.5
-        m = mass(R)
-        z0 = R - m * G / KN
-        F = 2.0 * MU * m * G
-        deck = self.one_sphere(R, z0, f"""
-fix n all nve
-fix w all wall/bondgran zlo 0.0 {KN} {KT} {MU}
-fix a all addforce {F!r} 0 0
-dump o all custom 1000 out.dump id x z vx
-{FMT.format(id='o')}
-run 5000
-""")
-        r = self.run_ok(deck)
+        F = 2.0 * MU * mass(R1) * G
+        r = self.run_ok(pushed_sphere(FLOOR, F, 5000, 1000, damped=False))
         fr = frames(r, "out.dump")
         a = MU * G
         dv = col(fr[-1], 1, "vx") - col(fr[1], 1, "vx")
         nsteps = fr[-1][0] - fr[1][0]
-        self.assertLess(abs(dv / (a * nsteps * self.DT) - 1.0), 1e-9)
+        self.assertLess(abs(dv / (a * nsteps * DT) - 1.0), 1e-9)
 
     def test_rolling(self):
         """A sphere launched along the floor at v0 without spin slides, then
@@ -167,18 +152,15 @@ run 5000
         After sliding stops vx oscillates about 5/7 v0 with an amplitude at
         most mu g / w_t, w_t^2 = kt (1/m + R^2/I) (the stuck spring released
         from at most mu m g)."""
-        R, v0 = 0.5, 1.0
+        R, v0 = R1, 1.0
         m = mass(R)
-        z0 = R - m * G / KN
-        deck = self.one_sphere(R, z0, f"""
-velocity all set {v0} 0 0
+        r = self.run_ok(resting_sphere(f"""velocity all set {v0} 0 0
 fix n all nve/sphere
-fix w all wall/bondgran zlo 0.0 {KN} {KT} {MU}
+{FLOOR}
 dump o all custom 100 out.dump id x vx omegay
 {FMT.format(id='o')}
 run 6000
-""")
-        r = self.run_ok(deck)
+"""))
         inertia = 0.4 * m * R * R
         wt = math.sqrt(KT * (1.0 / m + R * R / inertia))
         amp = MU * G / wt
@@ -189,7 +171,7 @@ run 6000
             vx, wy = col(fr, 1, "vx"), col(fr, 1, "omegay")
             L = m * R * vx + inertia * wy
             self.assertLess(abs(L / (m * R * v0) - 1.0), 1e-11, f"step {fr[0]}")
-            if fr[0] * self.DT > 1.5 * t_slide:
+            if fr[0] * DT > 1.5 * t_slide:
                 late += 1
                 self.assertLess(abs(vx - 5.0 / 7.0 * v0), 1.1 * amp, f"step {fr[0]}")
         self.assertGreater(late, 20)
@@ -268,23 +250,8 @@ class TestAgainstWallGran(Base):
         displacement F / kt for F = mu m g / 2 (test_stick_displacement with
         wall/gran hooke/history instead). LAMMPS 29Sep2021 does; 4Feb2025's
         rewritten classic model lets the sphere slide (doc/modern_lammps.md)."""
-        R = 0.5
-        m = mass(R)
-        F = 0.5 * MU * m * G
-        deck = HEAD.format(newton="on") + f"""
-create_atoms 1 single 10 2 {R - m * G / KN!r} units box
-set atom 1 diameter {2 * R} density {RHO}
-timestep 1.0e-4
-fix g all gravity {G} vector 0 0 -1
-fix n all nve
-fix w all wall/gran hooke/history {KN} {KT} 1e-300 0.0 {MU} 1 zplane 0.0 NULL
-fix a all addforce {F!r} 0 0
-fix d all damping/cundall 0.5 0.5
-dump o all custom 30000 out.dump id x
-{FMT.format(id='o')}
-run 30000
-"""
-        r = self.run_ok(deck)
+        F = 0.5 * MU * mass(R1) * G
+        r = self.run_ok(pushed_sphere(FLOOR_STOCK, F, 30000, 30000, damped=True))
         x = col(frames(r, "out.dump")[-1], 1, "x") - 10.0
         return abs(x / (F / KT) - 1.0) < 1e-6, x, F / KT
 
