@@ -103,10 +103,8 @@ void BondgranCreate::command(int narg, char **arg)
       const double rlim = gamma * (radius[i] + radius[j]);
       if (rsq >= rlim * rlim) continue;
       const double d = std::sqrt(rsq);
-      h[H_FLAG] = FLAG_BONDED;
-      h[H_D0] = d;
-      h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
-      h[H_UMAX] = 0.0;
+      const double branch[3] = {dx, dy, dz};
+      make_bond(h, branch, d);
       touch[jj] = 1;
       const PairParams p = pair->params(i, j);
       pair->note_bond_range(type[i], type[j], bond_reach(p, d, radius[i] + radius[j]));

@@ -17,10 +17,22 @@
 //   damage w = 1 - F_env(umax) / (t A) scales the cohesion. Opening beyond d_r
 //   breaks the bond in tension.
 //   Shear: Fs <- rot(Fs_old) - ks dUs; Fs_max = c A (1 - w) + Fn tan(phi_b);
-//   |Fs| > Fs_max breaks the bond in shear; it continues as a sliding contact if
-//   the spheres touch (D < Ra + Rb), else separates.
-// Unbonded contact (never bonded or broken): acts while D < Ra + Rb with
-//   Fn = kn (Ra + Rb - D), |Fs| <= Fn tan(phi_r); shear cleared on separation.
+//   |Fs| > Fs_max breaks the bond in shear.
+// Broken bond (as YADE's JCFpm): the pair keeps the bond's reference distance:
+//   while D < d0 it pushes with Fn = kn (d0 - D) (the same force as the intact
+//   bond had: no jump at a shear rupture) and slides with |Fs| <= Fn tan(phi_r);
+//   once it has separated beyond its reference (D >= d_ref) the force is zero,
+//   the shear force is cleared and the reference becomes the distance reached,
+//   d_ref = min(D, Ra + Rb), as for a contact that forms again at that distance.
+// Never-bonded contact: acts while D < Ra + Rb with Fn = kn (Ra + Rb - D),
+//   |Fs| <= Fn tan(phi_r); shear cleared on separation.
+// Kinematics (shear_kinematics()): the tangential increment dUs of a step is the
+//   change of the branch vector d = xa - xb since the pair's last evaluation,
+//   projected on the contact plane, minus the spins' part (ra wa + rb wb) x n dt;
+//   the stored shear force is carried to the new contact plane and turned with the
+//   mean spin of the two particles about the normal (twist). Whatever moves the
+//   atoms (time integration, fix deform remap, barostat dilation, displace_atoms)
+//   is seen by the shear spring as by the normal one.
 
 #ifndef BONDGRAN_LAW_H
 #define BONDGRAN_LAW_H
@@ -40,10 +52,12 @@ namespace BondGran {
 // The order is part of the restart format.
 enum HistoryIndex : int {
   H_FLAG = 0,    // NONE, BONDED or BROKEN (see below)
-  H_D0 = 1,      // reference distance of the bond
+  H_D0 = 1,      // reference distance: of the bond; of a broken bond's normal force
   H_FS = 2,      // shear force on particle a (3 components: 2,3,4)
   H_UMAX = 5,    // largest tensile opening reached (softening bookkeeping)
-  H_SIZE = 6
+  H_DPREV = 6,   // branch vector xa - xb at the last evaluation (3 components: 6,7,8);
+                 // (0,0,0): none yet (a new pair), the first increment is zero
+  H_SIZE = 9
 };
 
 constexpr double FLAG_NONE = 0.0;      // never bonded (or history cleared)
@@ -245,6 +259,7 @@ struct Result {
   double fn_pre = 0.0;      // normal force magnitude
   double fs_pre = 0.0;      // tangential force magnitude
   double energy_pre = 0.0;  // elastic energy Fn^2/(2kn) + Fs^2/(2ks)
+  double energy_released = 0.0;  // energy_pre minus the elastic energy the pair keeps
   bool active = false;      // pair carries a history worth keeping
 };
 
@@ -294,13 +309,104 @@ inline void rotate_shear(double *fs, const double *n)
   fs[2] *= s;
 }
 
-// Incremental shear: stored force rotated onto the contact plane, minus ks dUs.
-inline void shear_increment(double *fs, const double *n, double ks, const double *dus)
+// Turn the shear force (in the plane normal to n) about n by the angle atan(twist),
+// keeping its magnitude: the contact frame spins with the mean spin of the two
+// particles about the normal, twist = dt (wa + wb).n / 2 (a first-order rotation
+// rescaled to the old magnitude; the rescale factor 1/sqrt(1 + twist^2) by its
+// series below twist^2 = 1e-4, where the series' error is below 1e-17)
+inline void twist_shear(double *fs, const double *n, double twist)
+{
+  if (twist == 0.0) return;
+  const double cx = n[1] * fs[2] - n[2] * fs[1];
+  const double cy = n[2] * fs[0] - n[0] * fs[2];
+  const double cz = n[0] * fs[1] - n[1] * fs[0];
+  const double t2 = twist * twist;
+  const double s = (t2 < 1.0e-4) ? 1.0 - t2 * (0.5 - 0.375 * t2) : 1.0 / std::sqrt(1.0 + t2);
+  fs[0] = (fs[0] + twist * cx) * s;
+  fs[1] = (fs[1] + twist * cy) * s;
+  fs[2] = (fs[2] + twist * cz) * s;
+}
+
+// Incremental shear: stored force carried to the contact plane and twisted, minus ks dUs.
+inline void shear_increment(double *fs, const double *n, double ks, const double *dus,
+                            double twist)
 {
   rotate_shear(fs, n);
+  twist_shear(fs, n, twist);
   fs[0] -= ks * dus[0];
   fs[1] -= ks * dus[1];
   fs[2] -= ks * dus[2];
+}
+
+// Tangential relative displacement increment of a w.r.t. b at the contact point
+// over one step, and the twist of the contact frame, from the pair's geometry:
+//   d      branch vector xa - xb now; n = d / |d|
+//   dprev  branch vector at the pair's last evaluation ((0,0,0): none yet)
+//   ra, rb lever arms (distances of the contact point from the centres)
+//   wa, wb spins of a and b (mid-step values of the integrator), dt the step
+// dus = (dd - (dd.n) n) - (ra wa + rb wb) x n dt with dd = d - dprev: the
+// translational part comes from the positions, so any motion of the atoms (the
+// integrator, an affine remap by fix deform or a barostat, displace_atoms, a
+// periodic image that moves with the box) loads the shear spring as it loads
+// the normal one. twist = dt (wa + wb).n / 2. A new pair (no dprev) starts with
+// a zero increment. Returns false for a new pair.
+BONDGRAN_INLINE bool shear_kinematics(const double *d, const double *dprev, const double *n,
+                                      double ra, const double *wa, double rb, const double *wb,
+                                      double dt, double *dus, double &twist)
+{
+  if (dprev[0] == 0.0 && dprev[1] == 0.0 && dprev[2] == 0.0) {
+    dus[0] = dus[1] = dus[2] = 0.0;
+    twist = 0.0;
+    return false;
+  }
+  const double wx = (ra * wa[0] + rb * wb[0]) * dt;
+  const double wy = (ra * wa[1] + rb * wb[1]) * dt;
+  const double wz = (ra * wa[2] + rb * wb[2]) * dt;
+  const double u[3] = {d[0] - dprev[0] - (wy * n[2] - wz * n[1]),
+                       d[1] - dprev[1] - (wz * n[0] - wx * n[2]),
+                       d[2] - dprev[2] - (wx * n[1] - wy * n[0])};
+  const double un = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+  dus[0] = u[0] - un * n[0];
+  dus[1] = u[1] - un * n[1];
+  dus[2] = u[2] - un * n[2];
+  twist = 0.5 * dt * ((wa[0] + wb[0]) * n[0] + (wa[1] + wb[1]) * n[1] + (wa[2] + wb[2]) * n[2]);
+  return true;
+}
+
+// The branch vector of this evaluation, for the next step's increment.
+inline void store_branch(double *h, const double *d)
+{
+  h[H_DPREV] = d[0];
+  h[H_DPREV + 1] = d[1];
+  h[H_DPREV + 2] = d[2];
+}
+
+// History of a new bond at centre distance D0 with branch vector d (zero force).
+inline void make_bond(double *h, const double *d, double d0)
+{
+  h[H_FLAG] = FLAG_BONDED;
+  h[H_D0] = d0;
+  h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+  h[H_UMAX] = 0.0;
+  store_branch(h, d);
+}
+
+// A pair that has separated beyond its reference: no force, the shear force and
+// the branch vector cleared (its next contact starts anew); a broken bond takes
+// the distance reached, at most Ra + Rb, as its reference.
+inline void separate(double *h, double D, double radsum)
+{
+  h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+  h[H_DPREV] = h[H_DPREV + 1] = h[H_DPREV + 2] = 0.0;
+  if (h[H_FLAG] == FLAG_BROKEN) h[H_D0] = (D < radsum) ? D : radsum;
+  else h[H_FLAG] = FLAG_NONE;
+}
+
+// Reference distance of an unbonded pair's normal force: that of the broken
+// bond, Ra + Rb for a pair never bonded.
+inline double unbonded_reference(const double *h, double radsum)
+{
+  return (h[H_FLAG] == FLAG_BROKEN) ? h[H_D0] : radsum;
 }
 
 inline void store_shear(double *h, const double *fs)
@@ -333,18 +439,19 @@ inline void cap_shear(double *fs, double fmax)
   }
 }
 
-// Unbonded pair in contact (D < radsum, never bonded or broken): Fn = kn (radsum - D)
-// along n, the shear force of the history rotated, incremented and capped at
-// Fn tan(phi_r). Returns Fn; the shear force on a goes to fs. Only p.kn, p.ks and
-// p.tan_phir are used (make_contact_params).
-BONDGRAN_INLINE double contact(const PairParams &p, double *h, double D, double radsum,
-                               const double *n, const double *dus, bool update, double *fs)
+// Unbonded pair closer than its reference distance dref (unbonded_reference(),
+// D < dref): Fn = kn (dref - D) along n, the shear force of the history rotated,
+// incremented and capped at Fn tan(phi_r). Returns Fn; the shear force on a goes
+// to fs. Only p.kn, p.ks and p.tan_phir are used (make_contact_params).
+BONDGRAN_INLINE double contact(const PairParams &p, double *h, double D, double dref,
+                               const double *n, const double *dus, double twist, bool update,
+                               double *fs)
 {
   fs[0] = h[H_FS];
   fs[1] = h[H_FS + 1];
   fs[2] = h[H_FS + 2];
-  const double fn = p.kn * (radsum - D);
-  shear_increment(fs, n, p.ks, dus);
+  const double fn = p.kn * (dref - D);
+  shear_increment(fs, n, p.ks, dus, twist);
   cap_shear(fs, fn * p.tan_phir);
   if (update) store_shear(h, fs);
   return fn;
@@ -353,7 +460,7 @@ BONDGRAN_INLINE double contact(const PairParams &p, double *h, double D, double 
 // Intact bond with p's tensile limits computed wherever they are needed (in
 // tension, or after a tensile excursion: umax > 0); see evaluate_bond().
 BONDGRAN_INLINE Result bond_law(const PairParams &p, double *h, double D, double radsum,
-                                const double *n, const double *dus, bool update)
+                                const double *n, const double *dus, double twist, bool update)
 {
   Result r;
   double fs[3] = {h[H_FS], h[H_FS + 1], h[H_FS + 2]};
@@ -383,19 +490,21 @@ BONDGRAN_INLINE Result bond_law(const PairParams &p, double *h, double D, double
     }
   }
 
-  shear_increment(fs, n, p.ks, dus);
+  shear_increment(fs, n, p.ks, dus, twist);
 
   if (tensile_break) {
     r.broke = Break::TENSILE;
     r.fn_pre = std::fabs(fn);
     r.fs_pre = std::sqrt(dot3(fs, fs));
     r.energy_pre = elastic_energy(p, fn, fs);
+    r.energy_released = r.energy_pre;
     if (update) {
+      // forces reset to zero: the pair is beyond its reference (opening beyond
+      // rupture), which becomes the distance reached
       h[H_FLAG] = FLAG_BROKEN;
-      h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
       h[H_UMAX] = 0.0;
+      separate(h, D, radsum);
     }
-    // forces reset to zero: the pair is apart (opening beyond rupture)
     r.active = true;
     return r;
   }
@@ -409,19 +518,23 @@ BONDGRAN_INLINE Result bond_law(const PairParams &p, double *h, double D, double
     r.fs_pre = std::sqrt(fsmag2);
     r.energy_pre = elastic_energy(p, fn, fs);
     r.active = true;
-    if (D < radsum) {
-      // continues as a sliding contact with the residual friction
-      r.fn = p.kn * (radsum - D);
-      cap_shear(fs, r.fn * p.tan_phir);
+    const bool closer = (un > 0.0);
+    if (closer) {
+      // closer than the bond's reference: the same normal force, sliding with
+      // the residual friction
+      r.fn = fn;
+      cap_shear(fs, fn * p.tan_phir);
     } else {
       r.fn = 0.0;
       fs[0] = fs[1] = fs[2] = 0.0;
     }
     set_result_shear(r, fs);
+    r.energy_released = r.energy_pre - elastic_energy(p, r.fn, fs);
     if (update) {
       h[H_FLAG] = FLAG_BROKEN;
-      store_shear(h, fs);
       h[H_UMAX] = 0.0;
+      if (closer) store_shear(h, fs);
+      else separate(h, D, radsum);
     }
     return r;
   }
@@ -444,7 +557,7 @@ BONDGRAN_INLINE Result bond_law(const PairParams &p, double *h, double D, double
 // bond_law handles (the caller then evaluates it with the full parameters).
 BONDGRAN_INLINE bool bond_elastic(double kn, double ks, double ft, double fc, double tan_phib,
                                   double *h, double D, const double *n, const double *dus,
-                                  bool update, double &fn, double *fs)
+                                  double twist, bool update, double &fn, double *fs)
 {
   if (h[H_UMAX] > 0.0) return false;
   const double un = h[H_D0] - D;
@@ -453,7 +566,7 @@ BONDGRAN_INLINE bool bond_elastic(double kn, double ks, double ft, double fc, do
   fs[0] = h[H_FS];
   fs[1] = h[H_FS + 1];
   fs[2] = h[H_FS + 2];
-  shear_increment(fs, n, ks, dus);
+  shear_increment(fs, n, ks, dus, twist);
   const double fsmax = fc + fn * tan_phib;
   if (fsmax < 0.0 || dot3(fs, fs) > fsmax * fsmax) return false;    // may break in shear
   if (update) store_shear(h, fs);
@@ -471,33 +584,33 @@ BONDGRAN_INLINE bool bond_needs_limits(const double *h, double D)
 // that never opened (the usual case) needs no tensile limits; otherwise those
 // that make_params(..., false) left out are computed here.
 BONDGRAN_INLINE Result evaluate_bond(const PairParams &p, double *h, double D, double radsum,
-                                     const double *n, const double *dus, bool update)
+                                     const double *n, const double *dus, bool update,
+                                     double twist = 0.0)
 {
   if (p.d_el < 0.0 && bond_needs_limits(h, D)) {
     PairParams pl = p;
     compute_limits(pl);
-    return bond_law(pl, h, D, radsum, n, dus, update);
+    return bond_law(pl, h, D, radsum, n, dus, twist, update);
   }
-  return bond_law(p, h, D, radsum, n, dus, update);
+  return bond_law(p, h, D, radsum, n, dus, twist, update);
 }
 
 // Unbonded pair (never bonded or broken): see evaluate().
 BONDGRAN_INLINE Result evaluate_unbonded(const PairParams &p, double *h, double D, double radsum,
-                                         const double *n, const double *dus, bool update)
+                                         const double *n, const double *dus, bool update,
+                                         double twist = 0.0)
 {
   Result r;
-  // frictional contact while touching
-  if (D >= radsum) {
-    if (update) {
-      h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
-      // a broken pair is remembered while it stays in the neighbour list
-      if (h[H_FLAG] != FLAG_BROKEN) h[H_FLAG] = FLAG_NONE;
-    }
+  const double dref = unbonded_reference(h, radsum);
+  // frictional contact while closer than the reference distance
+  if (D >= dref) {
+    // a broken pair is remembered while it stays in the neighbour list
+    if (update) separate(h, D, radsum);
     r.active = (h[H_FLAG] == FLAG_BROKEN);
     return r;
   }
   double fs[3];
-  r.fn = contact(p, h, D, radsum, n, dus, update, fs);
+  r.fn = contact(p, h, D, dref, n, dus, twist, update, fs);
   set_result_shear(r, fs);
   r.active = true;
   return r;
@@ -510,13 +623,16 @@ BONDGRAN_INLINE Result evaluate_unbonded(const PairParams &p, double *h, double 
 //   D      centre distance, radsum = Ra + Rb
 //   n      unit normal from b to a
 //   dus    tangential relative displacement increment of a w.r.t. b at the
-//          contact point during this step (vt * dt), in the contact plane
-// Returns forces on a (b gets the opposite) and any rupture.
+//          contact point during this step, in the contact plane, and twist the
+//          turn of the contact frame about n (shear_kinematics())
+// Returns forces on a (b gets the opposite) and any rupture. The branch vector
+// slots (H_DPREV) are the caller's (shear_kinematics, store_branch).
 BONDGRAN_INLINE Result evaluate(const PairParams &p, double *h, double D, double radsum,
-                                const double *n, const double *dus, bool update)
+                                const double *n, const double *dus, bool update,
+                                double twist = 0.0)
 {
-  if (h[H_FLAG] == FLAG_BONDED) return evaluate_bond(p, h, D, radsum, n, dus, update);
-  return evaluate_unbonded(p, h, D, radsum, n, dus, update);
+  if (h[H_FLAG] == FLAG_BONDED) return evaluate_bond(p, h, D, radsum, n, dus, update, twist);
+  return evaluate_unbonded(p, h, D, radsum, n, dus, update, twist);
 }
 
 // Largest distance at which an intact bond of reference distance d0 can exist.

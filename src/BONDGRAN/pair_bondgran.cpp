@@ -388,7 +388,6 @@ template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
 void PairBondgran::eval(int eflag)
 {
   double **x = atom->x;
-  double **v = atom->v;
   double **f = atom->f;
   double **omega = atom->omega;
   double **torque = atom->torque;
@@ -406,7 +405,7 @@ void PairBondgran::eval(int eflag)
   if (inum == 0) return;
   // the per-atom arrays are contiguous (x[j] = x[0] + 3 j): indexing them
   // flat saves the load of the row pointer per neighbour
-  const double *xx = x[0], *vv = v[0], *ww = omega[0];
+  const double *xx = x[0], *ww = omega[0];
   double *ff = f[0], *tt = torque[0];
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -420,8 +419,7 @@ void PairBondgran::eval(int eflag)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double wxi = omega[i][0], wyi = omega[i][1], wzi = omega[i][2];
+    const double wi[3] = {omega[i][0], omega[i][1], omega[i][2]};
     // forces and torques on i, summed here and added once after its pairs
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
     const double radi = radius[i];
@@ -464,16 +462,20 @@ void PairBondgran::eval(int eflag)
         if (flag == FLAG_NONE) {
           // a contact that just separated: its shear history is cleared
           touch[jj] = 0;
-          h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
+          separate(h, radsum, radsum);
           return;
         }
         if (flag != FLAG_BONDED) {
-          // a broken bond apart: shear cleared, history kept (flag BROKEN)
-          if (UPDATE) {
-            h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
-            touch[jj] = TOUCH_APART;
+          // a broken bond made at a gap still pushes while closer than its
+          // reference (evaluated below); beyond it, apart: shear cleared, the
+          // reference back to touching, history kept (flag BROKEN)
+          if (!(rsq < h[H_D0] * h[H_D0])) {
+            if (UPDATE) {
+              separate(h, radsum, radsum);
+              touch[jj] = TOUCH_APART;
+            }
+            return;
           }
-          return;
         }
         // an intact bond beyond contact: evaluated below
       }
@@ -493,21 +495,19 @@ void PairBondgran::eval(int eflag)
       const double ra = r * radi * inv_radsum;
       const double rb = r * radj * inv_radsum;
 
-      // relative velocity of i w.r.t. j at the contact point
-      double dus[3];
+      // tangential displacement of i w.r.t. j at the contact point since the
+      // pair's last evaluation (the change of its branch vector, and the spins)
+      const double d[3] = {delx, dely, delz};
+      double dus[3], twist = 0.0;
       if (UPDATE) {
-        const double wx = ra * wxi + rb * ww[3 * j + 0];
-        const double wy = ra * wyi + rb * ww[3 * j + 1];
-        const double wz = ra * wzi + rb * ww[3 * j + 2];
-        const double vr[3] = {vxi - vv[3 * j + 0] - (wy * n[2] - wz * n[1]),
-                              vyi - vv[3 * j + 1] - (wz * n[0] - wx * n[2]),
-                              vzi - vv[3 * j + 2] - (wx * n[1] - wy * n[0])};
-        const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-        dus[0] = (vr[0] - vn * n[0]) * dtstep;
-        dus[1] = (vr[1] - vn * n[1]) * dtstep;
-        dus[2] = (vr[2] - vn * n[2]) * dtstep;
+        shear_kinematics(d, &h[H_DPREV], n, ra, wi, rb, ww + 3 * j, dtstep, dus, twist);
+        store_branch(h, d);
       } else {
         dus[0] = dus[1] = dus[2] = 0.0;
+        // a setup pass does not advance the history, but a pair seen for the
+        // first time gets its branch vector (a zero first increment, as in a run)
+        if (h[H_DPREV] == 0.0 && h[H_DPREV + 1] == 0.0 && h[H_DPREV + 2] == 0.0)
+          store_branch(h, d);
       }
 
       double fn, fs[3], kn, ks;
@@ -516,12 +516,12 @@ void PairBondgran::eval(int eflag)
         stiffness(m, radi, radj, inv_radsum, kn, ks);
         const double rmin = (radi < radj) ? radi : radj;
         const double r2 = rmin * rmin;
-        if (!bond_elastic(kn, ks, m.pi_t * r2, m.pi_c * r2, m.tan_phib, h, r, n, dus, UPDATE, fn,
-                          fs)) {
+        if (!bond_elastic(kn, ks, m.pi_t * r2, m.pi_c * r2, m.tan_phib, h, r, n, dus, twist,
+                          UPDATE, fn, fs)) {
           // the rest (tension beyond the elastic range, damage, rupture): the full law
           const PairParams p = make_params(m, radi, radj, inv_radsum);
           const double d0 = h[H_D0];
-          const Result res = bond_law(p, h, r, radsum, n, dus, UPDATE);
+          const Result res = bond_law(p, h, r, radsum, n, dus, twist, UPDATE);
           fn = res.fn;
           fs[0] = res.fs[0];
           fs[1] = res.fs[1];
@@ -547,18 +547,27 @@ void PairBondgran::eval(int eflag)
                 e.fn = res.fn_pre;
                 e.fs = res.fs_pre;
                 e.d0 = d0;
-                e.energy = res.energy_pre;
+                e.energy = res.energy_released;
                 events.push_back(e);
               }
             }
           }
         }
       } else {
-        // unbonded (never bonded or broken) and touching: frictional contact
+        // unbonded (never bonded or broken) closer than its reference: frictional
+        // contact (a broken bond closer than its reference distance, a never-bonded
+        // pair touching); a broken pair that has just reached its reference
+        // separates
         const PairParams p = make_contact_params(mixi[jtype], radi, radj, inv_radsum);
-        fn = contact(p, h, r, radsum, n, dus, UPDATE, fs);
         kn = p.kn;
         ks = p.ks;
+        const double dref = unbonded_reference(h, radsum);
+        if (r < dref) {
+          fn = contact(p, h, r, dref, n, dus, twist, UPDATE, fs);
+        } else {
+          if (UPDATE) separate(h, r, radsum);
+          fn = fs[0] = fs[1] = fs[2] = 0.0;
+        }
       }
       // intact bonds and contacts carry a history worth keeping
       touch[jj] = 1;
@@ -984,7 +993,10 @@ void PairBondgran::transfer_history(double *source, double *target)
 #endif
 {
   for (int k = 0; k < H_SIZE; k++) target[k] = source[k];
-  for (int k = 0; k < 3; k++) target[H_FS + k] = -source[H_FS + k];
+  for (int k = 0; k < 3; k++) {
+    target[H_FS + k] = -source[H_FS + k];
+    target[H_DPREV + k] = -source[H_DPREV + k];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1046,8 +1058,14 @@ static void write_material(FILE *fp, const Material &m)
   fwrite(&m, sizeof(Material), 1, fp);
 }
 
+// First record of the pair's restart section: the layout of the per-pair
+// history that the neighbour-history fix writes (BONDGRAN before 2026-12 wrote
+// none and 6 history values per pair, no branch vector).
+static constexpr int RESTART_MAGIC = 0x42470000 + BondGran::H_SIZE;
+
 void PairBondgran::write_restart(FILE *fp)
 {
+  fwrite(&RESTART_MAGIC, sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -1060,6 +1078,16 @@ void PairBondgran::read_restart(FILE *fp)
 {
   allocate();
   const int me = comm->me;
+  int magic = 0;
+  if (me == 0) utils::sfread(FLERR, &magic, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&magic, 1, MPI_INT, 0, world);
+  if (magic != RESTART_MAGIC)
+    error->all(FLERR,
+               "Pair bondgran: this restart file was written by an older BONDGRAN whose "
+               "per-pair history has no branch vector (6 values per pair; this version "
+               "stores {}); its bonds cannot be read. Re-create the bonded state with this "
+               "version (bondgran/create), or read the particles from a data file",
+               (int) BondGran::H_SIZE);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) {
       if (me == 0) {

@@ -156,8 +156,16 @@ class FractureEvents(unittest.TestCase):
             # fs ~ ks VS t and fn ~ -sign kn VN t: t* = cA / (ks VS + sign kn VN tan phi)
             tstar = fd.C * e["A"] / (e["ks"] * fd.VS + e["sign"] * e["kn"] * fd.VN * tanphi)
             self.assertLess(abs(step - tstar / fd.DT), 0.01 * tstar / fd.DT)
-            self.assertTrue(math.isclose(
-                energy, fn * fn / (2 * e["kn"]) + fs * fs / (2 * e["ks"]), rel_tol=1e-9))
+            # energy released: all of it when the pair opens (tension); in
+            # compression the pair keeps the bond's normal force (its reference
+            # distance d0) and slides at the residual friction (10 deg), so only
+            # the shear energy above Fn tan(phi_r) is released
+            if fn_signed <= 0:
+                released = fn * fn / (2 * e["kn"]) + fs * fs / (2 * e["ks"])
+            else:
+                fres = min(fs, fn * math.tan(math.radians(10.0)))
+                released = (fs * fs - fres * fres) / (2 * e["ks"])
+            self.assertTrue(math.isclose(energy, released, rel_tol=1e-9), (energy, released))
 
     def test_global_counters(self):
         th = self.r.thermo()

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -210,14 +211,17 @@ TEST(Bonded, ShearBreakOnMohrCoulombLine)
     EXPECT_NEAR(r.fs_pre, fsmax, 1e-6 * fsmax);
     EXPECT_NEAR(r.fn_pre, std::fabs(fn), 1e-9 * (std::fabs(fn) + 1));
     EXPECT_EQ(b.h[H_FLAG], FLAG_BROKEN);
-    if (D < b.radsum) {
-      // continues as a sliding contact: Fs capped at Fn tan(phi_r)
-      const double fnc = b.p.kn * (b.radsum - D);
-      EXPECT_NEAR(r.fn, fnc, 1e-9 * fnc);
-      EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), fnc * b.p.tan_phir, 1e-9 * fnc);
+    if (un > 0.0) {
+      // closer than the bond's reference: the bond's normal force, unchanged
+      // (no jump), and sliding with Fs capped at Fn tan(phi_r); the reference kept
+      EXPECT_EQ(r.fn, b.p.kn * (2.0 - D));
+      EXPECT_EQ(r.fn, r.fn_pre);
+      EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), fn * b.p.tan_phir, 1e-9 * fn);
+      EXPECT_EQ(b.h[H_D0], 2.0);
     } else {
       EXPECT_EQ(r.fn, 0.0);
       EXPECT_EQ(std::sqrt(dot3(r.fs, r.fs)), 0.0);
+      EXPECT_EQ(b.h[H_D0], std::min(D, b.radsum));
     }
   }
 }
@@ -311,17 +315,18 @@ TEST(Split, FastPathsMatchEvaluate)
     for (int step = 0; step < 40; step++) {
       const double D = 1.6 - 1e-4 + 4e-6 * step;    // unloading through contact into tension
       const double dus[3] = {2e-7 * step, 1e-3, -1.5e-7 * step};    // bond breaks in shear
-      const Result r1 = evaluate(p, h1, D, radsum, n, dus, true);
+      const double twist = 1e-5 * (step % 7 - 3);
+      const Result r1 = evaluate(p, h1, D, radsum, n, dus, true, twist);
       double fn2, fs2[3];
       if (h2[H_FLAG] == FLAG_BONDED) {
-        const Result r2 = evaluate_bond(p, h2, D, radsum, n, dus, true);
+        const Result r2 = evaluate_bond(p, h2, D, radsum, n, dus, true, twist);
         EXPECT_EQ(r1.broke, r2.broke);
         fn2 = r2.fn;
         for (int k = 0; k < 3; k++) fs2[k] = r2.fs[k];
-      } else if (D < radsum) {
-        fn2 = contact(pc, h2, D, radsum, n, dus, true, fs2);
+      } else if (D < unbonded_reference(h2, radsum)) {
+        fn2 = contact(pc, h2, D, unbonded_reference(h2, radsum), n, dus, twist, true, fs2);
       } else {
-        const Result r2 = evaluate_unbonded(pc, h2, D, radsum, n, dus, true);
+        const Result r2 = evaluate_unbonded(pc, h2, D, radsum, n, dus, true, twist);
         fn2 = r2.fn;
         for (int k = 0; k < 3; k++) fs2[k] = r2.fs[k];
       }
@@ -423,12 +428,13 @@ TEST(Split, ElasticFastPathMatchesBondLaw)
     const double th = 1e-3 * (uni() - 0.5);
     const double n[3] = {std::sin(th), 0.0, std::cos(th)};
     const double dus[3] = {1e-6 * (uni() - 0.5), 1e-6 * (uni() - 0.5), 0.0};
+    const double twist = 1e-4 * (uni() - 0.5);
     double h1[H_SIZE], h2[H_SIZE];
     for (int q = 0; q < H_SIZE; q++) h1[q] = h2[q] = h[q];
     double fn, fs[3];
     const bool ok = bond_elastic(p.kn, p.ks, mix.pi_t * r2, mix.pi_c * r2, mix.tan_phib, h1, D,
-                                 n, dus, true, fn, fs);
-    const Result r = bond_law(p, h2, D, radsum, n, dus, true);
+                                 n, dus, twist, true, fn, fs);
+    const Result r = bond_law(p, h2, D, radsum, n, dus, twist, true);
     if (ok) {
       accepted++;
       EXPECT_EQ(r.broke, Break::NONE);
@@ -446,4 +452,196 @@ TEST(Split, ElasticFastPathMatchesBondLaw)
   }
   EXPECT_GT(accepted, 2000);
   EXPECT_GT(declined, 2000);
+}
+
+// ---------------------------------------------------------------- issue 14
+// A broken bond keeps its reference distance (JCFpm): a shear rupture of a bond
+// made with an overlap (d0 < Ra + Rb) changes neither the normal force nor its
+// reference; opening past d0 brings the force to zero and the reference to the
+// distance reached; closing again starts from zero force. The force is
+// continuous along the whole path (it never jumps to kn (Ra + Rb - D)).
+TEST(Broken, OverlapBondKeepsItsReferenceAfterShearRupture)
+{
+  const double ov0 = 2.3e-3;    // overlap at bonding
+  Bond b(rock(), 0.7, 0.9, 1.6 - ov0);
+  const double d0 = b.h[H_D0];
+  const double D = d0 - 1e-4;    // compressed by 0.1 mm
+  const double fn = b.p.kn * (d0 - D);
+  const double fsmax = b.p.fc + fn * b.p.tan_phib;
+  const double push[3] = {1.01 * fsmax / b.p.ks, 0, 0};
+  const Result r = b.at(D, push);
+  ASSERT_EQ(r.broke, Break::SHEAR);
+  EXPECT_EQ(r.fn, fn);    // the bond's own normal force
+  EXPECT_EQ(b.h[H_D0], d0);
+  const double fsr = fn * b.p.tan_phir;
+  EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), fsr, 1e-12 * fsr);
+  // released: the shear energy above what the sliding pair keeps
+  EXPECT_NEAR(r.energy_released, 0.5 * (r.fs_pre * r.fs_pre - fsr * fsr) / b.p.ks,
+              1e-9 * r.energy_pre);
+  // open in steps of 0.02 mm to d0 + 0.1 mm (still overlapping), then close again
+  double fprev = fn, dmax = 0.0;
+  for (int k = 1; k <= 20; k++) {
+    const double Dk = D + 1e-5 * k;
+    const Result rk = b.at(Dk);
+    const double expect = (Dk < d0) ? b.p.kn * (d0 - Dk) : 0.0;
+    EXPECT_NEAR(rk.fn, expect, 1e-9 * fn) << "opening step " << k;
+    EXPECT_LE(rk.fn, fprev * (1 + 1e-12));
+    fprev = rk.fn;
+    dmax = Dk;
+  }
+  EXPECT_EQ(b.h[H_FLAG], FLAG_BROKEN);
+  EXPECT_EQ(b.h[H_D0], dmax);    // the distance reached (below Ra + Rb)
+  for (int k = 1; k <= 5; k++) {
+    const double Dk = dmax - 1e-5 * k;
+    const Result rk = b.at(Dk);
+    EXPECT_NEAR(rk.fn, b.p.kn * (dmax - Dk), 1e-9 * fn) << "closing step " << k;
+    // far below what a contact referenced at touching would push
+    EXPECT_LT(rk.fn, 0.1 * b.p.kn * (b.radsum - Dk));
+  }
+}
+
+// A bond made at a gap (d0 > Ra + Rb) broken in shear keeps pushing while the
+// pair is closer than d0, although the spheres do not touch; once it has
+// separated beyond d0, its reference is touching (Ra + Rb).
+TEST(Broken, GapBondSlidesOnUntilItSeparates)
+{
+  Bond b(rock(), 1.0, 1.0, 2.01);
+  const double D = 2.0095;    // compressed by 0.5 mm, still 9.5 mm apart
+  const double fn = b.p.kn * (2.01 - D);
+  const double push[3] = {0, 1.01 * (b.p.fc + fn * b.p.tan_phib) / b.p.ks, 0};
+  Result r = b.at(D, push);
+  ASSERT_EQ(r.broke, Break::SHEAR);
+  EXPECT_EQ(r.fn, fn);
+  // slides on at the residual friction
+  const double slide[3] = {0, 1e-3, 0};
+  r = b.at(D, slide);
+  EXPECT_NEAR(r.fn, fn, 1e-12 * fn);
+  EXPECT_NEAR(std::sqrt(dot3(r.fs, r.fs)), fn * b.p.tan_phir, 1e-9 * fn);
+  // separate beyond d0: no force, reference back to touching
+  r = b.at(2.0105);
+  EXPECT_EQ(r.fn, 0.0);
+  EXPECT_EQ(b.h[H_D0], b.radsum);
+  r = b.at(2.005);
+  EXPECT_EQ(r.fn, 0.0);
+  r = b.at(2.0 - 1e-4);
+  EXPECT_NEAR(r.fn, b.p.kn * 1e-4, 1e-9 * b.p.kn * 1e-4);
+}
+
+// A tensile rupture of an overlap bond that leaves the spheres overlapping:
+// zero force after it, and the distance at rupture as the new reference.
+TEST(Broken, TensileRuptureOfOverlapBondStartsFromZero)
+{
+  Bond b(rock(), 1.0, 1.0, 2.0 - 0.01);    // 10 mm overlap, rupture opening ~2.8 mm
+  const double Dr = b.h[H_D0] + 1.0001 * b.p.d_r;
+  ASSERT_LT(Dr, b.radsum);
+  Result r = b.at(Dr);
+  ASSERT_EQ(r.broke, Break::TENSILE);
+  EXPECT_EQ(r.fn, 0.0);
+  EXPECT_EQ(b.h[H_D0], Dr);
+  EXPECT_NEAR(r.energy_released, r.energy_pre, 0.0);
+  r = b.at(Dr - 1e-5);
+  EXPECT_NEAR(r.fn, b.p.kn * 1e-5, 1e-6 * b.p.kn * 1e-5);
+}
+
+// Kinematics: a translation of a relative to b gives its tangential part as the
+// increment; a rigid rotation of the pair (both spheres turning with the line of
+// centres) gives none to first order and a twist of Omega.n dt; a new pair gives
+// a zero increment.
+TEST(Kinematics, TranslationRotationAndNewPair)
+{
+  const double ra = 0.7, rb = 0.9, D = 1.599;
+  const double n[3] = {0.6, 0.0, 0.8};
+  const double d[3] = {D * n[0], D * n[1], D * n[2]};
+  const double zero[3] = {0, 0, 0};
+  double dus[3], twist;
+  // translation
+  const double u[3] = {1e-6, 2e-6, -3e-6};
+  const double dprev[3] = {d[0] - u[0], d[1] - u[1], d[2] - u[2]};
+  ASSERT_TRUE(shear_kinematics(d, dprev, n, ra * D / 1.6, zero, rb * D / 1.6, zero, 1e-3, dus,
+                               twist));
+  const double un = dot3(u, n);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(dus[k], u[k] - un * n[k], 4 * EPS * D);
+  EXPECT_EQ(twist, 0.0);
+  // rigid rotation with Omega = (0.3, -0.2, 0.5) rad/s over dt = 1e-4 s
+  const double W[3] = {0.3, -0.2, 0.5}, dt = 1e-4;
+  const double wxd[3] = {W[1] * d[2] - W[2] * d[1], W[2] * d[0] - W[0] * d[2],
+                         W[0] * d[1] - W[1] * d[0]};
+  // previous branch vector: d rotated back by -Omega dt (to second order)
+  double prev[3];
+  for (int k = 0; k < 3; k++) prev[k] = d[k] - dt * wxd[k];
+  const double wwd[3] = {W[1] * wxd[2] - W[2] * wxd[1], W[2] * wxd[0] - W[0] * wxd[2],
+                         W[0] * wxd[1] - W[1] * wxd[0]};
+  for (int k = 0; k < 3; k++) prev[k] += 0.5 * dt * dt * wwd[k];
+  const double la = ra * D / 1.6, lb = rb * D / 1.6;
+  ASSERT_TRUE(shear_kinematics(d, prev, n, la, W, lb, W, dt, dus, twist));
+  const double wmag = std::sqrt(dot3(W, W));
+  EXPECT_LT(std::sqrt(dot3(dus, dus)), 2.0 * D * std::pow(wmag * dt, 2));
+  EXPECT_NEAR(twist, dt * dot3(W, n), 1e-18);
+  // new pair
+  ASSERT_FALSE(shear_kinematics(d, zero, n, la, W, lb, W, dt, dus, twist));
+  EXPECT_EQ(dus[0], 0.0);
+  EXPECT_EQ(dus[1], 0.0);
+  EXPECT_EQ(dus[2], 0.0);
+  EXPECT_EQ(twist, 0.0);
+}
+
+// The twist turns the stored shear force with the contact frame: N steps of a
+// spin Omega about the normal turn it by N Omega dt (to the first-order rotation
+// atan(twist) per step), magnitude kept.
+TEST(Kinematics, TwistTurnsTheShearForce)
+{
+  const double n[3] = {0, 0, 1};
+  double fs[3] = {2.0, 0.0, 0.0};
+  const double th = 1e-4;
+  const int N = 10000;    // one radian in all
+  for (int k = 0; k < N; k++) twist_shear(fs, n, th);
+  const double ang = N * std::atan(th);
+  EXPECT_NEAR(fs[0], 2.0 * std::cos(ang), 1e-12);
+  EXPECT_NEAR(fs[1], 2.0 * std::sin(ang), 1e-12);
+  EXPECT_NEAR(std::sqrt(dot3(fs, fs)), 2.0, 2e-12);    // round-off of 1e4 steps
+}
+
+// Homogeneous deformation: a bond at 45 degrees in x-z under axial shortening
+// in z (branch vector d_k = F_k d_0, F = diag(1, 1, exp(-rate t))) loads its
+// shear spring with ks times the tangential displacement the strain imposes:
+// Fs/Fn -> ks/kn as the strain goes to zero, and the law's stepwise sum equals
+// the increments summed independently (here in closed form to first order).
+TEST(Kinematics, AffineStrainLoadsTheShearSpring)
+{
+  Bond b(rock(), 0.5, 0.8, 1.3);
+  const double d0 = 1.3;
+  const double c = std::sqrt(0.5);
+  const double rate = 0.02, dt = 1e-3;
+  const double zero[3] = {0, 0, 0};
+  double dprev[3] = {d0 * c, 0.0, d0 * c};
+  Result r;
+  double n[3], fs_sum[3] = {0, 0, 0};
+  const int N = 1000;
+  for (int k = 1; k <= N; k++) {
+    const double d[3] = {d0 * c, 0.0, d0 * c * std::exp(-rate * dt * k)};
+    const double D = std::sqrt(dot3(d, d));
+    for (int q = 0; q < 3; q++) n[q] = d[q] / D;
+    double dus[3], twist;
+    ASSERT_TRUE(shear_kinematics(d, dprev, n, 0.5 * D / 1.3, zero, 0.8 * D / 1.3, zero, dt, dus,
+                                 twist));
+    for (int q = 0; q < 3; q++) dprev[q] = d[q];
+    for (int q = 0; q < 3; q++) b.n[q] = n[q];
+    r = b.at(D, dus);
+    ASSERT_EQ(r.broke, Break::NONE);
+    for (int q = 0; q < 3; q++) fs_sum[q] -= b.p.ks * dus[q];
+  }
+  const double eps = 1.0 - std::exp(-rate * dt * N);    // 2 % shortening
+  // first order: normal shortening and tangential slip are both d0 eps / 2
+  const double fn1 = b.p.kn * d0 * eps / 2.0, fs1 = b.p.ks * d0 * eps / 2.0;
+  EXPECT_NEAR(r.fn, fn1, 0.02 * fn1);
+  const double fsm = std::sqrt(dot3(r.fs, r.fs));
+  EXPECT_NEAR(fsm, fs1, 0.02 * fs1);
+  EXPECT_NEAR(fsm / r.fn, b.p.ks / b.p.kn, 0.02 * b.p.ks / b.p.kn);
+  // the spring is the plain sum of the increments to the rotation of the frame
+  // (the line of centres turns by ~eps/2 rad): magnitudes agree to that order
+  EXPECT_NEAR(fsm, std::sqrt(dot3(fs_sum, fs_sum)), 0.02 * fs1);
+  // the force opposes the motion of a relative to b: +x (a above b moves down in z,
+  // so its tangential displacement along t = (1,0,-1)/sqrt2 is positive)
+  EXPECT_LT(r.fs[0], 0.0);
+  EXPECT_GT(r.fs[2], 0.0);
 }
