@@ -40,13 +40,13 @@ def large_sample_slope(pconf=15.0, emax=0.002):
 
 
 # Seed-to-seed spread of 400-sphere samples (six seeds 11..66, same fit), in
-# MPa: standard deviation measured while writing this test (mean 1513, values
-# 1481-1604; bench/pareto finds the same 4% for three other seeds). A single
-# small sample should lie within 3 sigma of the large-sample value (3 sigma: a
-# 0.3% false-failure rate for a normal spread); the large sample's own scatter
-# (sigma/sqrt(25) for the 25x more spheres of the committed full-scale
-# calibration) is added in quadrature.
-E_SMALL_SD = 48.0
+# MPa: standard deviation measured with the law whose shear springs see the
+# cell's affine motion (mean 2142, values 2080-2201; it was 48 around a mean of
+# 1513 before). A single small sample should lie within 3 sigma of the
+# large-sample value (3 sigma: a 0.3% false-failure rate for a normal spread);
+# the large sample's own scatter (sigma/sqrt(25) for the 25x more spheres of the
+# committed full-scale calibration) is added in quadrature.
+E_SMALL_SD = 51.0
 E_TOL = 3.0 * float(np.hypot(E_SMALL_SD, E_SMALL_SD / np.sqrt(25.0)))
 
 
