@@ -69,4 +69,12 @@ if(BONDGRAN_BUILD_TESTS AND TARGET GTest::gtest_main)
   add_test(NAME analysis.fuzz_replay_seed_corpus
            COMMAND bga_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
   set_tests_properties(analysis.fuzz_replay_seed_corpus PROPERTIES LABELS analysis)
+
+  # One Definition Rule check: LTO build of bondgran-analyze with -Werror=odr (GCC).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_test(NAME analysis.odr_check
+             COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${CMAKE_BINARY_DIR}/odr-check -DJOBS=2
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/odr_check.cmake)
+    set_tests_properties(analysis.odr_check PROPERTIES LABELS analysis TIMEOUT 1200 RUN_SERIAL TRUE)
+  endif()
 endif()

@@ -107,7 +107,7 @@ int cmd_faults(int argc, char** argv)
 
     std::vector<FractureEvent> ev;
     if (!fracfile.empty()) ev = read_fractures(fracfile);
-    std::vector<StrainField> fields = read_strain_fields(strain, column);
+    std::vector<ParticleStrainXZ> fields = read_strain_fields(strain, column);
 
     double h = prm.cell;
     if (!(h > 0)) {
@@ -142,7 +142,7 @@ int cmd_faults(int argc, char** argv)
     std::vector<std::vector<int>> ids(fields.size());
     std::vector<double> zfloor(fields.size());
     for (size_t k = 0; k < fields.size(); ++k) {
-        const StrainField& f = fields[k];
+        const ParticleStrainXZ& f = fields[k];
         zfloor[k] = *std::min_element(f.z.begin(), f.z.end());
         Grid g = rasterise(f, h);
         ff[k] = detect_faults(g, zfloor[k], p);

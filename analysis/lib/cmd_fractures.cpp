@@ -89,7 +89,7 @@ int cmd_fractures(int argc, char** argv)
         std::cerr << "fractures: note: " << info.superseded
                   << " events superseded by a restarted block were dropped\n";
 
-    std::vector<StrainField> fields;
+    std::vector<ParticleStrainXZ> fields;
     if (!strain.empty()) fields = read_strain_fields(strain, column);
 
     // ---- intervals

@@ -53,13 +53,13 @@ FaultParams resolve_params(const FaultParams& p, double h)
     return r;
 }
 
-double median_diameter(const StrainField& f)
+double median_diameter(const ParticleStrainXZ& f)
 {
     if (f.r.empty()) return NaN;
     return 2.0 * median(f.r);
 }
 
-Grid rasterise(const StrainField& f, double h)
+Grid rasterise(const ParticleStrainXZ& f, double h)
 {
     if (!(h > 0)) throw UsageError("grid cell size must be positive");
     Grid g;
@@ -464,7 +464,7 @@ std::vector<int> match_tracks(std::vector<TrackState>& tracks,
     return ids;
 }
 
-StripShare strip_share(const StrainField& f, const FaultLine& L, double halfwidth, double pad)
+StripShare strip_share(const ParticleStrainXZ& f, const FaultLine& L, double halfwidth, double pad)
 {
     double tot = 0, totv = 0, in = 0, inv = 0;
     for (size_t i = 0; i < f.x.size(); ++i) {
@@ -485,7 +485,7 @@ StripShare strip_share(const StrainField& f, const FaultLine& L, double halfwidt
     return s;
 }
 
-Material material_columns(const StrainField& f, double h)
+Material material_columns(const ParticleStrainXZ& f, double h)
 {
     Material m;
     m.h = h;

@@ -42,7 +42,7 @@ struct Grid {
 
 // Grid covering the particles of `f` with cells of size h anchored at the
 // minimum x and z of the particle centres.
-Grid rasterise(const StrainField& f, double h);
+Grid rasterise(const ParticleStrainXZ& f, double h);
 
 // A straight fault on the x-z section. The line passes through
 // (x_floor, z_floor) with unit direction (ux, uz), uz >= 0 (pointing up).
@@ -79,7 +79,7 @@ struct FrameFaults {
 FaultParams resolve_params(const FaultParams& p, double h);
 
 // Median particle diameter (2 x median radius), or NaN without radii.
-double median_diameter(const StrainField& f);
+double median_diameter(const ParticleStrainXZ& f);
 
 // Detect the faults of one frame on grid `g` (see the doc for the method).
 // z_floor: the minimum z of the particle centres (x_floor is measured there).
@@ -111,7 +111,7 @@ std::vector<int> match_tracks(std::vector<TrackState>& tracks,
 struct StripShare {
     double share = 0, vol_share = 0;
 };
-StripShare strip_share(const StrainField& f, const FaultLine& L, double halfwidth, double pad);
+StripShare strip_share(const ParticleStrainXZ& f, const FaultLine& L, double halfwidth, double pad);
 
 // ---------------------------------------------------------------- density
 // Material region of a frame as columns of width h: column c covers
@@ -120,7 +120,7 @@ struct Material {
     double x0 = 0, h = 1, zbot = 0;
     std::vector<double> top;
 };
-Material material_columns(const StrainField& f, double h);
+Material material_columns(const ParticleStrainXZ& f, double h);
 
 // Area of the region {t in [tmin, tmax], d in [d0, d1]} (d signed, see
 // FaultLine::distance) intersected with the material (exact polygon clipping).

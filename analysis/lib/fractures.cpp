@@ -331,7 +331,7 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b)
     return pearson(ranks(aa), ranks(bb));
 }
 
-CellCorrelation correlate_cells(const StrainField& f, const std::vector<FractureEvent>& ev,
+CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<FractureEvent>& ev,
                                 double cell, double x0, double z0)
 {
     CellCorrelation c;
@@ -369,17 +369,17 @@ CellCorrelation correlate_cells(const StrainField& f, const std::vector<Fracture
 // ------------------------------------------------------------ shared I/O
 namespace bga {
 
-std::vector<StrainField> read_strain_fields(const std::string& dir_or_pattern,
+std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_pattern,
                                             const std::string& column)
 {
     std::string pat = dir_or_pattern;
     std::error_code ec;
     if (std::filesystem::is_directory(dir_or_pattern, ec)) pat = dir_or_pattern + "/particles.*.dump";
     DumpReader rd({pat}, true);
-    std::vector<StrainField> out;
+    std::vector<ParticleStrainXZ> out;
     Frame f;
     while (rd.next(f)) {
-        StrainField s;
+        ParticleStrainXZ s;
         s.step = f.step;
         int cv = f.col(column);
         if (cv < 0) throw InputError(f.where() + ": no column '" + column + "' (is this a strain dump?)");

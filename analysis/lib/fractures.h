@@ -107,8 +107,10 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b);
 std::vector<double> ranks(const std::vector<double>& v); // 1-based, ties averaged
 double spearman(const std::vector<double>& a, const std::vector<double>& b);
 
-// A per-particle strain field of one strain dump, projected on x-z.
-struct StrainField {
+// The per-particle strain measure of one strain dump (`bondgran-analyze strain`
+// output), projected on the x-z section. (Not bga::StrainField of strain.h, the
+// per-cell result of compute_strain: one name per type, see doc/reliability-analysis.md.)
+struct ParticleStrainXZ {
     int64_t step = 0;        // step of the later frame (end of the increment)
     std::vector<double> x, z, r, value; // r may be empty (no radius column)
     std::vector<char> valid;
@@ -123,7 +125,7 @@ struct CellCorrelation {
 };
 // Grid cells of size `cell` anchored at (x0, z0); cells without a valid
 // particle are excluded; fractures outside used cells are not counted.
-CellCorrelation correlate_cells(const StrainField& f, const std::vector<FractureEvent>& ev,
+CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<FractureEvent>& ev,
                                 double cell, double x0, double z0);
 
 // ------------------------------------------------------------ shared I/O
@@ -131,7 +133,7 @@ CellCorrelation correlate_cells(const StrainField& f, const std::vector<Fracture
 // `dir_or_pattern` is a directory, else a file name or '*' pattern. Keeps x, z
 // (unwrapped positions), radius (if present), `column` (InputError if absent)
 // and valid (if present). Frames are returned in file (step) order.
-std::vector<StrainField> read_strain_fields(const std::string& dir_or_pattern,
+std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_pattern,
                                             const std::string& column);
 
 // Number formatting for CSV: %.10g, "nan" for NaN.

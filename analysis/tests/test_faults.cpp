@@ -85,7 +85,7 @@ TEST(FaultDetect, PlantedBandsRecovered)
     std::mt19937 rng(12345);
     synth::Packing p = synth::packing(rng);
     std::vector<Band> bands{{150, 30, 6, 0.02, -1}, {380, 40, 6, 0.02, -1}, {540, 35, 6, 0.02, +1}};
-    StrainField f = synth::field_with_bands(p, bands, rng);
+    ParticleStrainXZ f = synth::field_with_bands(p, bands, rng);
     const double diam = median_diameter(f);
     ASSERT_GT(diam, 1.2);
     ASSERT_LT(diam, 1.5);
@@ -117,7 +117,7 @@ TEST(FaultDetect, RampOnDetachment)
     std::mt19937 rng(99);
     synth::Packing p = synth::packing(rng);
     std::vector<Band> bands{{300, 30, 6, 0.02, -1}};
-    StrainField f = synth::field_with_bands(p, bands, rng);
+    ParticleStrainXZ f = synth::field_with_bands(p, bands, rng);
     for (size_t i = 0; i < f.x.size(); ++i)
         if (f.z[i] < p.zmin + 3 && f.x[i] < 300) f.value[i] = 0.02;
     const double diam = median_diameter(f);
@@ -135,7 +135,7 @@ TEST(FaultDetect, NoBandNoFault)
 {
     std::mt19937 rng(5);
     synth::Packing p = synth::packing(rng);
-    StrainField f = synth::field_with_bands(p, {}, rng);
+    ParticleStrainXZ f = synth::field_with_bands(p, {}, rng);
     const double h = 2 * median_diameter(f);
     FrameFaults r = detect_faults(rasterise(f, h), p.zmin, resolve_params(FaultParams{}, h));
     EXPECT_TRUE(r.segments.empty());
@@ -168,7 +168,7 @@ TEST(FaultActivity, StripShare)
     // strip |d| <= 2, t in [tmin, tmax] of a 45 deg line, b elsewhere.
     FaultLine L = make_line(30, 0, 45, -1, 0, 20 * std::sqrt(2.0));
     for (double b : {0.0, 0.1}) {
-        StrainField f;
+        ParticleStrainXZ f;
         int nin = 0;
         for (int ix = 0; ix < 100; ++ix)
             for (int iz = 0; iz < 20; ++iz) {
@@ -190,7 +190,7 @@ TEST(FaultActivity, StripShare)
 // it is cut by the floor.
 TEST(FaultDensity, StripAreaExact)
 {
-    StrainField box; // material [0,600] x [0,45]: lattice points, no radii
+    ParticleStrainXZ box; // material [0,600] x [0,45]: lattice points, no radii
     for (int ix = 0; ix <= 1200; ++ix)
         for (int iz = 0; iz <= 90; ++iz) {
             box.x.push_back(ix * 0.5);
@@ -215,7 +215,7 @@ TEST(FaultDensity, StripAreaExact)
 // beyond dmax are not counted.
 TEST(FaultDensity, PlantedProfileRecovered)
 {
-    StrainField box;
+    ParticleStrainXZ box;
     for (int ix = 0; ix <= 1200; ++ix)
         for (int iz = 0; iz <= 90; ++iz) {
             box.x.push_back(ix * 0.5);

@@ -42,7 +42,7 @@ const Scenario& scenario()
     synth::Packing p = synth::packing(rng);
     s.zmin = p.zmin;
     for (size_t k = 0; k < 3; ++k) {
-        bga::StrainField f = synth::field_with_bands(p, {s.bands[k]}, rng);
+        bga::ParticleStrainXZ f = synth::field_with_bands(p, {s.bands[k]}, rng);
         synth::write_strain_dump(s.strain_dir + "/particles." + std::to_string(s.steps[k]) + ".dump",
                                  s.steps[k], p, f);
     }

@@ -58,11 +58,11 @@ struct Band {
     }
 };
 
-inline bga::StrainField field_with_bands(const Packing& p, const std::vector<Band>& bands,
+inline bga::ParticleStrainXZ field_with_bands(const Packing& p, const std::vector<Band>& bands,
                                          std::mt19937& rng, double bg = 0.001, double spikes = 0.01)
 {
     std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
-    bga::StrainField f;
+    bga::ParticleStrainXZ f;
     f.x = p.x;
     f.z = p.z;
     f.r = p.r;
@@ -79,7 +79,7 @@ inline bga::StrainField field_with_bands(const Packing& p, const std::vector<Ban
 }
 
 inline void write_strain_dump(const std::string& path, int64_t step, const Packing& p,
-                              const bga::StrainField& f)
+                              const bga::ParticleStrainXZ& f)
 {
     std::ofstream o(path);
     o << "ITEM: TIMESTEP\n" << step << "\nITEM: NUMBER OF ATOMS\n" << p.x.size()

@@ -268,7 +268,7 @@ TEST(Correlation, PearsonSpearmanKnownValues)
 TEST(Correlation, CellsPlantedProportional)
 {
     const double h = 10;
-    StrainField f;
+    ParticleStrainXZ f;
     std::vector<FractureEvent> ev, ev_rev;
     int nc = 0;
     for (int cx = 0; cx < 6; ++cx)
