@@ -28,7 +28,10 @@ mpirun -np "$NP" --oversubscribe --allow-run-as-root "$LMP" -in inputs/sandbox/i
   | grep -E "BONDGRAN-SANDBOX|bondgran/create|ERROR|WARNING" || true
 [ -s "$OUT/fractures.txt" ] || { echo "run-main.sh: the run failed, see $OUT/log.lammps" >&2; exit 1; }
 echo "run-main.sh: run took $(( $(date +%s) - start )) s"
-mapfile -t DUMPS < <(ls "$OUT"/dump.sandbox.* | sort -t. -k3 -n)
+# The dumps in any order: bondgran-analyze strain orders the files by the TIMESTEP
+# of their first frame (and refuses frames going back in time), so nothing here
+# depends on the characters of the output path.
+DUMPS=("$OUT"/dump.sandbox.*)
 if [ ! -x "$BGA" ]; then
   echo "run-main.sh: $BGA is missing (analysis not built); the dumps and the fracture log are in $OUT"
   exit 0

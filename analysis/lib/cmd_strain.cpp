@@ -47,6 +47,10 @@ const char* kStrainUsage =
     "  --green-lagrange   also write the Green-Lagrange tensor (dump columns glxx..glyz glj2,\n"
     "                     .vtu arrays green_lagrange); glvol = tr(E) and glshear are always written\n"
     "  --bin-columns L    column names for old binary dumps without names (comma list)\n"
+    "  --any-order        use the frames in the order given (default: files ordered by the\n"
+    "                     TIMESTEP of their first frame, and a frame whose step is not above\n"
+    "                     the previous one is an error)\n"
+    "  --max-line-bytes N longest accepted text line (default 1048576)\n"
     "  --every N          use every N-th frame only (default 1)\n"
     "  --threads N        threads for the tessellation and the cell loop (default: all cores;\n"
     "                     the output does not depend on N)\n"
@@ -99,6 +103,8 @@ struct Options {
   bool cumulative = false, two_d = false, all_cells = false, vtu = true, quiet = false;
   bool green_lagrange = false;
   bool have_reference = false;
+  bool any_order = false;
+  size_t max_line = kDefaultMaxLineBytes;
   int64_t reference = 0;
   int every = 1;
   int threads = 0;  // 0: hardware concurrency
@@ -132,6 +138,12 @@ Options parse_args(int argc, char** argv, bool& help) {
     else if (a == "--no-vtu") o.vtu = false;
     else if (a == "--green-lagrange") o.green_lagrange = true;
     else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (a == "--any-order") o.any_order = true;
+    else if (a == "--max-line-bytes") {
+      double v = parse_num(a, val());
+      if (v < 64 || v != std::floor(v) || v > 1e15) throw UsageError("--max-line-bytes needs an integer >= 64");
+      o.max_line = static_cast<size_t>(v);
+    }
     else if (a == "--out") o.out = val();
     else if (a == "--alpha") {
       o.so.alpha = parse_num(a, val());
@@ -186,9 +198,25 @@ struct State {
   std::vector<int32_t> type;   // empty if no type column
 };
 
+// Largest accepted |coordinate|: cell volumes (~ length^3, up to (2e100)^3 = 8e300) and
+// every product of the strain computation stay finite doubles.
+constexpr double kMaxCoordinate = 1e100;
+
 void load_state(State& s, bool need_types) {
   const Frame& f = s.frame;
   s.pos = f.positions();
+  double m = 0;
+  for (double v : s.pos) m = std::max(m, std::fabs(v));
+  if (m > kMaxCoordinate) {
+    size_t k = 0;
+    while (std::fabs(s.pos[k]) <= kMaxCoordinate) ++k;
+    char v[40];
+    std::snprintf(v, sizeof v, "%g", s.pos[k]);
+    throw InputError(f.row_where(k / 3) + ": coordinate " + "xyz"[k % 3] + " = " + v + " of atom " +
+                     std::to_string(f.id[k / 3]) + " (column " + "xyz"[k % 3] +
+                     " or the columns it is computed from) is too large: |coordinates| above 1e100 would make "
+                     "the cell volumes (~ length^3) non-finite");
+  }
   s.radius.clear();
   s.type.clear();
   int cr = f.col("radius"), cd = f.col("diameter"), ct = f.col("type");
@@ -196,12 +224,15 @@ void load_state(State& s, bool need_types) {
     s.radius.resize(f.natoms());
     for (size_t i = 0; i < f.natoms(); ++i) {
       double r = cr >= 0 ? f.get(i, cr) : 0.5 * f.get(i, cd);
-      if (!std::isfinite(r) || r < 0) throw InputError(f.where() + ": bad radius of atom " + std::to_string(f.id[i]));
+      if (!std::isfinite(r) || r < 0 || r > kMaxCoordinate)
+        throw InputError(f.row_where(i) + ": bad radius of atom " + std::to_string(f.id[i]) + " in column " +
+                         (cr >= 0 ? "radius" : "diameter"));
       s.radius[i] = r;
     }
   }
   if (ct >= 0) {
     s.type.resize(f.natoms());
+    // (the reader checked that the type column holds int32 integers)
     for (size_t i = 0; i < f.natoms(); ++i) s.type[i] = static_cast<int32_t>(f.get(i, ct));
   } else if (need_types) {
     throw InputError(f.where() + ": --exclude-types given but the dump has no 'type' column");
@@ -216,6 +247,22 @@ inline void to_vtk_order(const double* t, T* o) {
   o[3] = static_cast<T>(t[3]); o[4] = static_cast<T>(t[5]); o[5] = static_cast<T>(t[4]);
 }
 
+// Names the first non-finite output value of particle i.
+[[noreturn]] void bad_output(const Frame& f, const Frame& ref, size_t i, const double* e, const double* g,
+                             const double* d0, const double* d1) {
+  const char* en[6] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
+  std::string what = "j2";
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(static_cast<float>(d1[k] - d0[k]))) what = std::string("displacement ") + "xyz"[k];
+  for (int k = 0; k < 6; ++k)
+    if (!std::isfinite(static_cast<float>(g[k]))) what = std::string("gl") + (en[k] + 1);
+  for (int k = 0; k < 6; ++k)
+    if (!std::isfinite(static_cast<float>(e[k]))) what = en[k];
+  throw InputError(f.row_where(i) + ": the strain output of atom " + std::to_string(f.id[i]) + " (column " + what +
+                   ") is not finite (relative to " + ref.where() +
+                   "; displacements or strains beyond the float range: coordinates too large?)");
+}
+
 void write_outputs(const Options& o, const State& ref, const State& cur, const Tessellation& tess,
                    const StrainField& sf, const std::string& tag) {
   const Frame& f = cur.frame;
@@ -226,6 +273,8 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
   std::vector<double> ps(7 * n);
   double *evol = &ps[0], *j2 = &ps[n], *shear = &ps[2 * n], *valid = &ps[3 * n];
   double *glvol = &ps[4 * n], *glj2 = &ps[5 * n], *glshear = &ps[6 * n];
+  // every written value must be finite, also as the Float32 of the .vtu
+  auto finite_out = [](double v) { return std::isfinite(static_cast<float>(v)); };
   for (size_t i = 0; i < n; ++i) {
     const double* e = &sf.p_eps[6 * i];
     const double* g = &sf.p_gl[6 * i];
@@ -236,6 +285,12 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
     glvol[i] = sym_trace(g);
     glj2[i] = sym_j2(g);
     glshear[i] = std::sqrt(glj2[i]);
+    const double* d0 = &ref.pos[3 * i];
+    const double* d1 = &cur.pos[3 * i];
+    // j2 (>= the squares of the deviator's components) and evol bound every component
+    if (!finite_out(j2[i]) || !finite_out(evol[i]) || !finite_out(glj2[i]) || !finite_out(glvol[i]) ||
+        !finite_out(d1[0] - d0[0]) || !finite_out(d1[1] - d0[1]) || !finite_out(d1[2] - d0[2]))
+      bad_output(f, ref.frame, i, e, g, d0, d1);
   }
   std::vector<DumpColumn> cols;
   std::vector<double> typed;
@@ -371,6 +426,26 @@ void write_outputs(const Options& o, const State& ref, const State& cur, const T
   if (dump_error) std::rethrow_exception(dump_error);
 }
 
+// Valid cells must have a finite volume and strain (they are written and averaged).
+void check_cells(const StrainField& sf, const Tessellation& tess, const State& ref, const State& cur) {
+  const int nv = tess.dim + 1;
+  const bool gl = !sf.gl.empty();
+  for (size_t c = 0; c < sf.ncells(); ++c) {
+    if (sf.flag[c] != CELL_VALID) continue;
+    double m = std::fabs(sf.volume[c]);  // NaN-propagating maximum of |values|
+    for (int k = 0; k < 6; ++k) m = std::fabs(sf.eps[6 * c + k]) > m || std::isnan(sf.eps[6 * c + k]) ? std::fabs(sf.eps[6 * c + k]) : m;
+    if (gl)
+      for (int k = 0; k < 6; ++k) m = std::fabs(sf.gl[6 * c + k]) > m || std::isnan(sf.gl[6 * c + k]) ? std::fabs(sf.gl[6 * c + k]) : m;
+    if (std::isfinite(static_cast<float>(m))) continue;
+    const int32_t* v = &tess.cells[c * nv];
+    std::string atoms;
+    for (int k = 0; k < nv; ++k) atoms += " " + std::to_string(cur.frame.id[v[k]]);
+    throw InputError(cur.frame.row_where(v[0]) + ": the volume or strain of the Delaunay cell of atoms" + atoms +
+                     " (relative to " + ref.frame.where() +
+                     ") is not finite (columns volume, strain of the .vtu; coordinates too large or too small?)");
+  }
+}
+
 }  // namespace
 
 int cmd_strain(int argc, char** argv) {
@@ -387,6 +462,11 @@ int cmd_strain(int argc, char** argv) {
 
   DumpReader reader(o.dumps, o.quiet);
   if (!o.bin_columns.empty()) reader.set_binary_columns(o.bin_columns);
+  reader.set_max_line_bytes(o.max_line);
+  if (!o.any_order) {
+    reader.sort_files_by_first_step();
+    reader.set_require_increasing_steps(true);
+  }
   const bool need_types = !o.so.exclude_types.empty();
 
   auto ref = std::make_unique<State>();
@@ -464,6 +544,7 @@ int cmd_strain(int argc, char** argv) {
     StrainField sf = compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
                                     ref->radius.empty() ? nullptr : ref->radius.data(),
                                     ref->type.empty() ? nullptr : ref->type.data(), so);
+    check_cells(sf, tess, *ref, *cur);
     double t2 = now_s();
     std::string tag = std::to_string(cur->frame.step);
     write_outputs(o, *ref, *cur, tess, sf, tag);
@@ -477,6 +558,9 @@ int cmd_strain(int argc, char** argv) {
       ss += sf.volume[c] * std::sqrt(sym_j2(&sf.eps[6 * c]));
       sw += sf.volume[c];
     }
+    if (sw > 0 && !(std::isfinite(se / sw) && std::isfinite(ss / sw) && std::isfinite(sw)))
+      throw InputError(cur->frame.where() + ": the mean strain of the frame (strain_summary.csv, columns "
+                       "mean_evol, mean_shear) is not finite (cell volumes or strains too large)");
     std::fprintf(csv.get(), "%lld,%lld,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%.10g,%.10g\n",
                  static_cast<long long>(cur->frame.step), static_cast<long long>(ref->frame.step), sf.ncells(),
                  sf.count[CELL_VALID], sf.count[CELL_OPEN], sf.count[CELL_DEGENERATE], sf.count[CELL_TYPE],

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // Streaming LAMMPS dump reader (text, .gz, binary). See dump_reader.h.
 //
-// All files are opened through zlib's gzopen/gzread, which reads plain files
-// transparently, so text, gzip'ed text and (gzip'ed) binary share one byte source.
-// Text is parsed from a large buffer with std::from_chars (no iostreams).
+// Every file is read through one byte source (ByteSource): plain files as they are,
+// gzip files (magic 1f 8b) through zlib's inflate, member after member; bytes after the
+// last complete member that do not start another member are trailing garbage (a
+// warning on stderr, the data before them are used). Text is parsed from a buffer with
+// std::from_chars (no iostreams); lines are capped (set_max_line_bytes).
 #include "dump_reader.h"
 
 #include <zlib.h>
@@ -106,6 +108,13 @@ void unbound_triclinic(Box& b) {
   b.hi[1] -= std::max(0.0, yz);
 }
 
+// Integer columns the commands use: they must hold integers in the int32 range (a NaN
+// or 1e300 image flag or type is an error, not INT_MIN).
+bool is_int_name(const std::string& c) {
+  return c == "type" || c == "ix" || c == "iy" || c == "iz" || c == "mol" || c == "valid";
+}
+inline bool is_int32_value(double v) { return v == std::floor(v) && v >= -2147483648.0 && v <= 2147483647.0; }
+
 bool is_coord_name(const std::string& c) {
   static const char* names[] = {"x", "y", "z", "xs", "ys", "zs", "xu", "yu", "zu", "xsu", "ysu", "zsu"};
   for (const char* n : names)
@@ -113,10 +122,126 @@ bool is_coord_name(const std::string& c) {
   return false;
 }
 
-struct GzCloser {
-  void operator()(gzFile_s* g) const {
-    if (g) gzclose(g);
+struct FileCloser {
+  void operator()(std::FILE* f) const {
+    if (f) std::fclose(f);
   }
+};
+
+// Plain or gzip'ed file as a stream of bytes (see the header comment).
+class ByteSource {
+ public:
+  // inbuf: size of the compressed-input buffer (small for peeking at a file's head)
+  explicit ByteSource(const std::string& path, size_t inbuf = size_t(1) << 20) : path_(path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw InputError("cannot open file " + path + ": is a directory");
+    fp_.reset(std::fopen(path.c_str(), "rb"));
+    if (!fp_) throw InputError("cannot open file " + path + ": " + std::strerror(errno));
+    size_ = fs::file_size(path, ec);
+    if (ec) size_ = 0;
+    in_.resize(std::max<size_t>(inbuf, 64));
+    refill();
+    gzip_ = avail_ >= 2 && in_[next_] == 0x1f && in_[next_ + 1] == 0x8b;
+    if (gzip_) {
+      if (inflateInit2(&z_, 15 + 16) != Z_OK) throw InputError("file " + path + ": cannot initialise zlib");
+      zinit_ = true;
+    }
+  }
+  ~ByteSource() {
+    if (zinit_) inflateEnd(&z_);
+  }
+  ByteSource(const ByteSource&) = delete;
+  ByteSource& operator=(const ByteSource&) = delete;
+  bool gzip() const { return gzip_; }
+  // bytes of the file consumed so far (compressed bytes for gzip)
+  uint64_t offset() const { return raw_read_ - avail_; }
+
+  // Reads up to n bytes; 0 at the end. Throws InputError on a read error or a
+  // corrupt / truncated gzip member.
+  size_t read(char* dst, size_t n) {
+    if (done_ || n == 0) return 0;
+    if (!gzip_) {
+      size_t k = std::min(n, avail_);
+      std::memcpy(dst, in_.data() + next_, k);
+      next_ += k;
+      avail_ -= k;
+      if (k < n) {
+        size_t r = std::fread(dst + k, 1, n - k, fp_.get());
+        if (std::ferror(fp_.get())) throw InputError("file " + path_ + ": read error: " + std::strerror(errno));
+        raw_read_ += r;
+        k += r;
+      }
+      if (k == 0) done_ = true;
+      return k;
+    }
+    size_t got = 0;
+    while (got < n) {
+      if (avail_ == 0 && !refill()) {
+        if (in_member_)
+          throw InputError("file " + path_ + ": truncated gzip stream (unexpected end of file at byte " +
+                           std::to_string(offset()) + ")");
+        done_ = true;
+        break;
+      }
+      if (!in_member_) {
+        // a member boundary: another member, or trailing garbage
+        if (avail_ < 2) refill();
+        if (avail_ >= 2 && in_[next_] == 0x1f && in_[next_ + 1] == 0x8b) {
+          inflateReset(&z_);
+          in_member_ = true;
+        } else {
+          uint64_t rest = avail_ + (size_ > raw_read_ ? size_ - raw_read_ : 0);
+          std::fprintf(stderr,
+                       "bondgran-analyze: warning: ignoring %llu bytes of trailing garbage after the gzip data "
+                       "of file %s (at byte %llu)\n",
+                       static_cast<unsigned long long>(rest), path_.c_str(),
+                       static_cast<unsigned long long>(offset()));
+          done_ = true;
+          break;
+        }
+      }
+      z_.next_in = in_.data() + next_;
+      z_.avail_in = static_cast<uInt>(avail_);
+      z_.next_out = reinterpret_cast<Bytef*>(dst + got);
+      z_.avail_out = static_cast<uInt>(std::min<size_t>(n - got, size_t(1) << 30));
+      const uInt before_out = z_.avail_out;
+      int r = inflate(&z_, Z_NO_FLUSH);
+      got += before_out - z_.avail_out;
+      next_ = static_cast<size_t>(z_.next_in - in_.data());
+      avail_ = z_.avail_in;
+      if (r == Z_STREAM_END) {
+        in_member_ = false;
+      } else if (r == Z_BUF_ERROR && avail_ == 0) {
+        continue;  // needs input
+      } else if (r != Z_OK) {
+        throw InputError("file " + path_ + ": corrupt gzip stream at byte " + std::to_string(offset()) + " (" +
+                         (z_.msg ? z_.msg : "zlib error " + std::to_string(r)) + ")");
+      }
+    }
+    return got;
+  }
+
+ private:
+  // Moves the unread input to the front and reads more; false if nothing was added.
+  bool refill() {
+    if (next_ > 0) {
+      std::memmove(in_.data(), in_.data() + next_, avail_);
+      next_ = 0;
+    }
+    size_t r = std::fread(in_.data() + avail_, 1, in_.size() - avail_, fp_.get());
+    if (std::ferror(fp_.get())) throw InputError("file " + path_ + ": read error: " + std::strerror(errno));
+    raw_read_ += r;
+    avail_ += r;
+    return r > 0;
+  }
+
+  std::string path_;
+  std::unique_ptr<std::FILE, FileCloser> fp_;
+  std::vector<unsigned char> in_;
+  size_t next_ = 0, avail_ = 0;  // unread input: in_[next_, next_ + avail_)
+  uint64_t raw_read_ = 0, size_ = 0;
+  bool gzip_ = false, zinit_ = false, in_member_ = false, done_ = false;
+  z_stream z_{};
 };
 
 }  // namespace
@@ -132,6 +257,26 @@ int Frame::col(const std::string& name) const {
 std::string Frame::where() const {
   return "file " + source + ", frame " + std::to_string(index) + " (step " + std::to_string(step) + ")";
 }
+
+std::string Frame::row_where(size_t row) const {
+  size_t r = row < row_index.size() ? row_index[row] : row;
+  return where() + (binary ? ", row " + std::to_string(r) : ", line " + std::to_string(first_row_line + r));
+}
+
+namespace {
+// Names the first non-finite coordinate of row i (computed from the columns c, the
+// image flags im if used, and the box).
+[[noreturn]] void bad_position(const Frame& f, size_t i, const double* p, const int c[3], const int* im) {
+  int k = 0;
+  while (k < 2 && std::isfinite(p[k])) ++k;
+  std::string cols = f.columns[c[k]];
+  if (im) cols += " and the image flags " + f.columns[im[0]] + " " + f.columns[im[1]] + " " + f.columns[im[2]];
+  char v[40];
+  std::snprintf(v, sizeof v, "%g", p[k]);
+  throw InputError(f.row_where(i) + ": non-finite coordinate " + std::string(1, "xyz"[k]) + " = " + v +
+                   " computed from column " + cols + " (atom " + std::to_string(f.id[i]) + ")");
+}
+}  // namespace
 
 std::vector<double> Frame::positions() const {
   const size_t n = id.size(), nc = columns.size();
@@ -149,6 +294,7 @@ std::vector<double> Frame::positions() const {
   if (triplet("xu", "yu", "zu", c)) {
     for (size_t i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) p[3 * i + k] = data[i * nc + c[k]];
+    // (raw coordinates are checked finite by the reader)
   } else if (triplet("x", "y", "z", c)) {
     for (size_t i = 0; i < n; ++i) {
       const double* r = &data[i * nc];
@@ -162,6 +308,9 @@ std::vector<double> Frame::positions() const {
       p[3 * i] = x;
       p[3 * i + 1] = y;
       p[3 * i + 2] = z;
+      // one test per row: the sum of finite values is finite unless it overflows
+      if (!std::isfinite(x + y + z) && !(std::isfinite(x) && std::isfinite(y) && std::isfinite(z)))
+        bad_position(*this, i, &p[3 * i], c, have_image ? im : nullptr);
     }
   } else {
     bool unwrapped = triplet("xsu", "ysu", "zsu", c);
@@ -175,9 +324,12 @@ std::vector<double> Frame::positions() const {
         s1 += r[im[1]];
         s2 += r[im[2]];
       }
-      p[3 * i] = box.lo[0] + s0 * lx + s1 * xy + s2 * xz;
-      p[3 * i + 1] = box.lo[1] + s1 * ly + s2 * yz;
-      p[3 * i + 2] = box.lo[2] + s2 * lz;
+      double* q = &p[3 * i];
+      q[0] = box.lo[0] + s0 * lx + s1 * xy + s2 * xz;
+      q[1] = box.lo[1] + s1 * ly + s2 * yz;
+      q[2] = box.lo[2] + s2 * lz;
+      if (!std::isfinite(q[0] + q[1] + q[2]) && !(std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2])))
+        bad_position(*this, i, q, c, !unwrapped && have_image ? im : nullptr);
     }
   }
   return p;
@@ -188,7 +340,9 @@ std::vector<double> Frame::positions() const {
 struct DumpReader::Source {
   std::string path;
   bool binary = false;
-  std::unique_ptr<gzFile_s, GzCloser> gz;
+  ByteSource bytes;
+  size_t max_line = kDefaultMaxLineBytes;
+  const Frame* cur = nullptr;  // frame being read (for the step in error messages)
   std::vector<char> buf;
   size_t pos = 0, end = 0;
   bool eof = false;
@@ -211,15 +365,11 @@ struct DumpReader::Source {
     return static_cast<size_t>(bytes / ((binary ? 8 : 2) * std::max<size_t>(nc, 1))) + 1;
   }
 
-  explicit Source(const std::string& p) : path(p) {
+  Source(const std::string& p, size_t max_line_bytes) : path(p), bytes(p), max_line(max_line_bytes) {
     std::error_code fec;
     file_bytes = fs::file_size(p, fec);
     if (fec) file_bytes = 0;
-    gzFile g = gzopen(p.c_str(), "rb");
-    if (!g) throw InputError("cannot open file " + p + ": " + std::strerror(errno));
-    gz.reset(g);
-    gzbuffer(g, 1 << 20);
-    gzipped = gzdirect(g) == 0;
+    gzipped = bytes.gzip();
     // 4 MB buffer for big files; small files (series, tests, fuzzing) get less
     uint64_t want = gzipped ? file_bytes * 8 : file_bytes + 16;
     buf.resize(static_cast<size_t>(std::clamp<uint64_t>(want, 4096, uint64_t(4) << 20)));
@@ -237,10 +387,7 @@ struct DumpReader::Source {
     }
   }
 
-  uint64_t compressed_offset() const {
-    z_off_t o = gzoffset(gz.get());
-    return o < 0 ? 0 : static_cast<uint64_t>(o);
-  }
+  uint64_t compressed_offset() const { return bytes.offset(); }
 
   // Reads more bytes into the buffer (after compacting). Returns bytes added.
   size_t fill() {
@@ -253,18 +400,10 @@ struct DumpReader::Source {
       pos = 0;
     }
     if (end == buf.size()) buf.resize(buf.size() * 2);
-    size_t want = buf.size() - end;
-    unsigned chunk = static_cast<unsigned>(std::min<size_t>(want, size_t(1) << 30));
-    int got = gzread(gz.get(), buf.data() + end, chunk);
-    if (got < 0) {
-      int errnum = 0;
-      const char* msg = gzerror(gz.get(), &errnum);
-      throw InputError("file " + path + ": read error: " + (msg ? msg : "unknown") +
-                       " (corrupt or truncated gzip stream?)");
-    }
+    size_t got = bytes.read(buf.data() + end, buf.size() - end);
     if (got == 0) eof = true;
-    end += static_cast<size_t>(got);
-    return static_cast<size_t>(got);
+    end += got;
+    return got;
   }
 
   bool last_unterminated = false;  // the last line returned had no '\n' (end of file)
@@ -282,6 +421,11 @@ struct DumpReader::Source {
         pos = static_cast<size_t>(e - buf.data()) + 1;
         ++line;
         return true;
+      }
+      if (end - pos > max_line) {
+        ++line;
+        fail(*cur, "line longer than " + std::to_string(max_line) +
+                       " bytes (corrupt file? raise the limit with --max-line-bytes)");
       }
       if (eof || fill() == 0) {
         if (pos < end) {
@@ -339,6 +483,9 @@ void DumpReader::Source::finish_rows(Frame& f, size_t first_row_line) {
   const size_t n = ids_raw.size(), nc = f.columns.size();
   bool sorted = true;
   for (size_t i = 1; i < n && sorted; ++i) sorted = ids_raw[i - 1] < ids_raw[i];
+  f.binary = binary;
+  f.first_row_line = first_row_line;
+  f.row_index.clear();
   if (sorted) {
     f.id.swap(ids_raw);
     f.data.swap(scratch);
@@ -383,14 +530,16 @@ void DumpReader::Source::finish_rows(Frame& f, size_t first_row_line) {
     f.id[i] = ids_raw[r];
     std::memcpy(&f.data[i * nc], &scratch[r * nc], nc * sizeof(double));
   }
+  f.row_index.swap(perm);  // (perm gets the previous frame's vector back: no allocation)
 }
 
 bool DumpReader::Source::next_text(Frame& f) {
   std::string_view ln;
+  cur = &f;
+  f.step = std::numeric_limits<int64_t>::min();
   do {
     if (!getline(ln)) return false;
   } while (trim(ln).empty());
-  f.step = std::numeric_limits<int64_t>::min();
   f.source = path;
   f.index = frame_index;
   f.line = line;
@@ -464,8 +613,9 @@ bool DumpReader::Source::next_text(Frame& f) {
   for (size_t i = 0; i < nc; ++i)
     for (size_t j = i + 1; j < nc; ++j)
       if (f.columns[i] == f.columns[j]) fail(f, "duplicate column '" + f.columns[i] + "'");
+  // per column: 1 coordinate (must be finite), 2 integer column (int32 range)
   std::vector<char> coord(nc, 0);
-  for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]);
+  for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]) ? 1 : is_int_name(f.columns[i]) ? 2 : 0;
 
   const size_t n = static_cast<size_t>(natoms);
   const size_t first_row_line = line + 1;
@@ -507,9 +657,14 @@ bool DumpReader::Source::next_text(Frame& f) {
         out[c] = static_cast<double>(v);
       } else {
         q = parse_double(p, e, out[c]);
-        if (q && coord[c] && !std::isfinite(out[c]))
-          fail(f, "non-finite coordinate '" + printable(std::string_view(p, q - p)) + "' in column " +
-                      f.columns[c]);
+        if (q && coord[c]) {
+          if (coord[c] == 1 && !std::isfinite(out[c]))
+            fail(f, "non-finite coordinate '" + printable(std::string_view(p, q - p)) + "' in column " +
+                        f.columns[c]);
+          if (coord[c] == 2 && !is_int32_value(out[c]))
+            fail(f, "bad integer '" + printable(std::string_view(p, q - p)) + "' in column " + f.columns[c] +
+                        " (must be an integer in [-2147483648, 2147483647])");
+        }
       }
       if (!q || (q < e && !is_space(*q))) {
         const char* te = p;
@@ -528,6 +683,7 @@ bool DumpReader::Source::next_text(Frame& f) {
 }
 
 bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& default_cols) {
+  cur = &f;
   f.step = std::numeric_limits<int64_t>::min();
   f.source = path;
   f.index = frame_index;
@@ -647,14 +803,18 @@ bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& d
   reserve_big(ids_raw, n);  // n rows were read: bounded by the data
   ids_raw.resize(n);
   std::vector<char> coord(nc, 0);
-  for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]);
+  for (size_t i = 0; i < nc; ++i) coord[i] = is_coord_name(f.columns[i]) ? 1 : is_int_name(f.columns[i]) ? 2 : 0;
   for (size_t r = 0; r < n; ++r) {
     double d = scratch[r * nc + cid];
     if (!(d == std::floor(d)) || std::fabs(d) > 9e15) fail(f, "non-integer atom id in row " + std::to_string(r));
     ids_raw[r] = static_cast<int64_t>(d);
-    for (size_t c = 0; c < nc; ++c)
-      if (coord[c] && !std::isfinite(scratch[r * nc + c]))
+    for (size_t c = 0; c < nc; ++c) {
+      if (coord[c] == 1 && !std::isfinite(scratch[r * nc + c]))
         fail(f, "non-finite coordinate in column " + f.columns[c] + " of row " + std::to_string(r));
+      if (coord[c] == 2 && !is_int32_value(scratch[r * nc + c]))
+        fail(f, "bad integer in column " + f.columns[c] + " of row " + std::to_string(r) +
+                    " (must be an integer in [-2147483648, 2147483647])");
+    }
   }
   finish_rows(f, 0);
   ++frame_index;
@@ -671,6 +831,7 @@ std::vector<std::string> expand_dump_paths(const std::vector<std::string>& in) {
     size_t star = name.find('*');
     if (star == std::string::npos) {
       std::error_code ec;
+      if (fs::is_directory(path, ec)) throw InputError("cannot open file " + p + ": is a directory");
       if (!fs::is_regular_file(path, ec)) throw InputError("cannot open file " + p + ": no such file");
       out.push_back(p);
       continue;
@@ -727,7 +888,7 @@ bool DumpReader::open_next_file() {
     src_.reset();
   }
   if (file_idx_ >= files_.size()) return false;
-  src_ = std::make_unique<Source>(files_[file_idx_]);
+  src_ = std::make_unique<Source>(files_[file_idx_], max_line_);
   ++file_idx_;
   return true;
 }
@@ -760,6 +921,15 @@ bool DumpReader::next(Frame& f) {
     }
     bool ok = src_->binary ? src_->next_binary(f, bin_columns_) : src_->next_text(f);
     if (ok) {
+      if (increasing_) {
+        if (have_prev_ && f.step <= prev_step_)
+          throw InputError(f.where() + ": frames out of time order: step " + std::to_string(f.step) +
+                           " comes after step " + std::to_string(prev_step_) + " (" + prev_where_ +
+                           "); give the dumps in time order, or --any-order to use them as given");
+        have_prev_ = true;
+        prev_step_ = f.step;
+        prev_where_ = f.where();
+      }
       ++frames_read_;
       report_progress(false);
       return true;
@@ -770,6 +940,61 @@ bool DumpReader::next(Frame& f) {
       return false;
     }
   }
+}
+
+bool peek_first_step(const std::string& path, int64_t& step) {
+  try {
+    ByteSource b(path, 16384);  // reads at most a few blocks of the file
+    char head[4096];
+    size_t n = 0, k;
+    while (n < sizeof head && (k = b.read(head + n, sizeof head - n)) > 0) n += k;
+    if (n >= 8) {
+      int64_t first;
+      std::memcpy(&first, head, 8);
+      bool magic = (first == -10 && n >= 18 && std::memcmp(head + 8, "DUMPCUSTOM", 10) == 0) ||
+                   (first == -8 && n >= 16 && std::memcmp(head + 8, "DUMPATOM", 8) == 0);
+      if (magic) {  // magic, endian flag, revision, step
+        size_t at = 8 + static_cast<size_t>(-first) + 8;
+        if (n < at + 8) return false;
+        std::memcpy(&step, head + at, 8);
+        return true;
+      }
+    }
+    std::string base = ends_with(path, ".gz") ? path.substr(0, path.size() - 3) : path;
+    if (ends_with(base, ".bin")) {  // old binary format: the step comes first
+      if (n < 8) return false;
+      std::memcpy(&step, head, 8);
+      return true;
+    }
+    std::string_view t(head, n);
+    size_t at = t.find("ITEM: TIMESTEP");
+    if (at == std::string_view::npos || trim(t.substr(0, at)).size() > 0) return false;
+    size_t b0 = t.find('\n', at);
+    if (b0 == std::string_view::npos) return false;
+    size_t b1 = t.find('\n', b0 + 1);
+    if (b1 == std::string_view::npos) return false;
+    return parse_int64(t.substr(b0 + 1, b1 - b0 - 1), step);
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+void DumpReader::sort_files_by_first_step() {
+  if (files_.size() < 2 || src_) return;
+  std::vector<std::pair<int64_t, size_t>> key(files_.size());
+  for (size_t i = 0; i < files_.size(); ++i) {
+    if (!peek_first_step(files_[i], key[i].first)) return;  // unreadable: keep the given order
+    key[i].second = i;
+  }
+  std::stable_sort(key.begin(), key.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> files;
+  std::vector<uint64_t> sizes;
+  for (const auto& k : key) {
+    files.push_back(files_[k.second]);
+    sizes.push_back(sizes_[k.second]);
+  }
+  files_.swap(files);
+  sizes_.swap(sizes);
 }
 
 void check_same_ids(const Frame& ref, const Frame& cur) {

@@ -25,6 +25,9 @@ struct Frame {
   std::vector<std::string> columns;    // column names as in the file
   std::vector<int64_t> id;             // atom ids, sorted ascending
   std::vector<double> data;            // id.size() x columns.size(), row-major, rows sorted by id
+  bool binary = false;                 // from a binary dump (rows are named by index, not line)
+  size_t first_row_line = 0;           // text: line of the first atom row
+  std::vector<size_t> row_index;       // row in the file of each sorted row (empty: same order)
   int col(const std::string& name) const;  // index or -1
   double get(size_t row, int c) const { return data[row * columns.size() + c]; }
   size_t natoms() const { return id.size(); }
@@ -33,7 +36,14 @@ struct Frame {
   std::vector<double> positions() const;
   // "file F, frame K (step S)" for error messages
   std::string where() const;
+  // where() + ", line L" (text) or ", row R" (binary) of sorted row `row`
+  std::string row_where(size_t row) const;
 };
+
+// Default cap of one text line (dump or fracture log): a longer line is an error
+// naming the option that raises it (--max-line-bytes), so a corrupt file cannot make
+// the reader buffer gigabytes. LAMMPS rows are < 1 KB even with hundreds of columns.
+constexpr size_t kDefaultMaxLineBytes = size_t(1) << 20;
 
 class DumpReader {
  public:
@@ -51,6 +61,15 @@ class DumpReader {
   // Column names to assume for binary dumps without names (old revision), e.g.
   // {"id","type","xs","ys","zs"}. Default: dump atom layout guessed from size.
   void set_binary_columns(std::vector<std::string> cols) { bin_columns_ = std::move(cols); }
+  // Longest accepted text line (default kDefaultMaxLineBytes).
+  void set_max_line_bytes(size_t n) { max_line_ = n; }
+  // Orders the files by the TIMESTEP of their first frame (stable; a file whose first
+  // step cannot be read keeps the order given, and its error comes when it is read).
+  void sort_files_by_first_step();
+  // Frames must come in increasing TIMESTEP (off by default; the commands turn it
+  // on): next() throws InputError naming both frames when a frame's step is not above
+  // the previous one's.
+  void set_require_increasing_steps(bool on) { increasing_ = on; }
   size_t frames_read() const { return frames_read_; }
 
   struct Source;  // implementation detail
@@ -66,11 +85,20 @@ class DumpReader {
   std::vector<std::string> bin_columns_;
   bool quiet_ = true;
   size_t frames_read_ = 0;
+  size_t max_line_ = kDefaultMaxLineBytes;
+  bool increasing_ = false;
+  bool have_prev_ = false;
+  int64_t prev_step_ = 0;
+  std::string prev_where_;
   double t_start_ = 0, t_last_report_ = 0;
 };
 
-// Expand a list of names/patterns into files (InputError if a pattern matches nothing
-// or a file does not exist).
+// TIMESTEP of the first frame of a dump file (text, gzip or binary); false if it
+// cannot be read (the file is then left for the reader to report).
+bool peek_first_step(const std::string& path, int64_t& step);
+
+// Expand a list of names/patterns into files (InputError if a pattern matches nothing,
+// a file does not exist or is a directory).
 std::vector<std::string> expand_dump_paths(const std::vector<std::string>& paths_or_patterns);
 
 // Throws InputError unless `cur` has exactly the atom ids of `ref` (both sorted),

@@ -4,9 +4,6 @@
 // format: a clean error (exit 1, naming file, frame, line and column, or the option
 // that raises a cap), or exit 0 with finite, time-ordered results.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <cmath>
@@ -61,6 +58,36 @@ std::string dilated_frame(long step, double a) {
   });
 }
 
+// Frame lines: 9 header lines (TIMESTEP..ATOMS), then the rows: row i of frame k
+// (frames of 27 atoms) is on line 36 k + 10 + i.
+size_t row_line(int frame, int row) { return static_cast<size_t>(36 * frame + 10 + row); }
+
+// Lattice frame with columns id type xs ys zs ix iy iz, image flags 0 except `bad`
+// (text) in column `col` of row `brow`.
+std::string scaled_frame(long step, int brow, const std::string& col, const std::string& bad) {
+  return lattice_frame(step, "id type xs ys zs ix iy iz", [&](int i, int id, double x, double y, double z) {
+    std::ostringstream r;
+    r.precision(17);
+    std::string v[8] = {std::to_string(id), "1", "", "", "", "0", "0", "0"};
+    std::ostringstream a, b, c;
+    a.precision(17);
+    b.precision(17);
+    c.precision(17);
+    a << x / 4.0;
+    b << y / 4.0;
+    c << z / 4.0;
+    v[2] = a.str();
+    v[3] = b.str();
+    v[4] = c.str();
+    const char* names[8] = {"id", "type", "xs", "ys", "zs", "ix", "iy", "iz"};
+    if (i == brow)
+      for (int k = 0; k < 8; ++k)
+        if (col == names[k]) v[k] = bad;
+    for (int k = 0; k < 8; ++k) r << (k ? " " : "") << v[k];
+    return r.str();
+  });
+}
+
 const char* kFracHeader =
     "# bondgran/fracture events, fix frac group all, units si\n"
     "# columns: step time id1 id2 mode x y z nx ny nz fn fs d0 energy\n";
@@ -68,6 +95,44 @@ const char* kFracHeader =
 std::string frac_line(long long step, int id, int mode = 1) {
   return std::to_string(step) + " 0.5 " + std::to_string(id) + " " + std::to_string(id + 1) + " " +
          std::to_string(mode) + " 1 0 1 1 0 0 1 1 1 0.25\n";
+}
+
+// CSV rows (header dropped) split on commas.
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(read_file(path));
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::vector<std::string> f;
+    std::string t;
+    std::istringstream ls(line);
+    while (std::getline(ls, t, ',')) f.push_back(t);
+    out.push_back(f);
+  }
+  return out;
+}
+
+void write_gz(const std::string& path, const std::vector<std::string>& members, const std::string& trailer = "") {
+  std::string all;
+  for (const auto& m : members) {
+    uLongf cap = compressBound(m.size()) + 64;
+    std::vector<unsigned char> buf(cap);
+    z_stream z{};
+    ASSERT_EQ(deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(m.data()));
+    z.avail_in = static_cast<uInt>(m.size());
+    z.next_out = buf.data();
+    z.avail_out = static_cast<uInt>(cap);
+    ASSERT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+    all.append(reinterpret_cast<char*>(buf.data()), z.total_out);
+    deflateEnd(&z);
+  }
+  write_file(path, all + trailer);
 }
 
 // ------------------------------------------------------------- 1: strain column
@@ -93,6 +158,156 @@ TEST(Reliability, MissingStrainColumnIsAnErrorNotACrash) {
   r = cli("fractures --strain " + d + "/c3 --strain-column nosuch --out " + d + "/c5 " + d + "/f1.txt", "col5");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "no column 'nosuch'")) << r.err;
+}
+
+// ------------------------------------------------------------- 2: finite values
+
+// Frame 0 is clean; frame 1 (step 100) has `bad` in column `col` of row 13.
+void expect_bad_value(const std::string& tag, const std::string& col, const std::string& bad,
+                      const std::string& what, int bad_frame = 1) {
+  const std::string d = dir();
+  std::string f0 = scaled_frame(0, bad_frame == 0 ? 13 : -1, col, bad);
+  std::string f1 = scaled_frame(100, bad_frame == 1 ? 13 : -1, col, bad);
+  std::string path = d + "/" + tag + ".dump";
+  write_file(path, f0 + f1);
+  auto r = cli("strain --quiet --out " + d + "/o_" + tag + " " + path, tag);
+  EXPECT_EQ(r.status, 1) << tag << ": " << r.err;
+  std::string where = tag + ".dump, frame " + std::to_string(bad_frame) + " (step " +
+                      std::to_string(bad_frame * 100) + "), line " + std::to_string(row_line(bad_frame, 13));
+  EXPECT_TRUE(contains(r.err, where)) << "expected '" << where << "' in: " << r.err;
+  EXPECT_TRUE(contains(r.err, "column " + col)) << r.err;
+  EXPECT_TRUE(contains(r.err, what)) << r.err;
+}
+
+TEST(Reliability, NonFiniteOrBadIntegerInputsAreNamed) {
+  expect_bad_value("nan_image", "ix", "nan", "integer");
+  expect_bad_value("nan_image_ref", "iy", "nan", "integer", 0);
+  expect_bad_value("huge_image_ref", "iz", "1e300", "integer", 0);
+  expect_bad_value("frac_image", "ix", "0.5", "integer");
+  expect_bad_value("nan_type", "type", "nan", "integer");
+  expect_bad_value("big_type", "type", "4294967296", "integer");
+  // finite scaled coordinate, non-finite Cartesian one: xs * Lx overflows
+  expect_bad_value("huge_xs", "xs", "1e308", "non-finite coordinate");
+  expect_bad_value("huge_xs_ref", "zs", "-1e308", "non-finite coordinate", 0);
+}
+
+TEST(Reliability, HugeFiniteCoordinatesGiveAnErrorNotNaN) {
+  // coordinates ~1e200: finite doubles, but a cell volume (~ length^3) is not; the run
+  // must fail, naming the atom's line and column, instead of writing inf/NaN.
+  const std::string d = dir();
+  auto frame = [&](long step, double s) {
+    return lattice_frame(step, "id type x y z", [&](int, int id, double x, double y, double z) {
+      std::ostringstream r;
+      r.precision(17);
+      r << id << " 1 " << x * s << " " << y * s << " " << z * (1 + step * 1e-4) * s;
+      return r.str();
+    });
+  };
+  write_file(d + "/huge.dump", frame(0, 1e200) + frame(100, 1e200));
+  auto r = cli("strain --quiet --out " + d + "/o_huge " + d + "/huge.dump", "huge");
+  EXPECT_EQ(r.status, 1) << r.err;
+  // atom 1 (first row, line 10) has x = 0.5e200, the first |coordinate| above 1e100
+  EXPECT_TRUE(contains(r.err, "huge.dump, frame 0 (step 0), line 10")) << r.err;
+  EXPECT_TRUE(contains(r.err, "of atom 1 (column x")) << r.err;
+  EXPECT_TRUE(contains(r.err, "too large")) << r.err;
+  // coordinates ~1e10 (accepted, cell volumes ~1e30 within the float range of the
+  // .vtu), translation by 1e39: the displacement is beyond the float range: an error
+  auto moved = [&](long step, double dx) {
+    return lattice_frame(step, "id type x y z", [&](int, int id, double x, double y, double z) {
+      std::ostringstream r;
+      r.precision(17);
+      r << id << " 1 " << x * 1e10 + dx << " " << y * 1e10 << " " << z * 1e10;
+      return r.str();
+    });
+  };
+  write_file(d + "/far.dump", moved(0, 0) + moved(100, 1e39));
+  r = cli("strain --quiet --out " + d + "/o_far " + d + "/far.dump", "far");
+  EXPECT_EQ(r.status, 1) << r.err;
+  // atom 1 is row 0 of frame 1: line 36 + 10
+  EXPECT_TRUE(contains(r.err, "far.dump, frame 1 (step 100), line 46")) << r.err;
+  EXPECT_TRUE(contains(r.err, "(column displacement x)")) << r.err;
+  // the reference numbers: the same lattice at unit scale gives finite output
+  write_file(d + "/unit.dump", frame(0, 1) + frame(100, 1));
+  r = cli("strain --quiet --out " + d + "/o_unit " + d + "/unit.dump", "unit");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = csv_rows(d + "/o_unit/strain_summary.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  // ezz = 1e-2 on every valid cell (uniform stretch of z by 1 + 100 * 1e-4)
+  EXPECT_NEAR(std::stod(rows[0][9]), 1e-2, 1e-12);
+}
+
+// ------------------------------------------------------------- 5: frame order
+
+TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath) {
+  // dots in the directory names (the old `sort -t. -k3 -n` of run-main.sh broke on
+  // them) and files given in text order 0, 1000, 10000, 500
+  const std::string d = dir() + "/out.v1.2/run.3";
+  fs::create_directories(d);
+  const double a = 1e-6;
+  const long steps[4] = {0, 500, 1000, 10000};
+  for (long s : steps) write_file(d + "/dump.sandbox." + std::to_string(s), dilated_frame(s, a));
+  std::string files;
+  for (const char* s : {"0", "1000", "10000", "500"}) files += " " + d + "/dump.sandbox." + s;
+  auto r = cli("strain --increment --quiet --out " + d + "/strain" + files, "ord");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = csv_rows(d + "/strain/strain_summary.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(std::stol(rows[k][0]), steps[k + 1]);
+    EXPECT_EQ(std::stol(rows[k][1]), steps[k]);
+    // x = X (1 + a t): H = (1 + a t1) / (1 + a t0) - 1 on the diagonal, evol = 3 H
+    double h = (1 + a * steps[k + 1]) / (1 + a * steps[k]) - 1;
+    EXPECT_NEAR(std::stod(rows[k][9]), 3 * h, 1e-9);
+  }
+  // the same through a '*' pattern in the dotted directory
+  r = cli("strain --increment --quiet --out " + d + "/strain2 '" + d + "/dump.sandbox.*'", "ord2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_file(d + "/strain2/strain_summary.csv"), read_file(d + "/strain/strain_summary.csv"));
+  // frames going back in time inside one file: refused unless --any-order
+  write_file(d + "/back.dump", dilated_frame(0, a) + dilated_frame(1000, a) + dilated_frame(500, a));
+  r = cli("strain --quiet --out " + d + "/strain3 " + d + "/back.dump", "ord3");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "back.dump, frame 2 (step 500)")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--any-order")) << r.err;
+  r = cli("strain --any-order --quiet --out " + d + "/strain4 " + d + "/back.dump", "ord4");
+  EXPECT_EQ(r.status, 0) << r.err;
+  rows = csv_rows(d + "/strain4/strain_summary.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][0], "500");
+  EXPECT_EQ(rows[1][1], "1000");
+}
+
+TEST(Reliability, RunMainOrdersDumpsIndependentlyOfThePath) {
+  // run-main.sh must not sort the dumps with a field split on '.' of the whole path
+  std::string s = read_file(std::string(BGA_TEST_SRC_DIR) + "/../../scripts/run-main.sh");
+  ASSERT_FALSE(s.empty());
+  EXPECT_FALSE(contains(s, "sort -t.")) << "scripts/run-main.sh sorts paths on '.'";
+}
+
+// ------------------------------------------------------------- 6: directories, gzip
+
+TEST(Reliability, GzipMembersAndTrailingGarbage) {
+  const std::string d = dir();
+  std::string f0 = dilated_frame(0, 1e-4), f1 = dilated_frame(100, 1e-4);
+  // two concatenated members are one stream (gzip -c a b)
+  write_gz(d + "/two.dump.gz", {f0, f1});
+  auto r = cli("strain --quiet --out " + d + "/o_two " + d + "/two.dump.gz", "gz1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(csv_rows(d + "/o_two/strain_summary.csv").size(), 1u);
+  EXPECT_FALSE(contains(r.err, "warning")) << r.err;
+  // garbage after a complete member: warning on stderr, the frames are used
+  write_gz(d + "/trail.dump.gz", {f0 + f1}, "this is not gzip\n");
+  r = cli("strain --quiet --out " + d + "/o_trail " + d + "/trail.dump.gz", "gz2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "trail.dump.gz")) << r.err;
+  EXPECT_TRUE(contains(r.err, "warning: ignoring 17 bytes of trailing garbage")) << r.err;
+  EXPECT_EQ(read_file(d + "/o_trail/strain_summary.csv"), read_file(d + "/o_two/strain_summary.csv"));
+  // a truncated member is still an error
+  std::string t = read_file(d + "/two.dump.gz");
+  write_file(d + "/cut.dump.gz", t.substr(0, t.size() - 30));
+  r = cli("strain --quiet --out " + d + "/o_cut " + d + "/cut.dump.gz", "gz3");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "cut.dump.gz")) << r.err;
 }
 
 }  // namespace
