@@ -44,6 +44,8 @@ const char* kFaultsHelp =
     "  --active-ratio R    active: shear share >= R x volume share of the strip (default 2)\n"
     "  --dist-bin B        distance bin of the density profile (default 1 cell)\n"
     "  --dist-max D        largest distance of the profile (default 15 cells)\n"
+    "  --max-cells N       largest grid (cells) accepted (default 4000000)\n"
+    "  --max-line-bytes N  longest accepted text line (default 1048576)\n"
     "  --no-plots          CSV only\n"
     "outputs: faults.csv faults_summary.csv shear_grid.<step>.csv summary.txt\n"
     "         fault_fracture_density.csv (with --fractures), PNGs\n";
@@ -69,6 +71,7 @@ int cmd_faults(int argc, char** argv)
     std::string out, strain, fracfile, column = "shear";
     FaultParams prm;
     double dist_bin = 0, dist_max = 0;
+    int64_t max_cells = kDefaultMaxCells, max_line = int64_t(1) << 20;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto val = [&]() -> std::string {
@@ -100,14 +103,21 @@ int cmd_faults(int argc, char** argv)
         else if (a == "--active-ratio") prm.active_ratio = positive(a, val());
         else if (a == "--dist-bin") dist_bin = positive(a, val());
         else if (a == "--dist-max") dist_max = positive(a, val());
+        else if (a == "--max-cells") {
+            max_cells = option_int(a, val());
+            if (max_cells < 1) throw UsageError("--max-cells must be positive");
+        } else if (a == "--max-line-bytes") {
+            max_line = option_int(a, val());
+            if (max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
+        }
         else throw UsageError("unexpected argument " + a);
     }
     if (strain.empty()) throw UsageError("--strain DIR is required");
     if (out.empty()) throw UsageError("--out DIR is required");
 
     std::vector<FractureEvent> ev;
-    if (!fracfile.empty()) ev = read_fractures(fracfile);
-    std::vector<ParticleStrainXZ> fields = read_strain_fields(strain, column);
+    if (!fracfile.empty()) ev = read_fractures(fracfile, nullptr, static_cast<size_t>(max_line));
+    std::vector<ParticleStrainXZ> fields = read_strain_fields(strain, column, static_cast<size_t>(max_line));
 
     double h = prm.cell;
     if (!(h > 0)) {
@@ -122,6 +132,7 @@ int cmd_faults(int argc, char** argv)
     const FaultParams p = resolve_params(prm, h);
     if (!(dist_bin > 0)) dist_bin = h;
     if (!(dist_max > 0)) dist_max = 15.0 * h;
+    if (!(dist_max / dist_bin <= 1e6)) throw UsageError("--dist-max / --dist-bin must be at most 1e6 bins");
 
     make_output_dir(out);
 
@@ -129,11 +140,12 @@ int cmd_faults(int argc, char** argv)
     std::vector<int64_t> begin(fields.size());
     {
         std::vector<double> d;
-        for (size_t k = 1; k < fields.size(); ++k) d.push_back(static_cast<double>(fields[k].step - fields[k - 1].step));
-        int64_t spacing = d.empty() ? 0 : static_cast<int64_t>(std::llround(median(d)));
+        for (size_t k = 1; k < fields.size(); ++k) d.push_back(step_diff(fields[k].step, fields[k - 1].step));
+        double md = d.empty() ? 0.0 : median(d);
+        int64_t spacing = md < 9.2e18 ? static_cast<int64_t>(std::llround(md)) : INT64_MAX;
         for (size_t k = 0; k < fields.size(); ++k)
             begin[k] = k > 0 ? fields[k - 1].step
-                             : (spacing > 0 ? fields[0].step - spacing : std::numeric_limits<int64_t>::min());
+                             : (spacing > 0 ? sat_sub(fields[0].step, spacing) : std::numeric_limits<int64_t>::min());
     }
 
     // ---- pass 1: detection and tracking
@@ -144,7 +156,7 @@ int cmd_faults(int argc, char** argv)
     for (size_t k = 0; k < fields.size(); ++k) {
         const ParticleStrainXZ& f = fields[k];
         zfloor[k] = *std::min_element(f.z.begin(), f.z.end());
-        Grid g = rasterise(f, h);
+        Grid g = rasterise(f, h, max_cells);
         ff[k] = detect_faults(g, zfloor[k], p);
         ids[k] = match_tracks(tracks, ff[k].segments, f.step, p);
         std::ofstream o = open_out(out + "/shear_grid." + std::to_string(f.step) + ".csv");
@@ -264,7 +276,7 @@ int cmd_faults(int argc, char** argv)
              "density_fw\n";
         for (size_t t = 0; t < nt; ++t) {
             const size_t k = ref[t];
-            Material m = material_columns(fields[k], h);
+            Material m = material_columns(fields[k], h, max_cells);
             auto bins = density_profile(rows[k][t].L, ev, dist_bin, dist_max, m);
             for (const auto& b : bins)
                 o << t + 1 << ',' << fields[k].step << ',' << csv_num(b.d_lo) << ',' << csv_num(b.d_hi) << ','

@@ -34,6 +34,9 @@ const char* kFracturesHelp =
     "                       particle diameter, or 1/100 of the x extent without radii)\n"
     "  --peak-k K           peak threshold median + K * robust sigma (default 3)\n"
     "  --peak-sep N         minimum separation of peaks in intervals (default 2)\n"
+    "  --max-intervals N    largest number of intervals accepted (default 1000000)\n"
+    "  --max-cells N        largest correlation grid (cells) accepted (default 4000000)\n"
+    "  --max-line-bytes N   longest accepted text line (default 1048576)\n"
     "  --no-plots           CSV only\n"
     "outputs: fractures_per_interval.csv peaks.csv fracture_events.csv summary.txt\n"
     "         fracture_strain_correlation.csv fracture_strain_cells.csv (with --strain), PNGs\n";
@@ -51,6 +54,7 @@ int cmd_fractures(int argc, char** argv)
 {
     std::string out, file, strain, column = "shear";
     int64_t interval = 0, peak_sep = 2;
+    int64_t max_intervals = kDefaultMaxIntervals, max_cells = kDefaultMaxCells, max_line = int64_t(1) << 20;
     double cell = 0, peak_k = 3.0;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -76,6 +80,15 @@ int cmd_fractures(int argc, char** argv)
         } else if (a == "--peak-sep") {
             peak_sep = option_int(a, val());
             if (peak_sep < 1) throw UsageError("--peak-sep must be >= 1");
+        } else if (a == "--max-intervals") {
+            max_intervals = option_int(a, val());
+            if (max_intervals < 1) throw UsageError("--max-intervals must be positive");
+        } else if (a == "--max-cells") {
+            max_cells = option_int(a, val());
+            if (max_cells < 1) throw UsageError("--max-cells must be positive");
+        } else if (a == "--max-line-bytes") {
+            max_line = option_int(a, val());
+            if (max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
         } else if (!a.empty() && a[0] == '-' && a != "-") throw UsageError("unknown option " + a);
         else if (!file.empty()) throw UsageError("more than one fracture file given");
         else file = a;
@@ -84,13 +97,13 @@ int cmd_fractures(int argc, char** argv)
     if (file.empty()) throw UsageError("no fracture file given");
 
     FractureReadInfo info;
-    std::vector<FractureEvent> ev = read_fractures(file, &info);
+    std::vector<FractureEvent> ev = read_fractures(file, &info, static_cast<size_t>(max_line));
     if (info.superseded > 0)
         std::cerr << "fractures: note: " << info.superseded
                   << " events superseded by a restarted block were dropped\n";
 
     std::vector<ParticleStrainXZ> fields;
-    if (!strain.empty()) fields = read_strain_fields(strain, column);
+    if (!strain.empty()) fields = read_strain_fields(strain, column, static_cast<size_t>(max_line));
 
     // ---- intervals
     std::vector<int64_t> dsteps;
@@ -98,12 +111,14 @@ int cmd_fractures(int argc, char** argv)
     int64_t spacing = 0;
     if (dsteps.size() >= 2) {
         std::vector<double> d;
-        for (size_t k = 1; k < dsteps.size(); ++k) d.push_back(static_cast<double>(dsteps[k] - dsteps[k - 1]));
-        spacing = static_cast<int64_t>(std::llround(median(d)));
+        for (size_t k = 1; k < dsteps.size(); ++k) d.push_back(step_diff(dsteps[k], dsteps[k - 1]));
+        double md = median(d);
+        spacing = md < 9.2e18 ? static_cast<int64_t>(std::llround(md)) : INT64_MAX;
     }
     int64_t first = ev.empty() ? 0 : ev.front().step, last = ev.empty() ? 0 : ev.back().step;
     IntervalGrid grid;
     std::string interval_source;
+    try {
     if (interval > 0) {
         interval_source = "given";
     } else if (spacing > 0) {
@@ -112,21 +127,35 @@ int cmd_fractures(int argc, char** argv)
     } else {
         int64_t lo = first, hi = last;
         if (!dsteps.empty()) { lo = std::min(lo, dsteps.front()); hi = std::max(hi, dsteps.back()); }
-        interval = nice_interval(static_cast<double>(hi - lo) / 50.0);
+        interval = nice_interval(step_diff(hi, lo) / 50.0);
         interval_source = "1/50 of the step range";
     }
     if (interval_source == "strain dump spacing") {
-        // intervals end at the dump steps
+        // intervals end at the dump steps (128-bit arithmetic: no overflow)
+        using i128 = __int128;
         grid.interval = interval;
-        grid.origin = dsteps.front() - interval;
-        if (!ev.empty() && first < grid.origin)
-            grid.origin -= interval * ((grid.origin - first + interval - 1) / interval);
+        i128 origin = static_cast<i128>(dsteps.front()) - interval;
+        if (!ev.empty() && first < origin) origin -= interval * ((origin - first + interval - 1) / interval);
+        if (origin < INT64_MIN)
+            throw InputError("the intervals of " + std::to_string(interval) + " steps ending at the strain dump "
+                             "steps would begin before step " + std::to_string(INT64_MIN));
+        grid.origin = static_cast<int64_t>(origin);
         int64_t hi = std::max(last, dsteps.back());
-        grid.count = std::max<int64_t>(1, (hi - grid.origin + interval - 1) / interval);
+        i128 count = std::max<i128>(1, (static_cast<i128>(hi) - origin + interval - 1) / interval);
+        if (count > INT64_MAX)
+            throw InputError("more than 2^63 intervals of " + std::to_string(interval) +
+                             " steps: more than --max-intervals " + std::to_string(max_intervals));
+        grid.count = static_cast<int64_t>(count);
+        check_interval_grid(grid, max_intervals);
     } else {
         int64_t lo = first, hi = last;
-        if (!dsteps.empty()) { lo = std::min(lo, dsteps.front() - interval); hi = std::max(hi, dsteps.back()); }
-        grid = make_interval_grid(lo, hi, interval);
+        if (!dsteps.empty()) { lo = std::min(lo, sat_sub(dsteps.front(), interval)); hi = std::max(hi, dsteps.back()); }
+        grid = make_interval_grid(lo, hi, interval, max_intervals);
+    }
+    } catch (const InputError& e) {
+        // name the input whose steps made the grid
+        throw InputError("fracture file " + file + (strain.empty() ? "" : " and strain dumps " + strain) + ": " +
+                         e.what());
     }
     std::vector<IntervalCount> counts = count_per_interval(ev, grid);
     std::vector<double> series;
@@ -194,11 +223,11 @@ int cmd_fractures(int argc, char** argv)
         std::vector<double> all_c, all_s;
         for (size_t k = 0; k < fields.size(); ++k) {
             int64_t end = fields[k].step;
-            int64_t begin = k > 0 ? fields[k - 1].step : end - interval;
+            int64_t begin = k > 0 ? fields[k - 1].step : sat_sub(end, interval);
             std::vector<FractureEvent> sel;
             for (const auto& e : ev)
                 if (e.step > begin && e.step <= end) sel.push_back(e);
-            CellCorrelation cc = correlate_cells(fields[k], sel, cell, x0, z0);
+            CellCorrelation cc = correlate_cells(fields[k], sel, cell, x0, z0, max_cells);
             o << begin << ',' << end << ',' << cc.n_cells << ',' << cc.n_fractures << ','
               << csv_num(cc.pearson) << ',' << csv_num(cc.spearman) << '\n';
             for (size_t j = 0; j < cc.counts.size(); ++j)

@@ -59,7 +59,7 @@ double median_diameter(const ParticleStrainXZ& f)
     return 2.0 * median(f.r);
 }
 
-Grid rasterise(const ParticleStrainXZ& f, double h)
+Grid rasterise(const ParticleStrainXZ& f, double h, int64_t max_cells)
 {
     if (!(h > 0)) throw UsageError("grid cell size must be positive");
     Grid g;
@@ -74,7 +74,10 @@ Grid rasterise(const ParticleStrainXZ& f, double h)
     g.x1 = xmax;
     g.z1 = zmax;
     double nxd = std::floor((xmax - xmin) / h) + 1, nzd = std::floor((zmax - zmin) / h) + 1;
-    if (nxd * nzd > 5e7) throw UsageError("grid too fine: use a larger --cell");
+    if (!(nxd * nzd <= static_cast<double>(max_cells)))
+        throw InputError((f.where.empty() ? "step " + std::to_string(f.step) : f.where) + ": the grid of cell " +
+                         csv_num(h) + " has " + csv_num(nxd) + " x " + csv_num(nzd) + " cells, more than --max-cells " +
+                         std::to_string(max_cells) + " (give a larger --cell, or raise --max-cells)");
     g.nx = static_cast<int>(nxd);
     g.nz = static_cast<int>(nzd);
     std::vector<double> sum(static_cast<size_t>(g.nx) * g.nz, 0.0);
@@ -485,7 +488,7 @@ StripShare strip_share(const ParticleStrainXZ& f, const FaultLine& L, double hal
     return s;
 }
 
-Material material_columns(const ParticleStrainXZ& f, double h)
+Material material_columns(const ParticleStrainXZ& f, double h, int64_t max_cells)
 {
     Material m;
     m.h = h;
@@ -499,7 +502,12 @@ Material material_columns(const ParticleStrainXZ& f, double h)
     }
     m.x0 = xmin;
     m.zbot = zb;
-    size_t nc = static_cast<size_t>(std::floor((xmax - xmin) / h)) + 1;
+    const double ncd = std::floor((xmax - xmin) / h) + 1;
+    if (!(ncd <= static_cast<double>(max_cells)))
+        throw InputError((f.where.empty() ? "step " + std::to_string(f.step) : f.where) + ": " + csv_num(ncd) +
+                         " material columns of width " + csv_num(h) + ", more than --max-cells " +
+                         std::to_string(max_cells) + " (give a larger --cell, or raise --max-cells)");
+    size_t nc = static_cast<size_t>(ncd);
     m.top.assign(nc, NaN);
     for (size_t i = 0; i < f.x.size(); ++i) {
         double r = f.r.empty() ? 0.0 : f.r[i];

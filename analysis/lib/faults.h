@@ -42,7 +42,8 @@ struct Grid {
 
 // Grid covering the particles of `f` with cells of size h anchored at the
 // minimum x and z of the particle centres.
-Grid rasterise(const ParticleStrainXZ& f, double h);
+// InputError (naming --max-cells) if the grid would have more than max_cells cells.
+Grid rasterise(const ParticleStrainXZ& f, double h, int64_t max_cells = kDefaultMaxCells);
 
 // A straight fault on the x-z section. The line passes through
 // (x_floor, z_floor) with unit direction (ux, uz), uz >= 0 (pointing up).
@@ -120,7 +121,7 @@ struct Material {
     double x0 = 0, h = 1, zbot = 0;
     std::vector<double> top;
 };
-Material material_columns(const ParticleStrainXZ& f, double h);
+Material material_columns(const ParticleStrainXZ& f, double h, int64_t max_cells = kDefaultMaxCells);
 
 // Area of the region {t in [tmin, tmax], d in [d0, d1]} (d signed, see
 // FaultLine::distance) intersected with the material (exact polygon clipping).

@@ -13,7 +13,10 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <cstring>
+#include <iterator>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -53,8 +56,33 @@ bool event_less(const FractureEvent& a, const FractureEvent& b)
 
 } // namespace
 
+namespace {
+// std::getline with a cap: false at the end of input; too_long set (and the rest of
+// the line left unread) when the line exceeds max bytes.
+bool getline_capped(std::istream& in, std::string& line, size_t max, bool& too_long)
+{
+    line.clear();
+    too_long = false;
+    std::streambuf* sb = in.rdbuf();
+    if (!sb) return false;
+    for (;;) {
+        int c = sb->sbumpc();
+        if (c == std::char_traits<char>::eof()) {
+            in.setstate(std::ios::eofbit);
+            return !line.empty();
+        }
+        if (c == '\n') return true;
+        if (line.size() >= max) {
+            too_long = true;
+            return true;
+        }
+        line.push_back(static_cast<char>(c));
+    }
+}
+} // namespace
+
 std::vector<FractureEvent> parse_fractures(std::istream& in, const std::string& name,
-                                           FractureReadInfo* info)
+                                           FractureReadInfo* info, size_t max_line_bytes)
 {
     FractureReadInfo local;
     FractureReadInfo& inf = info ? *info : local;
@@ -64,8 +92,13 @@ std::vector<FractureEvent> parse_fractures(std::istream& in, const std::string& 
     int64_t lineno = 0;
     bool new_block = false;   // a header was seen and no event has followed yet
     int64_t last_step = std::numeric_limits<int64_t>::min();
-    while (std::getline(in, line)) {
+    bool too_long = false;
+    while (getline_capped(in, line, max_line_bytes, too_long)) {
         ++lineno;
+        if (too_long)
+            throw InputError(name + ":" + std::to_string(lineno) + ": line longer than " +
+                             std::to_string(max_line_bytes) +
+                             " bytes (corrupt file? raise the limit with --max-line-bytes)");
         if (!line.empty() && line.back() == '\r') line.pop_back();
         size_t p = line.find_first_not_of(" \t");
         if (p == std::string::npos) continue;
@@ -117,11 +150,29 @@ std::vector<FractureEvent> parse_fractures(std::istream& in, const std::string& 
     return out;
 }
 
-std::vector<FractureEvent> read_fractures(const std::string& path, FractureReadInfo* info)
+std::vector<FractureEvent> read_fractures(const std::string& path, FractureReadInfo* info,
+                                          size_t max_line_bytes)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError("cannot open fracture file " + path + ": is a directory");
     std::ifstream in(path);
-    if (!in) throw InputError("cannot open fracture file " + path);
-    return parse_fractures(in, path, info);
+    if (!in) throw InputError("cannot open fracture file " + path + ": " + std::strerror(errno));
+    return parse_fractures(in, path, info, max_line_bytes);
+}
+
+int64_t sat_sub(int64_t a, int64_t b)
+{
+    int64_t r;
+    if (!__builtin_sub_overflow(a, b, &r)) return r;
+    return b > 0 ? INT64_MIN : INT64_MAX;
+}
+
+int64_t sat_add(int64_t a, int64_t b)
+{
+    int64_t r;
+    if (!__builtin_add_overflow(a, b, &r)) return r;
+    return b > 0 ? INT64_MAX : INT64_MIN;
 }
 
 int64_t IntervalGrid::index(int64_t step) const
@@ -129,8 +180,10 @@ int64_t IntervalGrid::index(int64_t step) const
     if (count <= 0) return -1;
     if (step == origin) return 0;
     if (step < origin) return -1;
-    int64_t k = (step - origin - 1) / interval; // (origin + k I, origin + (k+1) I]
-    return k < count ? k : -1;
+    // (origin + k I, origin + (k+1) I]; step - origin < 2^64 always fits unsigned
+    uint64_t d = static_cast<uint64_t>(step) - static_cast<uint64_t>(origin);
+    uint64_t k = (d - 1) / static_cast<uint64_t>(interval);
+    return k < static_cast<uint64_t>(count) ? static_cast<int64_t>(k) : -1;
 }
 
 int64_t nice_interval(double raw)
@@ -145,18 +198,44 @@ int64_t nice_interval(double raw)
     return std::max<int64_t>(1, static_cast<int64_t>(std::llround(best)));
 }
 
-IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval)
+void check_interval_grid(const IntervalGrid& g, int64_t max_count)
 {
+    using i128 = __int128;
+    const i128 end = static_cast<i128>(g.origin) + static_cast<i128>(g.count) * g.interval;
+    if (g.count > max_count)
+        throw InputError(std::to_string(g.count) + " intervals of " + std::to_string(g.interval) +
+                         " steps from step " + std::to_string(g.origin) + ": more than --max-intervals " +
+                         std::to_string(max_count) + " (give a larger --interval, or raise --max-intervals)");
+    if (end > INT64_MAX)
+        throw InputError("the intervals of " + std::to_string(g.interval) + " steps from step " +
+                         std::to_string(g.origin) + " would end after the largest step " +
+                         std::to_string(INT64_MAX) + " (give a smaller --interval)");
+}
+
+IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval, int64_t max_count)
+{
+    using i128 = __int128;
     IntervalGrid g;
     g.interval = std::max<int64_t>(1, interval);
     int64_t q = first / g.interval;
     if (first % g.interval != 0 && first < 0) --q; // floor division
-    g.origin = q * g.interval;
-    if (last <= g.origin) {
-        g.count = 1;
-    } else {
-        g.count = (last - g.origin + g.interval - 1) / g.interval;
+    const i128 origin = static_cast<i128>(q) * g.interval;
+    if (origin < INT64_MIN)
+        throw InputError("the intervals of " + std::to_string(g.interval) + " steps would begin before step " +
+                         std::to_string(INT64_MIN) + " (give a smaller --interval)");
+    g.origin = static_cast<int64_t>(origin);
+    i128 count = 1;
+    if (last > g.origin) count = (static_cast<i128>(last) - origin + g.interval - 1) / g.interval;
+    if (count > max_count) {
+        // report the count (it may not fit int64 in a message otherwise)
+        g.count = count > INT64_MAX ? INT64_MAX : static_cast<int64_t>(count);
+        throw InputError((count > INT64_MAX ? std::string("more than 2^63") : std::to_string(g.count)) +
+                         " intervals of " + std::to_string(g.interval) + " steps over steps " +
+                         std::to_string(first) + ".." + std::to_string(last) + ": more than --max-intervals " +
+                         std::to_string(max_count) + " (give a larger --interval, or raise --max-intervals)");
     }
+    g.count = static_cast<int64_t>(count);
+    check_interval_grid(g, max_count);
     return g;
 }
 
@@ -269,11 +348,16 @@ PeakResult find_peaks(const std::vector<double>& s, double k, int64_t min_separa
     std::stable_sort(order.begin(), order.end(),
                      [&](size_t a, size_t b) { return cand[a].value > cand[b].value; });
     std::vector<Peak> acc;
+    std::set<int64_t> taken; // accepted indices: the nearest ones decide (O(n log n))
     for (size_t o : order) {
-        bool ok = true;
-        for (const auto& a : acc)
-            if (std::abs(a.index - cand[o].index) < min_separation) ok = false;
-        if (ok) acc.push_back(cand[o]);
+        const int64_t i = cand[o].index;
+        auto it = taken.lower_bound(i);
+        bool ok = (it == taken.end() || *it - i >= min_separation) &&
+                  (it == taken.begin() || i - *std::prev(it) >= min_separation);
+        if (ok) {
+            acc.push_back(cand[o]);
+            taken.insert(i);
+        }
     }
     std::sort(acc.begin(), acc.end(), [](const Peak& a, const Peak& b) { return a.index < b.index; });
     for (auto& p : acc) {
@@ -332,15 +416,31 @@ double spearman(const std::vector<double>& a, const std::vector<double>& b)
 }
 
 CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<FractureEvent>& ev,
-                                double cell, double x0, double z0)
+                                double cell, double x0, double z0, int64_t max_cells)
 {
     CellCorrelation c;
     if (!(cell > 0.0)) throw UsageError("cell size must be positive");
     struct Acc { double sum = 0; int64_t n = 0; int64_t frac = 0; };
     std::map<std::pair<int64_t, int64_t>, Acc> cells;
+    // grid extent: the particles must span at most max_cells cells (so the cell
+    // indices also fit int64)
+    double nx = 1, nz = 1;
+    for (size_t i = 0; i < f.x.size(); ++i) {
+        nx = std::max(nx, std::floor((f.x[i] - x0) / cell) + 1);
+        nz = std::max(nz, std::floor((f.z[i] - z0) / cell) + 1);
+    }
+    if (!(nx * nz <= static_cast<double>(max_cells)))
+        throw InputError((f.where.empty() ? "step " + std::to_string(f.step) : f.where) +
+                         ": the correlation grid of cell " + csv_num(cell) +
+                         " has " + csv_num(nx * nz) + " cells over the particles, more than --max-cells " +
+                         std::to_string(max_cells) + " (give a larger --cell, or raise --max-cells)");
     auto key = [&](double x, double z) {
         return std::make_pair(static_cast<int64_t>(std::floor((x - x0) / cell)),
                               static_cast<int64_t>(std::floor((z - z0) / cell)));
+    };
+    auto inside = [&](double x, double z) {
+        double a = std::floor((x - x0) / cell), b = std::floor((z - z0) / cell);
+        return a >= 0 && a < nx && b >= 0 && b < nz;
     };
     for (size_t i = 0; i < f.x.size(); ++i) {
         if (!f.valid.empty() && !f.valid[i]) continue;
@@ -350,6 +450,7 @@ CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<Fra
         ++a.n;
     }
     for (const auto& e : ev) {
+        if (!inside(e.x, e.z)) continue; // (not in a used cell; also keeps the key in range)
         auto it = cells.find(key(e.x, e.z));
         if (it != cells.end()) ++it->second.frac;
     }
@@ -370,17 +471,20 @@ CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<Fra
 namespace bga {
 
 std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_pattern,
-                                            const std::string& column)
+                                                 const std::string& column, size_t max_line_bytes)
 {
     std::string pat = dir_or_pattern;
     std::error_code ec;
     if (std::filesystem::is_directory(dir_or_pattern, ec)) pat = dir_or_pattern + "/particles.*.dump";
     DumpReader rd({pat}, true);
+    rd.set_max_line_bytes(max_line_bytes);
+    rd.sort_files_by_first_step();
     std::vector<ParticleStrainXZ> out;
     Frame f;
     while (rd.next(f)) {
         ParticleStrainXZ s;
         s.step = f.step;
+        s.where = f.where();
         int cv = f.col(column);
         if (cv < 0) throw InputError(f.where() + ": no column '" + column + "' (is this a strain dump?)");
         int cr = f.col("radius");
@@ -396,7 +500,15 @@ std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_patte
             s.x[i] = pos[3 * i];
             s.z[i] = pos[3 * i + 2];
             s.value[i] = f.get(i, cv);
-            if (cr >= 0) s.r[i] = f.get(i, cr);
+            // the strain command writes values in the float range; NaN marks no value
+            if (std::fabs(s.value[i]) > 3.4028234663852886e38)
+                throw InputError(f.row_where(i) + ": strain value " + csv_num(s.value[i]) + " in column " +
+                                 column + " is out of range (|value| <= 3.4e38)");
+            if (cr >= 0) {
+                s.r[i] = f.get(i, cr);
+                if (!(s.r[i] >= 0 && s.r[i] <= 1e100))
+                    throw InputError(f.row_where(i) + ": bad radius " + csv_num(s.r[i]) + " in column radius");
+            }
             if (cval >= 0) s.valid[i] = f.get(i, cval) != 0.0 && std::isfinite(s.value[i]);
         }
         if (!out.empty() && s.step <= out.back().step)

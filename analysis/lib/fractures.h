@@ -39,10 +39,13 @@ struct FractureReadInfo {
 // first step are dropped (they belong to a run that was restarted from an
 // earlier point) and counted in info->superseded.
 // The result is sorted by (step, id1, id2).
+// A line longer than max_line_bytes is an InputError naming --max-line-bytes.
 std::vector<FractureEvent> parse_fractures(std::istream& in, const std::string& name,
-                                           FractureReadInfo* info = nullptr);
+                                           FractureReadInfo* info = nullptr,
+                                           size_t max_line_bytes = size_t(1) << 20);
 std::vector<FractureEvent> read_fractures(const std::string& path,
-                                          FractureReadInfo* info = nullptr);
+                                          FractureReadInfo* info = nullptr,
+                                          size_t max_line_bytes = size_t(1) << 20);
 
 // One step interval (step_begin, step_end]. The very first interval of a
 // series also contains step_begin itself (so that events at the origin step
@@ -69,7 +72,16 @@ int64_t nice_interval(double raw);
 
 // Regular grid of intervals covering [first, last]: origin = floor(first /
 // interval) * interval (floor division), enough intervals to contain `last`.
-IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval);
+// Overflow-safe: InputError if the grid would begin before INT64_MIN or end after
+// INT64_MAX, or hold more than max_count intervals (the message names --max-intervals).
+IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval,
+                                int64_t max_count = INT64_MAX);
+// Checks a grid (origin, interval, count) fits: InputError as above.
+void check_interval_grid(const IntervalGrid& g, int64_t max_count);
+
+// Default caps (options --max-intervals and --max-cells).
+constexpr int64_t kDefaultMaxIntervals = 1000000;
+constexpr int64_t kDefaultMaxCells = 4000000;
 
 // Count events per interval of `grid` (events outside the grid are ignored).
 std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent>& ev,
@@ -114,6 +126,7 @@ struct ParticleStrainXZ {
     int64_t step = 0;        // step of the later frame (end of the increment)
     std::vector<double> x, z, r, value; // r may be empty (no radius column)
     std::vector<char> valid;
+    std::string where;       // "file F, frame K (step S)" (empty if not read from a file)
 };
 
 // Per-cell comparison of fracture counts and mean strain on an x-z grid.
@@ -125,16 +138,19 @@ struct CellCorrelation {
 };
 // Grid cells of size `cell` anchored at (x0, z0); cells without a valid
 // particle are excluded; fractures outside used cells are not counted.
+// At most max_cells grid cells may span the particles (InputError naming --max-cells).
 CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<FractureEvent>& ev,
-                                double cell, double x0, double z0);
+                                double cell, double x0, double z0, int64_t max_cells = kDefaultMaxCells);
 
 // ------------------------------------------------------------ shared I/O
 // Reads the per-particle strain dumps of `strain DIR`: DIR/particles.*.dump if
 // `dir_or_pattern` is a directory, else a file name or '*' pattern. Keeps x, z
-// (unwrapped positions), radius (if present), `column` (InputError if absent)
-// and valid (if present). Frames are returned in file (step) order.
+// (unwrapped positions), radius (if present; finite and >= 0), `column` (InputError
+// if absent) and valid (if present). Files are ordered by the step of their first
+// frame; steps must increase. Lines are capped at max_line_bytes.
 std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_pattern,
-                                            const std::string& column);
+                                                 const std::string& column,
+                                                 size_t max_line_bytes = size_t(1) << 20);
 
 // Number formatting for CSV: %.10g, "nan" for NaN.
 std::string csv_num(double v);
@@ -142,6 +158,12 @@ std::string csv_num(double v);
 // Command-line number parsing: UsageError naming the option on bad input.
 double option_double(const std::string& opt, const std::string& value);
 int64_t option_int(const std::string& opt, const std::string& value);
+
+// Overflow-safe step arithmetic: a - b and a + b saturated to the int64 range.
+int64_t sat_sub(int64_t a, int64_t b);
+int64_t sat_add(int64_t a, int64_t b);
+// (a - b) as a double, exact up to rounding even when a - b overflows int64.
+inline double step_diff(int64_t a, int64_t b) { return static_cast<double>(static_cast<__int128>(a) - b); }
 
 // Create directory (and parents); InputError on failure.
 void make_output_dir(const std::string& dir);

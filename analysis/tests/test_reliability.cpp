@@ -4,6 +4,9 @@
 // format: a clean error (exit 1, naming file, frame, line and column, or the option
 // that raises a cap), or exit 0 with finite, time-ordered results.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cmath>
@@ -30,6 +33,30 @@ const std::string& dir() {
 
 RunResult cli(const std::string& args, const std::string& tag) {
   return run(kExe + " " + args + " --no-plots", dir() + "/" + tag + ".err");
+}
+
+// Runs `cmd` (through /bin/sh -c exec) and returns its exit status (-1 if it was
+// killed by a signal) and its peak resident memory (getrusage of the child).
+struct Measured {
+  int status = -1;
+  long maxrss_kb = 0;
+  std::string err;
+};
+Measured run_measured(const std::string& cmd, const std::string& errfile) {
+  Measured m;
+  pid_t pid = fork();
+  if (pid == 0) {
+    std::string c = "exec " + cmd + " 2>" + errfile;
+    execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int st = 0;
+  struct rusage ru {};
+  wait4(pid, &st, 0, &ru);
+  m.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  m.maxrss_kb = ru.ru_maxrss;
+  m.err = read_file(errfile);
+  return m;
 }
 
 bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
@@ -236,6 +263,108 @@ TEST(Reliability, HugeFiniteCoordinatesGiveAnErrorNotNaN) {
   EXPECT_NEAR(std::stod(rows[0][9]), 1e-2, 1e-12);
 }
 
+// ------------------------------------------------------------- 3: integer overflow
+
+TEST(Reliability, IntervalArithmeticDoesNotOverflow) {
+  const std::string d = dir();
+  write_file(d + "/f3.txt", std::string(kFracHeader) + frac_line(10, 1) + frac_line(20, 3, 2));
+  auto r = cli("fractures --interval 9223372036854775807 --out " + d + "/i1 " + d + "/f3.txt", "i1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // origin floor(10 / I) I = 0: a single interval (0, INT64_MAX] holding both events
+  auto rows = csv_rows(d + "/i1/fractures_per_interval.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0][0], "0");
+  EXPECT_EQ(rows[0][1], "9223372036854775807");
+  EXPECT_EQ(rows[0][2], "2");
+
+  // steps -9e18 and 9e18: range 1.8e19 (> INT64_MAX) / 50 = 3.6e17, rounded to 5e17;
+  // origin floor(-9e18 / 5e17) 5e17 = -9e18; 36 intervals up to 9e18
+  write_file(d + "/f4.txt", std::string(kFracHeader) + frac_line(-9000000000000000000LL, 1) +
+                                frac_line(9000000000000000000LL, 3));
+  r = cli("fractures --out " + d + "/i2 " + d + "/f4.txt", "i2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  rows = csv_rows(d + "/i2/fractures_per_interval.csv");
+  ASSERT_EQ(rows.size(), 36u);
+  EXPECT_EQ(rows.front()[0], "-9000000000000000000");
+  EXPECT_EQ(rows.back()[1], "9000000000000000000");
+  long total = 0;
+  for (const auto& row : rows) {
+    EXPECT_EQ(std::stoll(row[1]) - std::stoll(row[0]), 500000000000000000LL);
+    total += std::stol(row[2]);
+  }
+  EXPECT_EQ(total, 2);
+
+  // an interval grid that would end beyond INT64_MAX: a clear error, not negative counts
+  write_file(d + "/f5.txt", std::string(kFracHeader) + frac_line(9223372036854775000LL, 1) +
+                                frac_line(9223372036854775800LL, 3));
+  r = cli("fractures --interval 1000 --out " + d + "/i3 " + d + "/f5.txt", "i3");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "9223372036854775807")) << r.err;
+}
+
+// ------------------------------------------------------------- 4: memory bounds
+
+TEST(Reliability, LongLineInGzipIsRefusedWithBoundedMemory) {
+  const std::string d = dir();
+  // a valid frame header, then one 64 MiB "line" of digits (compresses to ~64 KB)
+  {
+    std::string f = dilated_frame(0, 0);
+    std::string head = f.substr(0, f.find("1 1 "));
+    std::string line(size_t(64) << 20, '7');
+    write_gz(d + "/longline.dump.gz", {head + line + "\n"});
+  }  // (freed: the measured child is forked from this process, and maxrss counts it)
+  ASSERT_LT(fs::file_size(d + "/longline.dump.gz"), size_t(1) << 20);
+  auto m = run_measured(kExe + " strain --quiet --no-plots --out " + d + "/o_long " + d + "/longline.dump.gz",
+                        d + "/long.err");
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_TRUE(contains(m.err, "--max-line-bytes")) << m.err;
+  EXPECT_TRUE(contains(m.err, "longline.dump.gz, frame 0 (step 0), line 10")) << m.err;
+  // the line is never held whole: well below its 64 MiB
+  EXPECT_LT(m.maxrss_kb, 48 * 1024) << "peak resident " << m.maxrss_kb << " kB";
+  // the same line in a fracture log
+  write_file(d + "/flong.txt", std::string(kFracHeader) + frac_line(10, 1) + std::string(size_t(8) << 20, '7') + "\n");
+  auto r = cli("fractures --out " + d + "/o_flong " + d + "/flong.txt", "flong");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "flong.txt:4")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--max-line-bytes")) << r.err;
+  r = cli("fractures --max-line-bytes 16777216 --out " + d + "/o_flong2 " + d + "/flong.txt", "flong2");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "flong.txt:4: expected 15 fields")) << r.err;
+}
+
+TEST(Reliability, IntervalCountIsCapped) {
+  const std::string d = dir();
+  // --interval 1 over steps 0..3e6 would be 3e6 intervals (default cap 1e6)
+  write_file(d + "/f6.txt", std::string(kFracHeader) + frac_line(0, 1) + frac_line(3000000, 3));
+  auto m = run_measured(kExe + " fractures --no-plots --interval 1 --out " + d + "/m1 " + d + "/f6.txt",
+                        d + "/m1.err");
+  EXPECT_EQ(m.status, 1) << m.err;
+  EXPECT_TRUE(contains(m.err, "--max-intervals")) << m.err;
+  EXPECT_LT(m.maxrss_kb, 64 * 1024);
+  // steps 0..1000 with --interval 1: exactly 1000 intervals (0, 1], ..., (999, 1000]
+  write_file(d + "/f7.txt", std::string(kFracHeader) + frac_line(0, 1) + frac_line(1000, 3));
+  auto r = cli("fractures --interval 1 --max-intervals 999 --out " + d + "/m2 " + d + "/f7.txt", "m2");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "1000 intervals")) << r.err;
+  r = cli("fractures --interval 1 --max-intervals 1000 --out " + d + "/m3 " + d + "/f7.txt", "m3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(csv_rows(d + "/m3/fractures_per_interval.csv").size(), 1000u);
+}
+
+TEST(Reliability, FaultGridIsCapped) {
+  const std::string d = dir();
+  write_file(d + "/g.dump", dilated_frame(0, 0.0) + dilated_frame(100, 1e-3));
+  auto s = cli("strain --quiet --out " + d + "/g_strain " + d + "/g.dump", "g0");
+  ASSERT_EQ(s.status, 0) << s.err;
+  // x and z extents 2.002: cell 1e-4 gives 20021^2 = 4.0e8 cells, above the 4e6 default
+  auto r = cli("faults --strain " + d + "/g_strain --cell 1e-4 --out " + d + "/g1", "g1");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "--max-cells")) << r.err;
+  r = cli("fractures --strain " + d + "/g_strain --cell 1e-300 --out " + d + "/g2 " + d + "/g.dump", "g2");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.status, -1) << r.err;
+}
+
 // ------------------------------------------------------------- 5: frame order
 
 TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath) {
@@ -285,6 +414,17 @@ TEST(Reliability, RunMainOrdersDumpsIndependentlyOfThePath) {
 }
 
 // ------------------------------------------------------------- 6: directories, gzip
+
+TEST(Reliability, DirectoryAsInputSaysSo) {
+  const std::string d = dir();
+  fs::create_directories(d + "/adir");
+  auto r = cli("strain --quiet --out " + d + "/o_dir " + d + "/adir", "dir1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "adir: is a directory")) << r.err;
+  r = cli("fractures --out " + d + "/o_dir2 " + d + "/adir", "dir2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "adir: is a directory")) << r.err;
+}
 
 TEST(Reliability, GzipMembersAndTrailingGarbage) {
   const std::string d = dir();
