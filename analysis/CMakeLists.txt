@@ -70,6 +70,17 @@ if(BONDGRAN_BUILD_TESTS AND TARGET GTest::gtest_main)
            COMMAND bga_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
   set_tests_properties(analysis.fuzz_replay_seed_corpus PROPERTIES LABELS analysis)
 
+  # Mutation fuzz of the real binary (dump reader, fracture-log reader, the three
+  # commands): fixed seeds, bounded time; see fuzz/reliability_fuzz.cpp.
+  add_executable(bga_reliability_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/reliability_fuzz.cpp)
+  target_link_libraries(bga_reliability_fuzz PRIVATE ZLIB::ZLIB)
+  target_compile_features(bga_reliability_fuzz PRIVATE cxx_std_17)
+  add_dependencies(bga_reliability_fuzz bondgran-analyze)
+  add_test(NAME analysis.reliability_fuzz
+           COMMAND bga_reliability_fuzz $<TARGET_FILE:bondgran-analyze> ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus
+                   ${BGA_TESTWORK}/reliability_fuzz 40 150)
+  set_tests_properties(analysis.reliability_fuzz PROPERTIES LABELS analysis TIMEOUT 400)
+
   # One Definition Rule check: LTO build of bondgran-analyze with -Werror=odr (GCC).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_test(NAME analysis.odr_check
