@@ -152,9 +152,12 @@ Options parse_args(int argc, char** argv, bool& help) {
       o.so.min_quality = parse_num(a, val());
       if (o.so.min_quality < 0 || o.so.min_quality >= 1) throw UsageError("--min-quality must be in [0,1)");
     } else if (a == "--reference") {
-      double v = parse_num(a, val());
-      if (v != std::floor(v)) throw UsageError("--reference needs an integer step");
-      o.reference = static_cast<int64_t>(v);
+      // an int64 step, parsed exactly (a double loses steps above 2^53 and 1e300 does
+      // not fit int64)
+      std::string v = val();
+      auto r = std::from_chars(v.data(), v.data() + v.size(), o.reference);
+      if (r.ec != std::errc() || r.ptr != v.data() + v.size())
+        throw UsageError("--reference needs an integer step (int64), got '" + v + "'");
       o.have_reference = true;
     } else if (a == "--every") {
       double v = parse_num(a, val());

@@ -302,6 +302,24 @@ TEST(Reliability, IntervalArithmeticDoesNotOverflow) {
   EXPECT_TRUE(contains(r.err, "9223372036854775807")) << r.err;
 }
 
+TEST(Reliability, ReferenceStepIsAnExactInt64) {
+  const std::string d = dir();
+  // 2^53 + 1 is not a double: parsed as one it became 2^53 and matched no frame
+  const long long big = 9007199254740993LL;
+  write_file(d + "/ref.dump", dilated_frame(0, 0.0) + dilated_frame(big, 0.0) + dilated_frame(big + 2, 0.0));
+  auto r = cli("strain --cumulative --reference 9007199254740993 --quiet --out " + d + "/o_ref " + d + "/ref.dump",
+               "ref1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = csv_rows(d + "/o_ref/strain_summary.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0][1], "9007199254740993");
+  EXPECT_EQ(rows[0][0], "9007199254740995");
+  // not an int64: a usage error (the cast of 1e300 was undefined behaviour)
+  r = cli("strain --cumulative --reference 1e300 --out " + d + "/o_ref2 " + d + "/ref.dump", "ref2");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "--reference needs an integer step")) << r.err;
+}
+
 // ------------------------------------------------------------- 4: memory bounds
 
 TEST(Reliability, LongLineInGzipIsRefusedWithBoundedMemory) {
