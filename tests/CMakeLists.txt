@@ -26,6 +26,8 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties(lammps_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 900)
   endforeach()
+  # same-state comparison with YADE JCFpm (bench/yade/triaxial): 77 = yade not installed
+  set_tests_properties(lammps_yade_triaxial PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # the LAMMPS-level tests again under LAMMPS 4Feb2025 through bondgranplugin.so

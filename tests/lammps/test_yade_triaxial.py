@@ -1,0 +1,92 @@
+# BONDGRAN - same-state triaxial comparison with YADE JCFpm at test scale (400
+# spheres, 5 MPa): bench/yade/triaxial run on one sample, then the agreement of the
+# macro quantities of the two codes. Exit code 77 (skipped) without yade.
+# Run by ctest as lammps_yade_triaxial (about a minute: deck 10 s, LAMMPS 5 s, YADE 30 s).
+# SPDX-License-Identifier: GPL-2.0-only
+import os
+import shutil
+import sys
+import unittest
+
+import bgtest
+
+sys.path.insert(0, os.path.join(bgtest.SOURCE, "bench", "yade", "triaxial"))
+import triaxcmp as tc  # noqa: E402
+import run_triax  # noqa: E402
+
+PCONF = 5.0
+SEED = 4928
+EMAX = 0.03     # the peak is near 1% at 5 MPa
+# Tolerances of LAMMPS against YADE. Both codes integrate the same law from the same
+# state with the same loading, so the elastic part (E, Poisson ratio) carries no sample
+# noise, only the differences of the kinematics (bench/yade/README.md): 5%, the issue's
+# tolerance, as for the peak q. The peak strain of a 400-sphere sample lies on a flat
+# top, and its break counts at peak are a few hundred, moved by any burst of breaks at
+# the peak: 10% on the peak strain, 15% on the break counts.
+TOL = {"E": 0.05, "nu": 0.05, "qpk": 0.05, "epk": 0.10, "bt": 0.15, "bs": 0.15}
+
+
+class YadeTriaxial(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        work = os.path.join(bgtest.BUILD, "tests-work", "yade-triax")
+        shutil.rmtree(work, ignore_errors=True)
+        cls.info = run_triax.run_one(work, "test", SEED, PCONF, EMAX)
+        d = os.path.join(work, f"test-p{PCONF:g}-s{SEED}")
+        cls.dir = d
+        cls.m = {"lammps": tc.macro(tc.lammps_series(d)), "yade": tc.macro(tc.yade_series(d))}
+        for c in ("lammps", "yade"):
+            print(c, {k: round(v, 4) if isinstance(v, float) else v for k, v in cls.m[c].items()})
+
+    def test_state_file(self):
+        """The deck wrote positions, radii, densities and velocities right after
+        bondgran/create; bonding them again gives the deck's bonds."""
+        text = open(os.path.join(self.dir, "state.data")).read()
+        self.assertIn("Velocities", text)
+        deck = open(os.path.join(self.dir, "deck.log")).read()
+        n = int(deck.split("bondgran/create: ")[1].split()[0])
+        self.assertEqual(n, self.info["bonds_lammps"])
+
+    def test_same_bonds(self):
+        self.assertEqual(self.info["bonds_lammps"], self.info["bonds_yade"])
+        counted, formula = self.info["yade_intact_check"]
+        self.assertEqual(counted, formula)   # YADE: every lost bond is a counted crack
+
+    def test_servo(self):
+        """Both servos hold sigma_3 within 1% (the deck's tolerance) and both runs
+        went past the peak."""
+        for c in ("lammps", "yade"):
+            self.assertLess(self.m[c]["s3_err"], 0.01, c)
+            self.assertTrue(self.m[c]["past_peak"], c)
+
+    def check(self, key):
+        a, b = self.m["lammps"][key], self.m["yade"][key]
+        d = tc.rel(a, b)
+        self.assertLessEqual(abs(d), TOL[key],
+                             f"{key}: LAMMPS {a:.4g} YADE {b:.4g} ({100 * d:+.1f}%, "
+                             f"tolerance {100 * TOL[key]:.0f}%)")
+
+    def test_E(self):
+        self.check("E")
+
+    def test_poisson(self):
+        self.check("nu")
+
+    def test_peak_q(self):
+        self.check("qpk")
+
+    def test_peak_strain(self):
+        self.check("epk")
+
+    def test_tensile_breaks(self):
+        self.check("bt")
+
+    def test_shear_breaks(self):
+        self.check("bs")
+
+
+if __name__ == "__main__":
+    if not tc.have_yade():
+        print("yade not installed: skipped")
+        sys.exit(77)
+    unittest.main()
