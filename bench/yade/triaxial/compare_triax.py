@@ -71,10 +71,12 @@ def figure(runs, main, path):
     names = {"lammps": "LAMMPS bondgran", "yade": "YADE JCFpm"}
     for ax, p in zip(axs[0], pcs):
         seen = set()
-        for r in [r for r in runs if r["pconf"] == p]:
+        here = [r for r in runs if r["pconf"] == p]
+        largest = max(r["atoms"] for r in here)
+        for r in here:
             for c in ("lammps", "yade"):
                 rows = r["rows"][c]
-                big = r["scale"] == main
+                big = r["atoms"] == largest
                 lab = f"{names[c]}, {r['scale']} ({r['atoms']} spheres)"
                 ax.plot([100 * x["e1"] for x in rows], [x["q"] for x in rows], color=colors[c],
                         lw=1.8 if big else 0.8, alpha=1.0 if big else 0.5,
@@ -85,7 +87,7 @@ def figure(runs, main, path):
                     ax.plot([m["epk"]], [m["qpk"]], "o", color=colors[c], ms=5)
         ax.set_xlabel("axial strain $\\varepsilon_1$ (%)")
         ax.set_ylabel("deviatoric stress $q = \\sigma_1 - \\sigma_3$ (MPa)")
-        ax.set_title(f"same bonded state, $\\sigma_3$ = {p:g} MPa (dots: peaks)")
+        ax.set_title(f"same bonded state, $\\sigma_3$ = {p:g} MPa (dots: peaks)", fontsize=10)
         ax.set_xlim(left=0)
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
@@ -109,6 +111,8 @@ def main():
     runs = load_runs(a.work)
     if not runs:
         sys.exit("no runs in " + a.work)
+    # by pressure, the main scale first
+    runs.sort(key=lambda r: (r["pconf"], r["scale"] != a.main, r["seed"]))
     tol = {k: a.tol for k, _, _ in tc.QUANTITIES}
     if a.tol_epk is not None:
         tol["epk"] = a.tol_epk
@@ -156,7 +160,8 @@ def main():
     L = [f"# Same-state triaxial comparison with YADE JCFpm{' — ' + a.label if a.label else ''}", ""]
     L.append(f"Written by `bench/yade/triaxial/compare_triax.py` on {datetime.date.today()}, "
              f"{machine()}; runs by `bench/yade/triaxial/run_triax.py` at source commit(s) "
-             f"{', '.join(commits)}; YADE {runs[0].get('yade_version', '?')} (1 thread), LAMMPS "
+             f"{', '.join(commits)} (src/, the pair style, as of "
+             f"{', '.join(sorted({tc.src_commit(c) for c in commits}))}); YADE {runs[0].get('yade_version', '?')} (1 thread), LAMMPS "
              f"`lmp_bondgran` (1 MPI rank). {a.command}")
     L.append("")
     L.append("One periodic bonded sample written by `inputs/triaxial/in.triaxial -var state` right "

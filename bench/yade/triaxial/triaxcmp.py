@@ -45,6 +45,16 @@ def source_commit():
         return "?"
 
 
+def src_commit(commit):
+    """The last commit that changed src/ (the pair style) up to `commit`."""
+    c = commit.split("+")[0]
+    try:
+        return subprocess.run(["git", "-C", ROOT, "log", "-1", "--format=%h", c, "--", "src"],
+                              capture_output=True, text=True).stdout.strip() or "?"
+    except OSError:
+        return "?"
+
+
 def _run(cmd, cwd, what, env=None):
     t0 = time.time()
     p = subprocess.run(NICE + cmd, cwd=cwd, capture_output=True, text=True, env=env)
