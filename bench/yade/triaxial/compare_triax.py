@@ -5,7 +5,7 @@
 # breaks at peak, their relative differences (LAMMPS - YADE)/YADE against the
 # tolerance, and the seed-to-seed spread of each code; writes PREFIX.md, PREFIX.csv
 # and PREFIX.png (q against axial strain, both codes).
-#   /usr/bin/python3 bench/yade/triaxial/compare_triax.py [--work build/yade-triax]
+#   /usr/bin/python3 bench/yade/triaxial/compare_triax.py [--work build/yade-triax/src-<last commit of src/>]
 #       [--main full] [--tol 0.05] [--label "before the fix"] [--out bench/results/yade_triaxial]
 #   --check: print the table and exit 1 if a quantity is out of tolerance (ctest).
 # See bench/yade/README.md.
@@ -98,7 +98,7 @@ def figure(runs, main, path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--work", default=os.path.join(tc.BUILD, "yade-triax"))
+    ap.add_argument("--work", default=tc.default_work())
     ap.add_argument("--main", default="full", help="the scale of the main comparison")
     ap.add_argument("--tol", type=float, default=0.05)
     ap.add_argument("--tol-epk", type=float, default=None, help="tolerance of eps1 at peak")

@@ -17,9 +17,9 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import json
 import math
-import time
-
+import os
 import sys
+import time
 
 spheres, params, out = sys.argv[1:4]
 par = json.load(open(params))
@@ -160,5 +160,4 @@ res = {"atoms": len(O.bodies), "bonds_created": bonds, "ids_first_last": [ids[0]
        "yade_version": yade.config.version}
 with open(out + ".json.tmp", "w") as f:
     json.dump(res, f, indent=1)
-import os
 os.rename(out + ".json.tmp", out + ".json")

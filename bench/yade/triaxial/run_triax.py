@@ -4,7 +4,7 @@
 # bondgran/create, (b) LAMMPS loads it as the deck does (same_state.lmp), (c) YADE
 # JCFpm loads the same state identically (jcfpm_triax.py). One simulation at a time.
 #   /usr/bin/python3 bench/yade/triaxial/run_triax.py --scale small --seeds 1187,2291 \
-#       --pconf 5 [--emax 0.03] [--work build/yade-triax]
+#       --pconf 5 [--emax 0.03] [--work build/yade-triax/src-<last commit of src/>]
 # Each run goes to WORK/<scale>-p<pconf>-s<seed>/ (state, records, run.json with
 # the wall times and bond counts); a run whose run.json exists is kept.
 # Then compare_triax.py writes the tables and the figure. See bench/yade/README.md.
@@ -49,7 +49,7 @@ def main():
     ap.add_argument("--pconf", default="5", help="comma-separated confining pressures [MPa]")
     ap.add_argument("--emax", type=float, default=None,
                     help="largest axial strain (default 0.03 at 5 MPa, scaled with pconf)")
-    ap.add_argument("--work", default=os.path.join(tc.BUILD, "yade-triax"))
+    ap.add_argument("--work", default=tc.default_work())
     a = ap.parse_args()
     if not tc.have_yade():
         sys.exit("yade not found (apt-get install yade)")

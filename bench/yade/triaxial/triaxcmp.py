@@ -45,6 +45,18 @@ def source_commit():
         return "?"
 
 
+def default_work():
+    """build/yade-triax/src-<last commit of src/>[-dirty]: runs of another pair style
+    (a fix in src/) go to a fresh directory; a run whose run.json exists is kept."""
+    c = src_commit("HEAD")
+    try:
+        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", "src"],
+                               capture_output=True, text=True).stdout.strip()
+    except OSError:
+        dirty = ""
+    return os.path.join(BUILD, "yade-triax", "src-" + c + ("-dirty" if dirty else ""))
+
+
 def src_commit(commit):
     """The last commit that changed src/ (the pair style) up to `commit`."""
     c = commit.split("+")[0]
