@@ -1,7 +1,7 @@
 # BONDGRAN - same-state triaxial comparison with YADE JCFpm at test scale (400
 # spheres, 5 MPa): bench/yade/triaxial run on one sample, then the agreement of the
 # macro quantities of the two codes. Exit code 77 (skipped) without yade.
-# Run by ctest as lammps_yade_triaxial (about a minute: deck 10 s, LAMMPS 5 s, YADE 30 s).
+# Run by ctest as lammps_yade_triaxial (well under a minute).
 # SPDX-License-Identifier: GPL-2.0-only
 import os
 import shutil

@@ -77,7 +77,8 @@ def figure(runs, main, path):
             for c in ("lammps", "yade"):
                 rows = r["rows"][c]
                 big = r["atoms"] == largest
-                lab = f"{names[c]}, {r['scale']} ({r['atoms']} spheres)"
+                lab = (f"{names[c]}, {r['atoms']} spheres, seed {r['seed']}" if big else
+                       f"{names[c]}, {r['scale']} scale, other seeds")
                 ax.plot([100 * x["e1"] for x in rows], [x["q"] for x in rows], color=colors[c],
                         lw=1.8 if big else 0.8, alpha=1.0 if big else 0.5,
                         ls="-" if big else "--", label=None if lab in seen else lab)
@@ -223,11 +224,29 @@ def main():
                          f"{100 * sy[0]:.1f}% ({100 * sy[1]:.1f}%) | "
                          f"{100 * min(ds):+.1f}% to {100 * max(ds):+.1f}% |")
         L.append("")
+        wide = sorted({f"{label} ({sc}, {p:g} MPa)" for (sc, p), rs in multi.items()
+                       for k, label, _ in tc.QUANTITIES for c in ("lammps", "yade")
+                       if spread([r["macro"][c][k] for r in rs])[0] > tol[k]})
+        if wide:
+            L.append("Quantities whose seed-to-seed spread (max - min) in one code exceeds their "
+                     "tolerance: " + "; ".join(wide) + ". For these, agreement within the "
+                     "tolerance on one sample is finer than the sample's own scatter.")
+            L.append("")
     L.append("## Verdict")
     L.append("")
-    L.append(f"{len(fails)} check(s) out of tolerance:" if fails else "All quantities within tolerance.")
+    L.append("Per run, each quantity within its tolerance (yes) or not (no: the difference).")
     L.append("")
-    L += [f"- {f}" for f in fails]
+    L.append("| run | bonds equal | " + " | ".join(k for k, _, _ in tc.QUANTITIES) + " |")
+    L.append("| --- | --- | " + " | ".join("---" for _ in tc.QUANTITIES) + " |")
+    for r in runs:
+        cells = []
+        for k, _, _ in tc.QUANTITIES:
+            d = tc.rel(r["macro"]["lammps"][k], r["macro"]["yade"][k])
+            cells.append("yes" if abs(d) <= tol[k] else f"no ({100 * d:+.0f}%)")
+        L.append(f"| {r['scale']} {r['pconf']:g} MPa seed {r['seed']} | "
+                 f"{'yes' if r['bonds_lammps'] == r['bonds_yade'] else 'no'} | " + " | ".join(cells) + " |")
+    L.append("")
+    L.append(f"{len(fails)} check(s) out of tolerance." if fails else "All quantities within tolerance.")
     L.append("")
     open(a.out + ".md", "w").write("\n".join(L))
     print("\n".join(L))
