@@ -80,7 +80,6 @@ def _run(cmd, cwd, what, env=None):
 def make_state(work, scale, seed, pconf):
     """Runs in.triaxial up to bondgran/create (-var stateonly 1): work/state.data and
     work/state.vars. Returns the wall time (0 if the state was there)."""
-    state = os.path.join(work, "state.data")
     if os.path.exists(os.path.join(work, "state.vars")):
         return 0.0
     os.makedirs(work, exist_ok=True)
