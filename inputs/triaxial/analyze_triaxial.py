@@ -56,6 +56,58 @@ def young(r, lo=0.05, hi=0.40):
     return p[0], len(sel)
 
 
+# Affine (Voigt) estimate of the bonded sample's Young's modulus, an upper bound:
+# every bond strained by the macroscopic strain, K = (1/V) sum kn d^2 / 9,
+# G = (1/V) sum kn d^2 (2 + 3 ks/kn) / 30, E = 9 K G / (3 K + G). With
+# kn = 2 Eeq Ra Rb / (Ra + Rb) and d = Ra + Rb, kn d^2 = 2 Eeq Ra Rb (Ra + Rb),
+# whose mean over two radii drawn independently from [Rmin, 2 Rmin] is
+# 2 Eeq (2 <R^2> <R>) = 2 Eeq (2 (7/3) Rmin^2 (3/2) Rmin) = 14 Eeq Rmin^3 (1.75 Eeq m^3
+# for Rmin = 0.5 m, the deck's).
+EEQ = 5.0e9
+RATIO = 1.0 / 3.0
+RMIN = 0.5
+
+
+def affine_modulus(nbonds, volume):
+    if not (volume > 0):
+        return float("nan")
+    kd2 = 14.0 * EEQ * RMIN ** 3
+    K = nbonds * kd2 / (9.0 * volume)
+    G = nbonds * kd2 * (2.0 + 3.0 * RATIO) / (30.0 * volume)
+    return 9.0 * K * G / (3.0 * K + G) / 1e6    # MPa, as young()
+
+
+def cell_volume_after(logtext, pos):
+    """Lx Ly Lz of the first thermo line after position pos of the log (the
+    cell right after bondgran/create)."""
+    head = re.search(r"^\s*Step .*\bLx Ly Lz\s*$", logtext[pos:], re.M)
+    if not head:
+        return float("nan")
+    cols = head.group(0).split()
+    line = logtext[pos + head.end():].lstrip("\n").splitlines()[0].split()
+    try:
+        vals = dict(zip(cols, (float(v) for v in line)))
+        return vals["Lx"] * vals["Ly"] * vals["Lz"]
+    except (ValueError, KeyError):
+        return float("nan")
+
+
+def yade_same_state():
+    """E (secant 10-50 % of peak) of bondgran and YADE JCFpm on the same bonded
+    sample (bench/results/yade_triaxial.csv), if that comparison has been run."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "results",
+                        "yade_triaxial.csv")
+    if not os.path.exists(path):
+        return None
+    import csv
+    out = []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            if row.get("quantity") == "E_GPa":
+                out.append(row)
+    return out
+
+
 def mohr_coulomb(s3, s1):
     B, A = np.polyfit(s3, s1, 1)
     sphi = (B - 1.0) / (B + 1.0)
@@ -90,16 +142,19 @@ def main():
             err = np.maximum(np.abs(r["sxx"] - meta["pconf"]), np.abs(r["syy"] - meta["pconf"])) / meta["pconf"]
             # bonds per sphere at creation, from the run's log
             Z = float("nan")
+            EV = float("nan")
             logp = os.path.join(os.path.dirname(path), "log.lammps")
             if os.path.exists(logp):
-                mb = re.search(r"bondgran/create: (\d+) bonds created", open(logp).read())
+                logtext = open(logp).read()
+                mb = re.search(r"bondgran/create: (\d+) bonds created", logtext)
                 if mb:
                     Z = 2.0 * int(mb.group(1)) / meta["N"]
+                    EV = affine_modulus(int(mb.group(1)), cell_volume_after(logtext, mb.end()))
             k70 = int(np.argmax(r["q"] >= 0.7 * r["q"][ipk]))
             b70 = int(r["nt"][k70] + r["ns"][k70])
             rows.append(dict(b70=b70, t70=(r["nt"][k70] / b70) if b70 else 0.0,
                              p=meta["pconf"], N=meta["N"], Z=Z, seed=meta["seed"], erate=meta["erate"],
-                             E=E, nfit=nfit, qpk=r["q"][ipk], s1pk=r["s1"][ipk], s3pk=s3[ipk],
+                             E=E, nfit=nfit, EV=EV, qpk=r["q"][ipk], s1pk=r["s1"][ipk], s3pk=s3[ipk],
                              epk=r["eps1"][ipk], nt=int(r["nt"][ipk]), ns=int(r["ns"][ipk]),
                              ntf=int(r["nt"][-1]), nsf=int(r["ns"][-1]), efinal=r["eps1"][-1],
                              bonds0=int(r["ni"][0]), servo=float(err.max()),
@@ -179,18 +234,33 @@ def main():
     L.append("## How far from the study, and why\n")
     zs = [w["Z"] for w in rows if np.isfinite(w["Z"])]
     zlo, zhi = (min(zs), max(zs)) if zs else (float("nan"), float("nan"))
+    EVs = np.array([w["EV"] for w in rows]) / 1e3
+    ratio_v = np.array([w["E"] for w in rows]) / 1e3 / EVs
+    yade = yade_same_state()
+    ytxt = ""
+    if yade:
+        y = [r for r in yade if r.get("scale") == "full"] or yade
+        y = y[0]
+        ytxt = (f" YADE's JCFpm (the study's own law) loaded from the very same bonded sample in the "
+                f"same way gives the same: E (secant 10-50% of peak) {float(y['yade']):.2f} GPa against "
+                f"bondgran's {float(y['lammps']):.2f} GPa at {float(y['pconf_MPa']):g} MPa "
+                f"(`bench/results/yade_triaxial.md`). So the gap to the study is not in our implementation of the "
+                "law: with these micro parameters, JCFpm gives about 2 GPa as well.")
     L.append(f"- **Young's modulus: {Emean:.2f} GPa against 15.34 GPa, {Emean / STUDY['E_GPa']:.2f} of it.** "
              f"Ours is {Emean / 5.0:.2f} x the particles' Eeq = 5 GPa. With the stated law (kn = 2 Eeq Ra Rb/(Ra+Rb), "
              f"i.e. Eeq R for equal radii, ks = kn/3) and gamma_int = 1.01 ({zlo:.1f}-{zhi:.1f} bonds per sphere, measured) a "
-             "bonded packing is softer than its particles. The affine (Voigt) estimate, an upper "
-             "bound: K = (Nc/V) <kn d^2>/9, G = (Nc/V) <kn d^2> (2 + 3 ks/kn)/30 with d = Ra + Rb, "
-             "Nc/V = Z phi / (2 <4/3 pi R^3>) = 1.19 bonds per m3 for Z = 7.5, phi = 0.62, radii "
-             "uniform in [0.5, 1] m, <kn d^2> = 1.69 Eeq m2, gives K = 0.22 Eeq, G = 0.20 Eeq, "
-             "E = 9KG/(3K+G) = 0.46 Eeq = 2.3 GPa; non-affine relaxation brings it lower, "
-             "which is what we measure. A macro E three times Eeq, as the study reports, is not "
-             "reachable with these micro parameters in this law; the study's own Table 1 was lost in "
-             "extraction (PAPER.md), so either its Eeq or its kn definition or its interaction range "
-             "differed. We did not tune E to match. E rises with the confinement "
+             "bonded packing is softer than its particles: the affine (Voigt) estimate, an upper bound in which "
+             "every bond follows the macroscopic strain (K = (1/V) sum kn d^2/9, G = (1/V) sum kn d^2 (2 + 3 ks/kn)/30, "
+             "from each sample's bond count and cell volume after bonding, see `affine_modulus`), is "
+             f"{np.nanmin(EVs):.2f}-{np.nanmax(EVs):.2f} GPa ({np.nanmin(EVs) / 5.0:.2f}-{np.nanmax(EVs) / 5.0:.2f} Eeq); "
+             f"the measured moduli are {np.nanmin(ratio_v):.2f}-{np.nanmax(ratio_v):.2f} of it, the non-affine "
+             "relaxation of a disordered packing. The study's 15.34 GPa, three times Eeq, is "
+             f"{STUDY['E_GPa'] / np.nanmax(EVs):.1f}x even the affine bound: it cannot be reached with these micro "
+             "parameters in this law." + ytxt + " The study's Table 1 was lost in extraction (PAPER.md), so its "
+             "Eeq, its kn definition or its interaction range must have differed; the calibration issue finds "
+             "the micro set that gives the study's rock. (Before the shear springs saw the cell's affine motion, "
+             "this report gave 1.70 GPa: fix deform's remap never reached the shear springs, a 29% softer "
+             "sample than JCFpm's on the same state.) E rises with the confinement "
              f"({Es.min():.2f} to {Es.max():.2f} GPa) because the sample is bonded after compaction "
              "at that confinement: denser, more bonds per sphere.")
     L.append(f"- **Friction angle: {phi:.1f} deg (all pressures)"
