@@ -103,7 +103,7 @@ def yade_same_state():
     out = []
     with open(path) as f:
         for row in csv.DictReader(f):
-            if row.get("quantity") == "E_GPa":
+            if row.get("quantity") == "E":
                 out.append(row)
     return out
 
@@ -241,11 +241,15 @@ def main():
     if yade:
         y = [r for r in yade if r.get("scale") == "full"] or yade
         y = y[0]
-        ytxt = (f" YADE's JCFpm (the study's own law) loaded from the very same bonded sample in the "
-                f"same way gives the same: E (secant 10-50% of peak) {float(y['yade']):.2f} GPa against "
-                f"bondgran's {float(y['lammps']):.2f} GPa at {float(y['pconf_MPa']):g} MPa "
-                f"(`bench/results/yade_triaxial.md`). So the gap to the study is not in our implementation of the "
-                "law: with these micro parameters, JCFpm gives about 2 GPa as well.")
+        ly, yy = float(y["lammps"]), float(y["yade"])
+        same = abs(ly - yy) <= 0.05 * yy
+        ytxt = (f" YADE's JCFpm (the study's own law), loaded from the very same bonded sample in the "
+                f"same way, gives E (secant 10-50% of peak) {yy:.2f} GPa against bondgran's {ly:.2f} GPa "
+                f"at {float(y['pconf']):g} MPa (`bench/results/yade_triaxial.md`, "
+                f"{(ly - yy) / yy * 100:+.1f}%)"
+                + (": the gap to the study is not in our implementation of the law; with these micro "
+                   f"parameters JCFpm gives {yy:.1f} GPa as well." if same else
+                   ", a difference beyond that comparison's 5% tolerance."))
     L.append(f"- **Young's modulus: {Emean:.2f} GPa against 15.34 GPa, {Emean / STUDY['E_GPa']:.2f} of it.** "
              f"Ours is {Emean / 5.0:.2f} x the particles' Eeq = 5 GPa. With the stated law (kn = 2 Eeq Ra Rb/(Ra+Rb), "
              f"i.e. Eeq R for equal radii, ks = kn/3) and gamma_int = 1.01 ({zlo:.1f}-{zhi:.1f} bonds per sphere, measured) a "
