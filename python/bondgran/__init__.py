@@ -45,12 +45,43 @@ def _load():
     return _lib
 
 
+def _handle_of(lmp):
+    """The LAMMPS_NS::LAMMPS pointer of a lammps.lammps object or of its handle
+    (lmp.lmp, a ctypes.c_void_p); anything else is refused: a wrong pointer would
+    crash the process inside the library."""
+    handle = lmp
+    if hasattr(lmp, "lmp") and hasattr(lmp, "command"):
+        handle = lmp.lmp
+        if handle is None or (isinstance(handle, ctypes.c_void_p) and not handle.value):
+            raise ValueError("bondgran.register: this lammps instance is closed")
+        if not isinstance(handle, ctypes.c_void_p):
+            raise TypeError("bondgran.register: lmp.lmp is %r, not a LAMMPS handle (c_void_p)"
+                            % (handle,))
+        return handle
+    if isinstance(handle, ctypes.c_void_p):
+        if not handle.value:
+            raise ValueError("bondgran.register: null LAMMPS handle")
+        # only the handle of a live lammps object: a stray pointer cannot be checked
+        # in C without crashing
+        import gc
+        for obj in gc.get_objects():
+            try:
+                inner = getattr(obj, "lmp", None) if hasattr(obj, "command") else None
+            except Exception:
+                continue
+            if isinstance(inner, ctypes.c_void_p) and inner.value == handle.value:
+                return handle
+        raise ValueError("bondgran.register: %r is not the handle of an open lammps instance "
+                         "of this process" % (handle,))
+    raise TypeError("bondgran.register expects a lammps.lammps object or its handle "
+                    "(lmp.lmp), got %s %r" % (type(lmp).__name__, lmp))
+
+
 def register(lmp):
     """Register pair bondgran, bondgran/create and the BONDGRAN fixes into `lmp`
-    (a lammps.lammps object or its raw handle)."""
-    handle = getattr(lmp, "lmp", lmp)
-    if handle is None:
-        raise ValueError("bondgran.register: LAMMPS instance is not open")
+    (a lammps.lammps object or its handle lmp.lmp). The styles survive `clear`
+    (they are registered again after it, see doc/reliability.md)."""
+    handle = _handle_of(lmp)
     status = _load().bondgran_register(handle)
     if status != 0:
         raise RuntimeError("bondgran.register failed (status %d)" % status)

@@ -21,6 +21,7 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 #include "utils.h"
 
@@ -31,6 +32,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
+#include <unistd.h>
 #include <unordered_map>
 
 using namespace LAMMPS_NS;
@@ -50,6 +52,43 @@ bool parse_yes_no(const char *kw, const char *val, Error *error)
   error->all(FLERR, "Illegal fix bondgran/fracture command: {} must be yes or no (got '{}')", kw,
              val);
   return false;
+}
+
+// the file without a last line that has no newline (a run killed while
+// writing): truncated to the end of the last complete line. Returns the number
+// of bytes removed, 0 if the file ends in a newline or does not exist, -1 on a
+// read or truncate error (errno set).
+long drop_partial_last_line(const std::string &name)
+{
+  FILE *f = fopen(name.c_str(), "rb");
+  if (f == nullptr) return 0;
+  long size = -1, keep = 0;
+  if (fseek(f, 0, SEEK_END) == 0) size = ftell(f);
+  if (size <= 0) {
+    fclose(f);
+    return size < 0 ? -1 : 0;
+  }
+  char chunk[4096];
+  long pos = size;
+  bool found = false;
+  while (pos > 0 && !found) {
+    const long n = (pos < (long) sizeof(chunk)) ? pos : (long) sizeof(chunk);
+    pos -= n;
+    if (fseek(f, pos, SEEK_SET) != 0 || fread(chunk, 1, (size_t) n, f) != (size_t) n) {
+      fclose(f);
+      return -1;
+    }
+    for (long k = n - 1; k >= 0; k--)
+      if (chunk[k] == '\n') {
+        keep = pos + k + 1;
+        found = true;
+        break;
+      }
+  }
+  fclose(f);
+  if (keep == size) return 0;
+  if (truncate(name.c_str(), (off_t) keep) != 0) return -1;
+  return size - keep;
 }
 
 bool event_less(const BondgranEvent &a, const BondgranEvent &b)
@@ -97,6 +136,18 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
 
   pair = find_pair();
   if (pair == nullptr) error->all(FLERR, "fix bondgran/fracture requires pair_style bondgran");
+
+  // two fixes writing one file would interleave (and, with append, truncate)
+  // each other's lines
+  for (int k = 0; k < modify->nfix; k++) {
+    auto *other = dynamic_cast<FixBondgranFracture *>(modify->fix[k]);
+    if (other == nullptr || other == this || strcmp(other->id, id) == 0) continue;
+    if (same_file(other->filename, filename))
+      error->all(FLERR,
+                 "Illegal fix bondgran/fracture command: file {} is already written by fix {}; "
+                 "give each fix bondgran/fracture its own file",
+                 filename, other->id);
+  }
   pair->record_events++;
 
   nevery = 1;    // copy the pair's events after every step
@@ -126,7 +177,13 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
   if (comm->me == 0) {
     // when appending, the header is written again: it marks where a continued
     // run starts (readers treat '#' lines as comments)
-    fp = fopen(filename.c_str(), append_flag ? "a" : "w");
+    // a killed run may have left a partial last line: cut it before anything
+    // is appended, or the next header would be glued to it
+    long cut = append_flag ? drop_partial_last_line(filename) : 0;
+    if (cut > 0)
+      utils::logmesg(lmp, "fix bondgran/fracture {}: removed an incomplete last line ({} bytes) "
+                          "from {}\n", id, cut, filename);
+    fp = (cut < 0) ? nullptr : fopen(filename.c_str(), append_flag ? "a" : "w");
     if (fp == nullptr) {
       ok = 0;
       why = utils::getsyserror();
@@ -173,6 +230,17 @@ FixBondgranFracture::~FixBondgranFracture()
 int FixBondgranFracture::setmask()
 {
   return END_OF_STEP | POST_RUN | MIN_POST_FORCE;
+}
+
+bool FixBondgranFracture::same_file(const std::string &a, const std::string &b)
+{
+  if (a == b) return true;
+  char *ra = realpath(a.c_str(), nullptr);
+  char *rb = realpath(b.c_str(), nullptr);
+  const bool same = ra && rb && strcmp(ra, rb) == 0;
+  free(ra);
+  free(rb);
+  return same;
 }
 
 PairBondgran *FixBondgranFracture::find_pair() const

@@ -78,6 +78,7 @@ class FixBondgranFracture : public Fix {
   std::vector<double> scratch;
 
   PairBondgran *find_pair() const;
+  static bool same_file(const std::string &a, const std::string &b);
   void collect();
   void sync(bool interval_end);
   void write_block(const BondgranEvent *, size_t);

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -59,6 +60,13 @@ bool parse_int(const char *s, long &out)
   return true;
 }
 
+// per-atom record: vx vy vz wx wy wz seen at the last run step
+constexpr int NSEEN = 6;
+constexpr double RESTART_LAYOUT = 1.0;
+// apply(): damp with the current velocities; the same and record them; damp
+// with the recorded ones
+enum { APPLY_CURRENT = 0, APPLY_RECORD = 1, APPLY_SEEN = 2 };
+
 // factor applied to a component: 1 - g sign(a*b), sign(0) = 0
 inline double cundall_factor(double g, double a, double b)
 {
@@ -75,7 +83,7 @@ inline double cundall_factor(double g, double a, double b)
 
 FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gamma_lin(0.0), gamma_ang(0.0), have_type_scale(false), ivar(-1),
-    var_scale(nullptr), maxatom(0)
+    var_scale(nullptr), maxatom(0), vseen(nullptr), seen_step(-1)
 {
   dynamic_group_allow = 1;
 
@@ -163,6 +171,12 @@ FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
 
 FixDampingCundall::~FixDampingCundall()
 {
+  if (copymode) return;
+  if (atom) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
+  memory->destroy(vseen);
   memory->destroy(var_scale);
 }
 
@@ -231,24 +245,40 @@ void FixDampingCundall::check_later_fixes()
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   The setup pass at the start of a run recomputes the forces of the current
+   step, but the velocities are the full-step ones v(n), while the run damped
+   the forces of step n with the half-step v(n-1/2) (fix nve/sphere's first
+   half kick comes before the forces): damping with v(n) would give other
+   forces for the first half kick of the next run than an uninterrupted run
+   (`run N; run M` and restarts would depart from it). So every run step
+   records the velocities it damps with, and a setup pass at that same step
+   damps with them. Without a record (first run, atoms created since, or the
+   step changed) the setup pass damps with the current velocities.
+------------------------------------------------------------------------- */
+
 void FixDampingCundall::setup(int /*vflag*/)
 {
-  apply();
+  if (seen_step == update->ntimestep)
+    apply<APPLY_SEEN>();
+  else
+    apply<APPLY_CURRENT>();
 }
 
 void FixDampingCundall::min_setup(int /*vflag*/)
 {
-  apply();
+  apply<APPLY_CURRENT>();
 }
 
 void FixDampingCundall::post_force(int /*vflag*/)
 {
-  apply();
+  apply<APPLY_RECORD>();
+  seen_step = update->ntimestep;
 }
 
 void FixDampingCundall::min_post_force(int /*vflag*/)
 {
-  apply();
+  apply<APPLY_CURRENT>();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -267,7 +297,7 @@ void FixDampingCundall::evaluate_variable()
 
 /* ---------------------------------------------------------------------- */
 
-void FixDampingCundall::apply()
+template <int MODE> void FixDampingCundall::apply()
 {
   // both coefficients zero: every factor would be 1; leave the forces untouched
   if (gamma_lin == 0.0 && gamma_ang == 0.0) return;
@@ -304,6 +334,18 @@ void FixDampingCundall::apply()
     const double ga = gamma_ang * s;
     double *fi = f[i], *ti = torque[i];
     const double *vi = v[i], *wi = omega[i];
+    if (MODE == APPLY_RECORD) {
+      double *rec = vseen[i];
+      rec[0] = vi[0];
+      rec[1] = vi[1];
+      rec[2] = vi[2];
+      rec[3] = wi[0];
+      rec[4] = wi[1];
+      rec[5] = wi[2];
+    } else if (MODE == APPLY_SEEN && !std::isnan(vseen[i][0])) {
+      vi = vseen[i];
+      wi = vseen[i] + 3;
+    }
     for (int k = 0; k < 3; k++) {
       fi[k] *= cundall_factor(gl, fi[k], vi[k]);
       ti[k] *= cundall_factor(ga, ti[k], wi[k]);
@@ -315,5 +357,81 @@ void FixDampingCundall::apply()
 
 double FixDampingCundall::memory_usage()
 {
-  return (double) maxatom * sizeof(double);
+  return (double) maxatom * sizeof(double) + (double) atom->nmax * NSEEN * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom record of the velocities seen (migrates, restart files)
+------------------------------------------------------------------------- */
+
+void FixDampingCundall::grow_arrays(int nmax)
+{
+  memory->grow(vseen, nmax, NSEEN, "damping/cundall:vseen");
+}
+
+void FixDampingCundall::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NSEEN; k++) vseen[j][k] = vseen[i][k];
+}
+
+void FixDampingCundall::set_arrays(int i)
+{
+  for (int k = 0; k < NSEEN; k++) vseen[i][k] = std::numeric_limits<double>::quiet_NaN();
+}
+
+int FixDampingCundall::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NSEEN; k++) buf[k] = vseen[i][k];
+  return NSEEN;
+}
+
+int FixDampingCundall::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NSEEN; k++) vseen[nlocal][k] = buf[k];
+  return NSEEN;
+}
+
+int FixDampingCundall::pack_restart(int i, double *buf)
+{
+  buf[0] = NSEEN + 1;    // count first: other fixes skip past it
+  for (int k = 0; k < NSEEN; k++) buf[k + 1] = vseen[i][k];
+  return NSEEN + 1;
+}
+
+void FixDampingCundall::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NSEEN; k++) vseen[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixDampingCundall::size_restart(int /*nlocal*/)
+{
+  return NSEEN + 1;
+}
+
+int FixDampingCundall::maxsize_restart()
+{
+  return NSEEN + 1;
+}
+
+// global: the step of the record and a layout tag
+void FixDampingCundall::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const double list[2] = {RESTART_LAYOUT, (double) seen_step};
+    const int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
+  }
+}
+
+void FixDampingCundall::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  if (list[0] != RESTART_LAYOUT)
+    error->all(FLERR, "Fix damping/cundall {}: restart data of an unknown layout", id);
+  seen_step = (bigint) list[1];
 }

@@ -34,6 +34,21 @@ class FixDampingCundall : public Fix {
   void min_post_force(int) override;
   double memory_usage() override;
 
+  // the velocities seen at the last run step travel with the atoms and are
+  // stored in restart files, so that the setup pass of the next run damps the
+  // forces of that step exactly as the run did (restart exactness)
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
  protected:
   double gamma_lin, gamma_ang;    // coefficients as given
   std::vector<double> type_scale;    // per-type factor, index 1..ntypes
@@ -43,9 +58,12 @@ class FixDampingCundall : public Fix {
   double *var_scale;    // per-atom factor from the variable, grown with atom->nmax
   int maxatom;
   std::string warned_late;    // IDs of later post-force fixes already warned about
+  // per atom: v and omega seen by the damping at step seen_step (NaN: none)
+  double **vseen;
+  bigint seen_step;
 
   void check_later_fixes();
-  void apply();
+  template <int MODE> void apply();
   void evaluate_variable();
 };
 

@@ -12,6 +12,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -32,11 +33,21 @@ using namespace LAMMPS_NS;
 using namespace BondGran;
 
 static constexpr double DEG2RAD = BondGran::PI / 180.0;
-// warn when the time step exceeds this fraction of min sqrt(m_eff/kn): the
-// damped quasi-static decks lose no accuracy up to 0.4-0.6 of it (their errors
-// stay below 1% or at the round-off floor, bench/pareto); an undamped block
-// at 0.5 keeps its energy within 7% (bench/stability)
-static constexpr double DT_SAFE_FRACTION = 0.5;
+// critical-step estimate (doc/pair_bondgran.rst, "Time step"): the smaller of
+// the normal mode sqrt(m_eff/kn) and the shear-rotation mode sqrt(m_t/ks) of
+// every bonded or touching pair, with 1/m_t = 1/ma + ra^2/Ia + 1/mb + rb^2/Ib
+// (I = 2/5 m R^2, ra, rb the lever arms of the contact point). Warn when the
+// time step exceeds DT_SAFE_FRACTION of it: measured stability limit of a
+// bonded block 1.0-1.2 of the estimate for ks/kn from 0.1 to 1 (bench/stability
+// and doc/pair_bondgran.rst), so 0.6 keeps a factor of about 2 to it, and the
+// decks (0.5 and 0.3 of the normal-mode estimate, ks/kn = 1/3: 0.54 and 0.32 of
+// this one) stay below it
+static constexpr double DT_SAFE_FRACTION = 0.6;
+// moment of inertia of a solid sphere, in units of m R^2 (fix nve/sphere)
+static constexpr double INERTIA_SPHERE = 0.4;
+// ks/kn accepted by pair_coeff: beyond 1 the shear springs are stiffer than
+// the normal ones and the packing's Poisson ratio (1 - a)/(4 + a) is negative
+static constexpr double RATIO_MAX = 1.0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -63,7 +74,7 @@ PairBondgran::PairBondgran(LAMMPS *lmp) : Pair(lmp)
   create_gamma = 0.0;
   dt = 0.0;
   dt_report_pending = 0;
-  dtcrit_local = 0.0;
+  dtcrit_local = dtcrit_shear_local = 0.0;
   nbond_last = -1;
   nbreak_local = 0;
   nbond_atom = nullptr;
@@ -125,6 +136,15 @@ void PairBondgran::settings(int narg, char **arg)
 {
   if (narg != 0)
     error->all(FLERR, "Illegal pair_style bondgran command: takes no arguments (got '{}')", arg[0]);
+  // as a sub-style of pair_style hybrid (force->pair is the hybrid style while
+  // it sets up its sub-styles, this one not yet counted): at most once, since
+  // bondgran/create, the fixes and the restart files address one instance
+  if (force->pair && force->pair != this && force->pair_match("bondgran", 1) != nullptr)
+    error->all(FLERR,
+               "Illegal pair_style {} command: bondgran may appear only once in it (got it "
+               "twice); use one bondgran sub-style and set each type pair's material with "
+               "pair_coeff",
+               force->pair_style);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -140,7 +160,10 @@ Material PairBondgran::parse_material(int narg, char **arg) const
       error->all(FLERR, "Pair_coeff bondgran: {} must be finite (got '{}')", names[k], arg[k]);
   }
   if (v[0] <= 0.0) error->all(FLERR, "Pair_coeff bondgran: E must be > 0 (got {})", arg[0]);
-  if (v[1] < 0.0) error->all(FLERR, "Pair_coeff bondgran: ratio must be >= 0 (got {})", arg[1]);
+  if (v[1] < 0.0 || v[1] > RATIO_MAX)
+    error->all(FLERR,
+               "Pair_coeff bondgran: ratio (ks/kn) must be >= 0 and <= {} (got {})", RATIO_MAX,
+               arg[1]);
   if (v[2] < 0.0) error->all(FLERR, "Pair_coeff bondgran: tensile must be >= 0 (got {})", arg[2]);
   if (v[3] < 0.0)
     error->all(FLERR, "Pair_coeff bondgran: cohesion must be >= 0 (got {})", arg[3]);
@@ -212,6 +235,13 @@ void PairBondgran::init_style()
                "Pair style bondgran requires ghost atoms to store velocity: use comm_modify vel "
                "yes");
 
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR,
+               "Pair style bondgran does not support run_style respa (the bond forces and "
+               "their history are advanced once per step): use run_style verlet");
+
+  check_integrators();
+
   // a plain (cutoff-based) half list: every pair within the largest bond length
   // plus skin is listed, so intact bonds longer than the contact range are never
   // dropped; unbonded far pairs are skipped cheaply in compute()
@@ -250,9 +280,37 @@ void PairBondgran::init_style()
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
 
   dt_report_pending = 1;
-  dtcrit_local = 0.0;
+  dtcrit_local = dtcrit_shear_local = 0.0;
   // nbond_last and nbreak_local carry over from the previous run, so that bonds
   // lost between runs are reported at the next setup
+}
+
+/* ----------------------------------------------------------------------
+   the bonds' shear forces act through torques: an integrator that moves the
+   atoms without turning them (fix nve instead of fix nve/sphere) makes the
+   spheres behave as if clamped against rotation. Warn once per fix.
+------------------------------------------------------------------------- */
+
+void PairBondgran::check_integrators()
+{
+  if (comm->me != 0) return;
+  static const char *const translation_only[] = {"nve", "nve/limit", "nve/noforce", "nvt",
+                                                 "npt", "nph", "nvk"};
+  for (int k = 0; k < modify->nfix; k++) {
+    const Fix *fix = modify->fix[k];
+    for (const char *style : translation_only)
+      if (strcmp(fix->style, style) == 0) {
+        const std::string key = std::string(fix->id) + " " + fix->style + ";";
+        if (warned_integrators.find(key) == std::string::npos) {
+          warned_integrators += key;
+          error->warning(FLERR,
+                         "Pair bondgran: fix {} ({}) integrates the translation only: its "
+                         "spheres never rotate, so the bonds' shear forces act on spheres "
+                         "clamped against rotation; use fix nve/sphere",
+                         fix->id, fix->style);
+        }
+      }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -336,7 +394,8 @@ void PairBondgran::compute(int eflag, int vflag)
   // critical-step estimate over the pairs this step evaluates (a pass of its
   // own, once per run, so the pair loop does not carry it)
   const bool track_dt = dt_report_pending != 0;
-  const double dtmin2 = track_dt ? min_dt2_evaluated_pairs() : 0.0;
+  double dtn2 = 1.0e300, dts2 = 1.0e300;
+  if (track_dt) min_dt2_evaluated_pairs(dtn2, dts2);
 
   if (update_history) {
     if (evflag) {
@@ -357,7 +416,8 @@ void PairBondgran::compute(int eflag, int vflag)
   }
 
   if (track_dt) {
-    dtcrit_local = (dtmin2 < 1.0e300) ? std::sqrt(dtmin2) : 0.0;
+    dtcrit_local = (dtn2 < 1.0e300) ? std::sqrt(dtn2) : 0.0;
+    dtcrit_shear_local = (dts2 < 1.0e300) ? std::sqrt(dts2) : 0.0;
     report_dt();
   }
 }
@@ -618,13 +678,13 @@ void PairBondgran::eval(int eflag)
    m_eff/kn, the square of the critical-step estimate (1e300 if none)
 ------------------------------------------------------------------------- */
 
-double PairBondgran::min_dt2_evaluated_pairs() const
+void PairBondgran::min_dt2_evaluated_pairs(double &normal2, double &shear2) const
 {
   double **x = atom->x;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type;
   const int nt = allocated_types + 1;
-  double dtmin2 = 1.0e300;
+  double dtn2 = 1.0e300, dts2 = 1.0e300;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
@@ -633,18 +693,34 @@ double PairBondgran::min_dt2_evaluated_pairs() const
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
       const bool bonded = touch[jj] != 0 && touch[jj] != TOUCH_APART &&
           allhist[H_SIZE * jj + H_FLAG] == FLAG_BONDED;
-      if (!(dx * dx + dy * dy + dz * dz < radsum * radsum) && !bonded) continue;
+      if (!(rsq < radsum * radsum) && !bonded) continue;
       double kn, ks;
       stiffness(mix[(size_t) type[i] * nt + type[j]], radius[i], radius[j], 1.0 / radsum, kn, ks);
-      if (!(kn > 0.0)) continue;
-      const double t2 = rmass[i] * rmass[j] / (rmass[i] + rmass[j]) / kn;
-      if (t2 < dtmin2) dtmin2 = t2;
+      const double mi = rmass[i], mj = rmass[j];
+      // normal mode: relative motion of the centres, m_eff = ma mb / (ma + mb)
+      if (kn > 0.0) {
+        const double t2 = mi * mj / (mi + mj) / kn;
+        if (t2 < dtn2) dtn2 = t2;
+      }
+      // shear-rotation mode: the tangential spring at the contact point moves
+      // both centres and turns both spheres about lever arms ra, rb
+      if (ks > 0.0) {
+        const double r = std::sqrt(rsq);
+        const double ra = r * radius[i] / radsum, rb = r * radius[j] / radsum;
+        const double inv_mt = 1.0 / mi + 1.0 / mj +
+            ra * ra / (INERTIA_SPHERE * mi * radius[i] * radius[i]) +
+            rb * rb / (INERTIA_SPHERE * mj * radius[j] * radius[j]);
+        const double t2 = 1.0 / (ks * inv_mt);
+        if (t2 < dts2) dts2 = t2;
+      }
     }
   }
-  return dtmin2;
+  normal2 = dtn2;
+  shear2 = dts2;
 }
 
 /* ----------------------------------------------------------------------
@@ -845,32 +921,38 @@ void PairBondgran::prune_list(int **firstflag, double **firstvalue)
 void PairBondgran::report_dt()
 {
   dt_report_pending = 0;
-  double loc = (dtcrit_local > 0.0) ? dtcrit_local : 1.0e300;
-  double glob;
-  MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE, MPI_MIN, world);
+  double loc[2] = {(dtcrit_local > 0.0) ? dtcrit_local : 1.0e300,
+                   (dtcrit_shear_local > 0.0) ? dtcrit_shear_local : 1.0e300};
+  double all[2];
+  MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  const double normal = all[0], shear = all[1];
+  const double glob = MIN(normal, shear);
+  const char *which = (shear < normal) ? "shear-rotation" : "normal";
   // beyond the estimate a bonded packing blows up (measured: stable to 1.0x,
   // unstable from 1.2x, bench/stability), often without any non-finite number:
   // bonds break and the packing turns into a hot gas. Refuse it outright.
   if (glob < 1.0e300 && update->dt > glob)
     error->all(FLERR,
                "Pair bondgran: timestep {:.6g} exceeds the critical time step estimate "
-               "min sqrt(m_eff/kn) = {:.6g} ({:.3g} of it): the integration is unstable; use "
-               "at most 0.5 of the estimate",
-               update->dt, glob, update->dt / glob);
+               "min(sqrt(m_eff/kn), sqrt(m_t/ks)) = {:.6g} ({:.3g} of it; set by the {} mode): "
+               "the integration is unstable; use at most {} of the estimate",
+               update->dt, glob, update->dt / glob, which, DT_SAFE_FRACTION);
   if (comm->me != 0) return;
   if (glob >= 1.0e300) {
     utils::logmesg(lmp, "Pair bondgran: no bonds or contacts yet, no critical time step estimate\n");
     return;
   }
   utils::logmesg(lmp,
-                 "Pair bondgran: critical time step estimate min sqrt(m_eff/kn) = {:.6g}; "
-                 "timestep = {:.6g} ({:.3g} of it)\n",
-                 glob, update->dt, update->dt / glob);
+                 "Pair bondgran: critical time step estimate min(sqrt(m_eff/kn), sqrt(m_t/ks)) = "
+                 "{:.6g}; timestep = {:.6g} ({:.3g} of it); normal mode {:.6g}, shear-rotation "
+                 "mode {}\n",
+                 glob, update->dt, update->dt / glob, normal,
+                 shear < 1.0e300 ? fmt::format("{:.6g}", shear) : std::string("none (ks = 0)"));
   if (update->dt > DT_SAFE_FRACTION * glob && update->dt <= glob)
     error->warning(FLERR,
-                   "Pair bondgran: timestep {:.6g} exceeds {} x the critical estimate {:.6g}; "
-                   "the integration may be unstable",
-                   update->dt, DT_SAFE_FRACTION, glob);
+                   "Pair bondgran: timestep {:.6g} exceeds {} x the critical estimate {:.6g} "
+                   "(set by the {} mode); the integration may be unstable",
+                   update->dt, DT_SAFE_FRACTION, glob, which);
 }
 
 /* ----------------------------------------------------------------------

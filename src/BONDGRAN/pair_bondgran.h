@@ -16,6 +16,7 @@ PairStyle(bondgran,PairBondgran);
 #include "bondgran_version.h"
 #include "pair.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -105,7 +106,8 @@ class PairBondgran : public Pair {
   double create_gamma;
   double dt;
   int dt_report_pending;
-  double dtcrit_local;
+  double dtcrit_local;          // normal-mode estimate sqrt(m_eff/kn) on this rank
+  double dtcrit_shear_local;    // shear-rotation estimate sqrt(m_t/ks) on this rank
   bigint nbond_last;        // intact bonds at the last check (-1 = unknown)
   bigint nbreak_local;      // ruptures on this rank since the last check
   double *nbond_atom;       // per-atom scratch for count_bonds_per_atom
@@ -115,11 +117,13 @@ class PairBondgran : public Pair {
   void allocate();
   template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
   void eval(int eflag);
-  double min_dt2_evaluated_pairs() const;
+  void min_dt2_evaluated_pairs(double &normal2, double &shear2) const;
   template <typename F> void for_each_bond(F f) const;
   bigint count_intact_local() const;
   void check_bond_count();
   void report_dt();
+  void check_integrators();
+  std::string warned_integrators;    // "ID style;" of the fixes already warned about
   void nonfinite_force_error(int i);    // ends in error->one
   BondGran::Material parse_material(int narg, char **arg) const;
 };
