@@ -202,7 +202,8 @@ def deck(dt, steps, **kw):
     return text
 
 
-RE_EST = re.compile(r"critical time step estimate min sqrt\(m_eff/kn\) = ([0-9.eE+-]+); "
+RE_EST = re.compile(r"critical time step estimate min\(sqrt\(m_eff/kn\), sqrt\(m_t/ks\)\) = "
+                    r"([0-9.eE+-]+); "
                     r"timestep = ([0-9.eE+-]+) \(([0-9.eE+-]+) of it\)")
 RE_BONDS = re.compile(r"bondgran/create: (\d+) bonds created")
 

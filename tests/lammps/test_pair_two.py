@@ -236,12 +236,22 @@ class CriticalStep(unittest.TestCase):
         import re
         R = 1.0
         m = 2650 * 4.0 / 3.0 * math.pi * R ** 3
-        expect = math.sqrt((m / 2) / kn_of(E, R, E, R))
+        kn = kn_of(E, R, E, R)
+        normal = math.sqrt((m / 2) / kn)
+        # shear-rotation mode: 1/m_t = 1/ma + ra^2/Ia + 1/mb + rb^2/Ib with the
+        # lever arms ra = rb = D/2 = R and I = 0.4 m R^2: 7/m
+        shear = math.sqrt(1.0 / (RATIO * kn * 7.0 / m))
+        expect = min(normal, shear)
         deck = two_particle_deck(2.0, R, "linear 0 0 0", 10)
         run = bgtest.run_lmp(deck, name="dtcrit")
         self.assertEqual(run.rc, 0, run.out[-2000:])
-        got = float(re.search(r"min sqrt\(m_eff/kn\) = ([0-9.eE+-]+)", run.out).group(1))
+        got = float(re.search(r"min\(sqrt\(m_eff/kn\), sqrt\(m_t/ks\)\) = ([0-9.eE+-]+)",
+                              run.out).group(1))
         self.assertLess(abs(got - expect), 1e-5 * expect)   # printed with 6 digits
+        got_n = float(re.search(r"normal mode ([0-9.eE+-]+)", run.out).group(1))
+        got_s = float(re.search(r"shear-rotation mode ([0-9.eE+-]+)", run.out).group(1))
+        self.assertLess(abs(got_n - normal), 1e-5 * normal)
+        self.assertLess(abs(got_s - shear), 1e-5 * shear)
         self.assertNotIn("WARNING: Pair bondgran: timestep", run.out)
         # above the warning fraction (0.5) but below the estimate: a warning
         big = deck.replace(f"timestep {DT}", f"timestep {0.7 * expect}")

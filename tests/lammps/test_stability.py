@@ -26,15 +26,18 @@ Z_MAX = 6                # simple-cubic block bonded with gamma 1.1: 6 bonds per
 
 
 def omega_h_bound(frac):
-    """Upper bound of omega_max * dt for dt = frac * est, est = min sqrt(m_eff/kn).
+    """Upper bound of omega_max * dt for dt = frac * est, est = the style's estimate
+    min(sqrt(m_eff/kn), sqrt(m_t/ks)) over the bonded pairs.
 
     K = sum of the bonds' PSD stiffness blocks, each acting on 2 spheres, so in
     mass-weighted coordinates lambda_max(M^-1 K) <= Z_MAX * max_b lambda_b, with
     lambda_b the top eigenvalue of one isolated bond with rotations: normal
-    kn (1/ma + 1/mb) = 1/est^2 for the critical pair, shear (rank one per
-    tangential direction) ks (1/ma + 1/mb + Ra^2/Ia + Rb^2/Ib) = 3.5 ks/kn /est^2
-    for equal spheres (I = 0.4 m R^2). 5 % margin for the +-2 % radius spread."""
-    lam = Z_MAX * max(1.0, 3.5 * RATIO) * 1.05
+    kn (1/ma + 1/mb), shear (rank one per tangential direction)
+    ks (1/ma + 1/mb + ra^2/Ia + rb^2/Ib) (I = 0.4 m R^2, lever arms ra, rb): the
+    larger of the two is 1/est^2 for the critical pair, which is what the style
+    prints (with ks/kn 1/3 the shear one, 3.5 ks/kn = 1.17 x the normal one).
+    5 % margin."""
+    lam = Z_MAX * 1.05
     return frac * math.sqrt(lam)
 
 
