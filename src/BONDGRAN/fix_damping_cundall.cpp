@@ -60,12 +60,31 @@ bool parse_int(const char *s, long &out)
   return true;
 }
 
-// per-atom record: vx vy vz wx wy wz seen at the last run step
-constexpr int NSEEN = 6;
+// per-atom record of the last run step: vx vy vz wx wy wz seen by the damping,
+// fx fy fz tx ty tz before it
+constexpr int NSEEN = 12;
+// the setup pass takes the recorded force of an atom when the recomputed one
+// agrees with it to this relative accuracy (round-off of another summation
+// order: ~1e-16 of the bond forces); otherwise something changed between the
+// runs and the recomputed force is damped
+constexpr double SAME_FORCE = 1.0e-8;
 constexpr double RESTART_LAYOUT = 1.0;
 // apply(): damp with the current velocities; the same and record them; damp
 // with the recorded ones
 enum { APPLY_CURRENT = 0, APPLY_RECORD = 1, APPLY_SEEN = 2 };
+
+// a and b equal to SAME_FORCE of the larger of their norms
+inline bool same_vector(const double *a, const double *b)
+{
+  double na = 0.0, nb = 0.0, d = 0.0;
+  for (int k = 0; k < 3; k++) {
+    na += a[k] * a[k];
+    nb += b[k] * b[k];
+    d += (a[k] - b[k]) * (a[k] - b[k]);
+  }
+  const double scale = (na > nb) ? na : nb;
+  return d <= SAME_FORCE * SAME_FORCE * scale;
+}
 
 // factor applied to a component: 1 - g sign(a*b), sign(0) = 0
 inline double cundall_factor(double g, double a, double b)
@@ -165,6 +184,14 @@ FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix damping/cundall: unknown keyword '{}'", arg[iarg]);
     }
   }
+
+  restart_global = 1;
+  restart_peratom = 1;
+  maxexchange = NSEEN;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -252,9 +279,14 @@ void FixDampingCundall::check_later_fixes()
    half kick comes before the forces): damping with v(n) would give other
    forces for the first half kick of the next run than an uninterrupted run
    (`run N; run M` and restarts would depart from it). So every run step
-   records the velocities it damps with, and a setup pass at that same step
-   damps with them. Without a record (first run, atoms created since, or the
-   step changed) the setup pass damps with the current velocities.
+   records, per atom, the velocities it damps with and the forces before the
+   damping, and a setup pass at that same step damps with those velocities;
+   where the recomputed force agrees with the recorded one to round-off it
+   takes the recorded one (the pair's setup pass and a new summation order
+   differ from the run's forces in the last bits), so the damped forces are
+   the run's to the bit. Without a record (first run, atoms created since, the
+   step changed) the setup pass damps the current forces with the current
+   velocities.
 ------------------------------------------------------------------------- */
 
 void FixDampingCundall::setup(int /*vflag*/)
@@ -336,15 +368,21 @@ template <int MODE> void FixDampingCundall::apply()
     const double *vi = v[i], *wi = omega[i];
     if (MODE == APPLY_RECORD) {
       double *rec = vseen[i];
-      rec[0] = vi[0];
-      rec[1] = vi[1];
-      rec[2] = vi[2];
-      rec[3] = wi[0];
-      rec[4] = wi[1];
-      rec[5] = wi[2];
+      for (int k = 0; k < 3; k++) {
+        rec[k] = vi[k];
+        rec[3 + k] = wi[k];
+        rec[6 + k] = fi[k];
+        rec[9 + k] = ti[k];
+      }
     } else if (MODE == APPLY_SEEN && !std::isnan(vseen[i][0])) {
-      vi = vseen[i];
-      wi = vseen[i] + 3;
+      const double *rec = vseen[i];
+      vi = rec;
+      wi = rec + 3;
+      if (same_vector(fi, rec + 6) && same_vector(ti, rec + 9))
+        for (int k = 0; k < 3; k++) {
+          fi[k] = rec[6 + k];
+          ti[k] = rec[9 + k];
+        }
     }
     for (int k = 0; k < 3; k++) {
       fi[k] *= cundall_factor(gl, fi[k], vi[k]);
