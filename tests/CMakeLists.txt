@@ -37,3 +37,16 @@ if(BONDGRAN_TEST_MODERN AND BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN
   set_tests_properties(modern_lammps PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800
     ENVIRONMENT "BONDGRAN_MODERN_BUILD=${CMAKE_BINARY_DIR}/modern")
 endif()
+
+# reliability suite (issue 15): restart exactness, kill safety, conventions,
+# the bad-input table; small systems, a few minutes in all
+if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
+  file(GLOB _reltests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/reliability/test_*.py)
+  foreach(t ${_reltests})
+    get_filename_component(_name ${t} NAME_WE)
+    string(REPLACE "test_" "" _name ${_name})
+    add_test(NAME reliability_${_name} COMMAND ${SYSTEM_PYTHON} ${t}
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(reliability_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 600)
+  endforeach()
+endif()

@@ -562,61 +562,7 @@ pair_coeff * *
         self.assertNotIn("Segmentation", r.out + r.err)
         return msg
 
-    def test_gamma_one(self):
-        self.check_error("fix d all damping/cundall 1 0.5", "gamma_l must be in [0, 1) (got 1)")
-
-    def test_gamma_negative(self):
-        self.check_error("fix d all damping/cundall 0.5 -0.1", "gamma_a must be in [0, 1) (got -0.1)")
-
-    def test_non_numeric(self):
-        self.check_error("fix d all damping/cundall abc 0.5", "gamma_l must be a number (got 'abc')")
-        self.check_error("fix d all damping/cundall 0.5 0.1x", "gamma_a must be a number (got '0.1x')")
-
-    def test_too_few_args(self):
-        self.check_error("fix d all damping/cundall 0.5", "Illegal fix damping/cundall command")
-
-    def test_unknown_keyword(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5 scales 1 2",
-                         "unknown keyword 'scales'")
-
-    def test_bad_type(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale 3 0.5",
-                         "scale type must be an integer in 1..2 (got '3')")
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale one 0.5",
-                         "scale type must be an integer in 1..2 (got 'one')")
-
-    def test_bad_ratio(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale 1 x",
-                         "scale ratio must be a number (got 'x')")
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale 1 -2",
-                         "scale ratio must be >= 0 (got -2)")
-        self.check_error("fix d all damping/cundall 0.5 0.4 scale 1 2.5",
-                         "scale ratio 2.5 for type 1 makes a damping coefficient")
-
-    def test_mixed_scale(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale 1 0.5 scale v_s",
-                         "cannot be combined")
-
-    def test_unknown_variable(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale v_nope",
-                         "variable 'nope' for scale does not exist")
-
-    def test_non_atom_variable(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale v_e",
-                         "variable 'e' for scale is not atom-style", pre="variable e equal 0.5")
-
-    def test_bad_variable_value(self):
-        # the check is made where the value is used (every atom, every step)
-        self.check_error("fix d all damping/cundall 0.5 0.5 scale v_s",
-                         "gives atom 1 the scale 3", pre="variable s atom 3.0")
-
-    def test_atomic_style(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5",
-                         "requires an atom style with omega and torque", style="atomic")
-
-    def test_respa(self):
-        self.check_error("fix d all damping/cundall 0.5 0.5", "does not support run_style respa",
-                         pre="run_style respa 2 2")
+    # the argument errors of one rank are rows of tests/reliability/bad_inputs.tsv
 
     def test_error_under_mpi(self):
         self.check_error("fix d all damping/cundall 0.5 0.5 scale v_e",

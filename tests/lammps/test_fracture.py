@@ -425,43 +425,8 @@ print "BROKEN $(f_fr[1]) TENSILE $(f_fr[2]) INTACT $(f_fr[4])"
             bgtest.cleanup(r.cwd)
 
 
-class FractureErrors(unittest.TestCase):
-    BASE = ("units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-            "region box block 0 1 0 1 0 1\ncreate_box 1 box\n"
-            "create_atoms 1 single 0.5 0.5 0.5\n")
-    PAIR = "pair_style bondgran\npair_coeff * * 5e9 0.333 4.5e6 5e6 18 10\n"
-
-    def check(self, body, msg, pair=True):
-        r = bgtest.run_lmp(self.BASE + (self.PAIR if pair else "") + body, name="fracture-err")
-        self.assertNotEqual(r.rc, 0)
-        self.assertIn(msg, r.error_message(), r.out[-2000:])
-        bgtest.cleanup(r.cwd)
-
-    def test_bad_n(self):
-        self.check("fix f all bondgran/fracture 0 ev.txt", "N must be > 0 (got 0)")
-        self.check("fix f all bondgran/fracture -5 ev.txt", "N must be > 0 (got -5)")
-        self.check("fix f all bondgran/fracture ten ev.txt", "Expected integer")
-
-    def test_arguments(self):
-        self.check("fix f all bondgran/fracture 10", "fix ID group-ID bondgran/fracture N file")
-        self.check("fix f all bondgran/fracture 10 ev.txt flush 5", "unknown keyword 'flush'")
-        self.check("fix f all bondgran/fracture 10 ev.txt append",
-                   "keyword append needs a value")
-        self.check("fix f all bondgran/fracture 10 ev.txt append maybe",
-                   "append must be yes or no (got 'maybe')")
-        self.check("fix f all bondgran/fracture 10 ev.txt header 1",
-                   "header must be yes or no (got '1')")
-
-    def test_unwritable_file(self):
-        self.check("fix f all bondgran/fracture 10 /nonexistent-dir-bg/ev.txt",
-                   "cannot open file /nonexistent-dir-bg/ev.txt: No such file or directory")
-
-    def test_requires_pair_bondgran(self):
-        self.check("fix f all bondgran/fracture 10 ev.txt",
-                   "fix bondgran/fracture requires pair_style bondgran", pair=False)
-        self.check("fix f all bondgran/fracture 10 ev.txt\npair_style zero 0.1\n"
-                   "pair_coeff * *\nrun 0", "fix bondgran/fracture requires pair_style bondgran")
-
+# the argument errors of fix bondgran/fracture are rows of
+# tests/reliability/bad_inputs.tsv (tests/reliability/test_bad_input.py)
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-# BONDGRAN - bad input to pair bondgran and bondgran/create: a LAMMPS ERROR with a
-# clear message naming the problem, never a crash.
+# BONDGRAN - pair bondgran and bondgran/create on good input (the bad-input cases
+# are in tests/reliability/bad_inputs.tsv).
 # SPDX-License-Identifier: GPL-2.0-only
 import os
 import sys
@@ -54,52 +54,9 @@ class BadInput(unittest.TestCase):
         self.assertEqual(run.rc, 0, run.out[-1500:])
         bgtest.cleanup(run.cwd)
 
-    def test_wrong_atom_style(self):
-        self.expect_error(deck(style="atomic", post="run 0"), "atom style sphere")
-
-    def test_missing_comm_modify_vel(self):
-        self.expect_error(deck(comm="", post="run 0"), "comm_modify vel yes")
-
-    def test_negative_coefficients(self):
-        self.expect_error(deck(coeff="* * -5e9 0.333 4.5e6 5e6 18 10"), "E must be > 0", "-5e9")
-        self.expect_error(deck(coeff="* * 5e9 -0.3 4.5e6 5e6 18 10"), "ratio must be >= 0")
-        self.expect_error(deck(coeff="* * 5e9 0.333 -1 5e6 18 10"), "tensile must be >= 0")
-        self.expect_error(deck(coeff="* * 5e9 0.333 4.5e6 -5 18 10"), "cohesion must be >= 0")
-        self.expect_error(deck(coeff="* * 5e9 0.333 4.5e6 5e6 95 10"), "friction must be in [0, 90)")
-        self.expect_error(deck(coeff="* * 5e9 0.333 4.5e6 5e6 18 -1"), "residual must be in [0, 90)")
-        self.expect_error(deck(coeff="* * 5e9 0.333 4.5e6 5e6 18 10 softening -2"), "softening zeta")
-
-    def test_non_numeric_coefficient(self):
-        self.expect_error(deck(coeff="* * 5e9 abc 4.5e6 5e6 18 10"), "abc")
-
-    def test_too_few_and_unknown_keyword(self):
-        self.expect_error(deck(coeff="* * 5e9 0.333 4.5e6"), "pair_coeff I J E ratio")
-        self.expect_error(deck(coeff="* * 5e9 0.333 4.5e6 5e6 18 10 stiff 3"), "unknown keyword 'stiff'")
-
-    def test_missing_coeffs_for_a_type(self):
-        self.expect_error(deck(coeff="1 1 5e9 0.333 4.5e6 5e6 18 10", post="run 0"),
-                          "All pair coeffs are not set")
-
-    def test_gamma_out_of_range(self):
-        self.expect_error(deck(post="bondgran/create all gamma 1.6"), "gamma must be in [1.0, 1.5]", "1.6")
-        self.expect_error(deck(post="bondgran/create all gamma 0.9"), "gamma must be in [1.0, 1.5]")
-        self.expect_error(deck(post="bondgran/create all gamma x"), "x")
-
-    def test_create_before_pair_style(self):
-        text = deck().replace("pair_style bondgran", "bondgran/create all\npair_style bondgran")
-        self.expect_error(text, "requires pair_style bondgran")
-
-    def test_create_with_other_pair_style(self):
-        text = deck(coeff="* *").replace("pair_style bondgran", "pair_style zero 3.0")
-        self.expect_error(text + "\nbondgran/create all\n", "requires pair_style bondgran")
-
-    def test_create_unknown_group_and_keyword(self):
-        self.expect_error(deck(post="bondgran/create nosuchgroup"), "nosuchgroup")
-        self.expect_error(deck(post="bondgran/create all range 1.2"), "unknown keyword 'range'")
-
-    def test_pair_style_arguments(self):
-        self.expect_error(deck().replace("pair_style bondgran", "pair_style bondgran 2.0"),
-                          "takes no arguments")
+    # the bad-input cases (pair_coeff values, ranges and keywords, atom style,
+    # comm_modify vel, bondgran/create) are rows of tests/reliability/bad_inputs.tsv,
+    # run by tests/reliability/test_bad_input.py
 
 
 class UnbondedTypes(unittest.TestCase):
