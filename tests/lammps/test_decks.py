@@ -81,6 +81,18 @@ class TriaxialTest(unittest.TestCase):
     def tearDownClass(cls):
         bgtest.cleanup(cls.res.cwd)
 
+    def test_time_step_within_safe_fraction(self):
+        """The deck's time step (dtfrac x the normal-mode step of two Rmin spheres)
+        against the pair style's estimate with the shear-rotation mode: below the
+        warning fraction 0.6 at every run (doc/pair_bondgran.rst, committed decks)."""
+        import re
+        fracs = [float(x) for x in re.findall(r"critical time step estimate [^;]*; timestep = "
+                                              r"[0-9.eE+-]+ \(([0-9.eE+-]+) of it\)",
+                                              self.res.out)]
+        self.assertTrue(fracs, "no critical time step estimate printed")
+        self.assertNotIn("WARNING: Pair bondgran: timestep", self.res.out)
+        self.assertLess(max(fracs), 0.6)
+
     def test_servo_holds_confining_stress(self):
         r = self.r
         err = np.maximum(np.abs(r["sxx"] - self.pconf), np.abs(r["syy"] - self.pconf)) / self.pconf
@@ -132,6 +144,18 @@ class SandboxTest(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         bgtest.cleanup(cls.res.cwd)
+
+    def test_time_step_within_safe_fraction(self):
+        """The deck's time step (dtfrac x the normal-mode step of two Rmin spheres)
+        against the pair style's estimate with the shear-rotation mode: below the
+        warning fraction 0.6 at every run (doc/pair_bondgran.rst, committed decks)."""
+        import re
+        fracs = [float(x) for x in re.findall(r"critical time step estimate [^;]*; timestep = "
+                                              r"[0-9.eE+-]+ \(([0-9.eE+-]+) of it\)",
+                                              self.res.out)]
+        self.assertTrue(fracs, "no critical time step estimate printed")
+        self.assertNotIn("WARNING: Pair bondgran: timestep", self.res.out)
+        self.assertLess(max(fracs), 0.6)
 
     def test_wall_moves_at_commanded_speed(self):
         t, xw, xmin = self.d[:, 1], self.d[:, 2], self.d[:, 5]
