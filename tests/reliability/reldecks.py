@@ -8,8 +8,9 @@ bonded with gamma 1.1 to their lattice neighbours; the bottom layer is held
 rest is integrated by fix nve/sphere and damped by fix damping/cundall.
 
 Bond rupture opening t pi R / E = 2.8e-3 m per bond, six bonds in series:
-the first ruptures after about 6 x 2.8e-3 / VZ = 0.17 s = 850 steps of DT;
-the block is torn apart within STEPS."""
+the first ruptures after about 6 x 2.8e-3 / VZ = 0.085 s = 420 steps of DT
+(earlier, ~350, at the top where the damped block lags behind the pulled
+layer); the block is torn apart within STEPS."""
 import os
 import re
 import sys
@@ -20,7 +21,8 @@ import bgtest  # noqa: E402,F401
 
 E, RATIO, T, C, PHIB, PHIR = 5e9, 1.0 / 3.0, 4.5e6, 5e6, 18.0, 10.0
 DT = 2.0e-4            # 0.22 of the block's critical estimate (9.2e-4 s)
-VZ, VX = 0.1, 0.03     # top layer [m/s]
+VZ, VX = 0.2, 0.06     # top layer [m/s] (fix move units box: read_restart does not
+                        # restore the lattice, so lattice units would change at a restart)
 STEPS = 2000
 NFRAC = 10             # fracture fix interval
 NDUMP = 200            # dump interval
@@ -73,8 +75,8 @@ neighbor 0.1 bin
 neigh_modify {neigh}
 """
 
-FIXES = """fix mvb bot move linear 0 0 0
-fix mvt top move linear {vx} 0 {vz}
+FIXES = """fix mvb bot move linear 0 0 0 units box
+fix mvt top move linear {vx} 0 {vz} units box
 fix integ mid nve/sphere
 fix damp mid damping/cundall {g} {g}
 fix fr all bondgran/fracture {nfrac} {fracfile} {append}

@@ -114,23 +114,19 @@ class RestartExact(unittest.TestCase):
                 bgtest.cleanup(ref.cwd)
                 bgtest.cleanup(r1.cwd)
 
-    @unittest.expectedFailure
     def test_write_read_restart(self):
-        """Known defect (reported to the pair style's owner, doc/reliability.md):
-        after read_restart the pair forces of the first step differ from the
-        uninterrupted run's for bonds of this deck's pulled top layers (by up to
-        1e7 N) although positions, velocities, spins and the setup forces are
-        the same to the bit; `run N; run M` is exact. Remove the decorator when
-        it passes."""
-        frames0, events0 = self.reference(1, "on")
-        r1, r2 = self.restarted(1, "on")
-        frames = rd.dump_text(os.path.join(r1.cwd, "pos.dump"))
-        frames.update(rd.dump_text(os.path.join(r1.cwd, "pos2.dump")))
-        try:
-            self.assert_same(f"write_restart/read_restart at {SPLIT}", frames0, events0, frames,
-                             rd.event_lines(os.path.join(r1.cwd, "events.txt")))
-        finally:
-            bgtest.cleanup(r1.cwd)
+        """write_restart at SPLIT, read_restart in a new process and the rest of
+        the run: the uninterrupted run's dumps and fracture log, to the bit."""
+        for np, newton in CONFIGS:
+            with self.subTest(np=np, newton=newton):
+                frames0, events0 = self.reference(np, newton)
+                r1, r2 = self.restarted(np, newton)
+                frames = rd.dump_text(os.path.join(r1.cwd, "pos.dump"))
+                frames.update(rd.dump_text(os.path.join(r1.cwd, "pos2.dump")))
+                self.assert_same(f"write_restart/read_restart at {SPLIT} (np {np}, newton "
+                                 f"{newton})", frames0, events0, frames,
+                                 rd.event_lines(os.path.join(r1.cwd, "events.txt")))
+                bgtest.cleanup(r1.cwd)
 
     def test_rank_and_newton_statistics(self):
         """Across rank counts the runs are the same up to round-off (a different
