@@ -74,7 +74,7 @@ PairBondgran::PairBondgran(LAMMPS *lmp) : Pair(lmp)
   create_gamma = 0.0;
   dt = 0.0;
   dt_report_pending = 0;
-  dtcrit_local = dtcrit_shear_local = 0.0;
+  dtcrit_local = 0.0;
   nbond_last = -1;
   nbreak_local = 0;
   nbond_atom = nullptr;
@@ -280,7 +280,8 @@ void PairBondgran::init_style()
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
 
   dt_report_pending = 1;
-  dtcrit_local = dtcrit_shear_local = 0.0;
+  dtcrit_local = 0.0;
+  dt2_normal_local = dt2_shear_local = 1.0e300;
   // nbond_last and nbreak_local carry over from the previous run, so that bonds
   // lost between runs are reported at the next setup
 }
@@ -394,8 +395,7 @@ void PairBondgran::compute(int eflag, int vflag)
   // critical-step estimate over the pairs this step evaluates (a pass of its
   // own, once per run, so the pair loop does not carry it)
   const bool track_dt = dt_report_pending != 0;
-  double dtn2 = 1.0e300, dts2 = 1.0e300;
-  if (track_dt) min_dt2_evaluated_pairs(dtn2, dts2);
+  const double dtmin2 = track_dt ? min_dt2_evaluated_pairs() : 0.0;
 
   if (update_history) {
     if (evflag) {
@@ -416,8 +416,7 @@ void PairBondgran::compute(int eflag, int vflag)
   }
 
   if (track_dt) {
-    dtcrit_local = (dtn2 < 1.0e300) ? std::sqrt(dtn2) : 0.0;
-    dtcrit_shear_local = (dts2 < 1.0e300) ? std::sqrt(dts2) : 0.0;
+    dtcrit_local = (dtmin2 < 1.0e300) ? std::sqrt(dtmin2) : 0.0;
     report_dt();
   }
 }
@@ -678,7 +677,7 @@ void PairBondgran::eval(int eflag)
    m_eff/kn, the square of the critical-step estimate (1e300 if none)
 ------------------------------------------------------------------------- */
 
-void PairBondgran::min_dt2_evaluated_pairs(double &normal2, double &shear2) const
+double PairBondgran::min_dt2_evaluated_pairs() const
 {
   double **x = atom->x;
   const double *radius = atom->radius, *rmass = atom->rmass;
@@ -719,8 +718,10 @@ void PairBondgran::min_dt2_evaluated_pairs(double &normal2, double &shear2) cons
       }
     }
   }
-  normal2 = dtn2;
-  shear2 = dts2;
+  // the two modes apart for the message of report_dt()
+  dt2_normal_local = dtn2;
+  dt2_shear_local = dts2;
+  return MIN(dtn2, dts2);
 }
 
 /* ----------------------------------------------------------------------
@@ -921,8 +922,10 @@ void PairBondgran::prune_list(int **firstflag, double **firstvalue)
 void PairBondgran::report_dt()
 {
   dt_report_pending = 0;
-  double loc[2] = {(dtcrit_local > 0.0) ? dtcrit_local : 1.0e300,
-                   (dtcrit_shear_local > 0.0) ? dtcrit_shear_local : 1.0e300};
+  double loc[2] = {(dtcrit_local > 0.0 && dt2_normal_local < 1.0e300) ? std::sqrt(dt2_normal_local)
+                                                                    : 1.0e300,
+                   (dtcrit_local > 0.0 && dt2_shear_local < 1.0e300) ? std::sqrt(dt2_shear_local)
+                                                                   : 1.0e300};
   double all[2];
   MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_MIN, world);
   const double normal = all[0], shear = all[1];

@@ -106,8 +106,10 @@ class PairBondgran : public Pair {
   double create_gamma;
   double dt;
   int dt_report_pending;
-  double dtcrit_local;          // normal-mode estimate sqrt(m_eff/kn) on this rank
-  double dtcrit_shear_local;    // shear-rotation estimate sqrt(m_t/ks) on this rank
+  double dtcrit_local;
+  // squared normal-mode (m_eff/kn) and shear-rotation (m_t/ks) estimates of
+  // this rank's pairs, from the last min_dt2_evaluated_pairs()
+  mutable double dt2_normal_local = 1.0e300, dt2_shear_local = 1.0e300;
   bigint nbond_last;        // intact bonds at the last check (-1 = unknown)
   bigint nbreak_local;      // ruptures on this rank since the last check
   double *nbond_atom;       // per-atom scratch for count_bonds_per_atom
@@ -117,7 +119,7 @@ class PairBondgran : public Pair {
   void allocate();
   template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
   void eval(int eflag);
-  void min_dt2_evaluated_pairs(double &normal2, double &shear2) const;
+  double min_dt2_evaluated_pairs() const;
   template <typename F> void for_each_bond(F f) const;
   bigint count_intact_local() const;
   void check_bond_count();
