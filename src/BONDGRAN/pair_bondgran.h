@@ -16,6 +16,7 @@ PairStyle(bondgran,PairBondgran);
 #include "bondgran_version.h"
 #include "pair.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -106,6 +107,9 @@ class PairBondgran : public Pair {
   double dt;
   int dt_report_pending;
   double dtcrit_local;
+  // squared normal-mode (m_eff/kn) and shear-rotation (m_t/ks) estimates of
+  // this rank's pairs, from the last min_dt2_evaluated_pairs()
+  mutable double dt2_normal_local = 1.0e300, dt2_shear_local = 1.0e300;
   bigint nbond_last;        // intact bonds at the last check (-1 = unknown)
   bigint nbreak_local;      // ruptures on this rank since the last check
   double *nbond_atom;       // per-atom scratch for count_bonds_per_atom
@@ -120,6 +124,8 @@ class PairBondgran : public Pair {
   bigint count_intact_local() const;
   void check_bond_count();
   void report_dt();
+  void check_integrators();
+  std::string warned_integrators;    // "ID style;" of the fixes already warned about
   void nonfinite_force_error(int i);    // ends in error->one
   BondGran::Material parse_material(int narg, char **arg) const;
 };
