@@ -85,28 +85,27 @@ class Kill(unittest.TestCase):
     def tearDownClass(cls):
         bgtest.cleanup(cls.ref.cwd)
 
-    def test_kill_and_continue(self):
-        self.assertEqual(self.ref.rc, 0, self.ref.out[-2000:])
+    def killed_run(self):
+        """A 2-rank run far longer than the reference, killed with SIGKILL once
+        its screen shows a step past two restart files; returns its work dir
+        and the last step the screen showed."""
         cwd = bgtest.workdir("kill-run")
         # thermo every NFRAC steps (flushed) tells how far the run got; restart
-        # files every NRST steps
-        deck = rd.deck(nfrac=NFRAC, nthermo=NFRAC, runs=(rd.STEPS,),
+        # files every NRST steps; the run is 20x the reference's length, so on a
+        # loaded machine it is still running when the kill comes
+        deck = rd.deck(nfrac=NFRAC, nthermo=NFRAC, runs=(20 * rd.STEPS,),
                        extra=f"restart {NRST} rst.*\n")
         with open(os.path.join(cwd, "in.deck"), "w") as f:
             f.write(bgtest.deck_text(deck))
         env = dict(os.environ)
         env.update(bgtest.MPIENV)
         log = os.path.join(cwd, "screen.txt")
-        # slowed down so that the kill lands mid-run: a python-style variable
-        # would need the PYTHON package; sleep through a fix print's shell call
-        # is not portable either, so the run is long (STEPS) and we poll the log
         with open(log, "w") as out:
             p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", "--allow-run-as-root",
                                   bgtest.LMP, "-in", "in.deck", "-echo", "none", "-log", "none"],
                                  cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
                                  start_new_session=True)
         target = 2 * NRST + NFRAC      # past two restart files and into a cascade
-        reached = -1
         deadline = time.time() + 120
         try:
             while time.time() < deadline and p.poll() is None:
@@ -120,11 +119,21 @@ class Kill(unittest.TestCase):
             os.killpg(p.pid, signal.SIGKILL)
         finally:
             p.wait()
-        self.assertTrue(alive, "the run ended before the kill (make STEPS longer)")
+        self.assertTrue(alive, "the run ended before the kill")
         with open(log) as f:
             steps = [int(ln.split()[0]) for ln in f.read().splitlines()
                      if ln.split() and ln.split()[0].isdigit() and len(ln.split()) == 6]
-        reached = steps[-1]        # thermo of step s is printed after its sync (end_of_step)
+        return cwd, steps[-1]      # thermo of step s is printed after its sync (end_of_step)
+
+    def test_kill_and_continue(self):
+        self.assertEqual(self.ref.rc, 0, self.ref.out[-2000:])
+        # the kill must land within the reference's steps for the comparison
+        # below; on a busy machine the poll can be late: up to three tries
+        for attempt in range(3):
+            cwd, reached = self.killed_run()
+            if reached < rd.STEPS:
+                break
+            bgtest.cleanup(cwd)
         self.assertLess(reached, rd.STEPS)
         lines, partial = parse_lines(os.path.join(cwd, "events.txt"))
         n = len(lines)
