@@ -284,6 +284,10 @@ inline void rotate_shear(double *fs, const double *n)
   const double mag2 = dot3(fs, fs);
   if (mag2 == 0.0) return;
   const double fn = dot3(fs, n);
+  // already in the plane to round-off (|fs.n| < 1e-15 |fs|: a setup pass on the
+  // geometry of the last step, whose stored force is the one that step used):
+  // left as it is, so that a setup pass reproduces the last step's forces exactly
+  if (fn * fn <= 1.0e-30 * mag2) return;
   fs[0] -= fn * n[0];
   fs[1] -= fn * n[1];
   fs[2] -= fn * n[2];
