@@ -32,12 +32,13 @@ def load_runs(work):
         info["dir"] = os.path.join(work, d)
         info["rows"] = {"lammps": tc.lammps_series(info["dir"]), "yade": tc.yade_series(info["dir"])}
         info["macro"] = {c: tc.macro(r) for c, r in info["rows"].items()}
+        tc.add_breaks_at_yade_peak(info["macro"], info["rows"])
         runs.append(info)
     return runs
 
 
 def fmt(key, v):
-    if key in ("bt", "bs"):
+    if key in tc.BREAK_KEYS:
         return "%d" % v
     return {"E": "%.3f", "qpk": "%.2f", "epk": "%.3f", "nu": "%.3f"}[key] % v
 
@@ -118,7 +119,8 @@ def main():
     if a.tol_epk is not None:
         tol["epk"] = a.tol_epk
     if a.tol_breaks is not None:
-        tol["bt"] = tol["bs"] = a.tol_breaks
+        for k in tc.BREAK_KEYS:
+            tol[k] = a.tol_breaks
 
     rows, fails = [], []
     for r in runs:
@@ -218,9 +220,9 @@ def main():
                 sl, sy = spread(vl), spread(vy)
                 ds = [tc.rel(x, y) for x, y in zip(vl, vy)]
                 L.append(f"| {sc} | {p:g} | {','.join(str(r['seed']) for r in rs)} | {label} | "
-                         f"{fmt(k, statistics.mean(vl)) if k not in ('bt', 'bs') else '%.0f' % statistics.mean(vl)} | "
+                         f"{fmt(k, statistics.mean(vl)) if k not in tc.BREAK_KEYS else '%.0f' % statistics.mean(vl)} | "
                          f"{100 * sl[0]:.1f}% ({100 * sl[1]:.1f}%) | "
-                         f"{fmt(k, statistics.mean(vy)) if k not in ('bt', 'bs') else '%.0f' % statistics.mean(vy)} | "
+                         f"{fmt(k, statistics.mean(vy)) if k not in tc.BREAK_KEYS else '%.0f' % statistics.mean(vy)} | "
                          f"{100 * sy[0]:.1f}% ({100 * sy[1]:.1f}%) | "
                          f"{100 * min(ds):+.1f}% to {100 * max(ds):+.1f}% |")
         L.append("")

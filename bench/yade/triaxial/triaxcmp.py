@@ -27,7 +27,34 @@ QUANTITIES = [("E", "E secant 10-50% of peak", "GPa"),
               ("epk", "eps1 at peak", "%"),
               ("nu", "Poisson ratio to 50% of peak", "-"),
               ("bt", "tensile breaks at peak", "-"),
-              ("bs", "shear breaks at peak", "-")]
+              ("bs", "shear breaks at peak", "-"),
+              ("bt_e", "tensile breaks at YADE's peak strain", "-"),
+              ("bs_e", "shear breaks at YADE's peak strain", "-")]
+# break counts (integers); the last two compare both codes at one strain, YADE's
+# peak strain, since near the flat top of q breaks accumulate by hundreds per
+# 0.05% of strain and the counts "at peak" mostly measure where the peak falls
+BREAK_KEYS = ("bt", "bs", "bt_e", "bs_e")
+
+
+def breaks_at(rows, e1):
+    """Tensile and shear breaks of a record series at axial strain e1, linear
+    between the two records around it (the codes' records fall at different
+    strains, and near the peak one record interval holds tens of breaks)."""
+    for i in range(1, len(rows)):
+        a, b = rows[i - 1], rows[i]
+        if a["e1"] <= e1 <= b["e1"]:
+            t = (e1 - a["e1"]) / (b["e1"] - a["e1"]) if b["e1"] > a["e1"] else 1.0
+            return (round(a["bt"] + t * (b["bt"] - a["bt"])),
+                    round(a["bs"] + t * (b["bs"] - a["bs"])))
+    last = rows[-1] if e1 > rows[-1]["e1"] else rows[0]
+    return last["bt"], last["bs"]
+
+
+def add_breaks_at_yade_peak(m, rows):
+    """m, rows: per code ("lammps", "yade") macro dicts and record series."""
+    e = m["yade"]["epk"] / 100.0
+    for c in ("lammps", "yade"):
+        m[c]["bt_e"], m[c]["bs_e"] = breaks_at(rows[c], e)
 
 
 def have_yade():
