@@ -94,9 +94,8 @@ def parse_thermo(text, which=-1):
     return tables[which]
 
 
-def read_dump(path):
-    """Read a text dump (last frame wins per step) -> list of (step, cols, {id: row})."""
-    frames = []
+def dump_frame_lines(path):
+    """The frames of a text dump in file order: (step, column names, atom lines)."""
     with open(path) as f:
         lines = f.read().splitlines()
     i = 0
@@ -104,15 +103,21 @@ def read_dump(path):
         if lines[i].startswith("ITEM: TIMESTEP"):
             step = int(lines[i + 1])
             n = int(lines[i + 3])
-            cols = lines[i + 8].split()[2:]
-            rows = {}
-            for k in range(n):
-                vals = lines[i + 9 + k].split()
-                rows[int(vals[0])] = [float(v) for v in vals]
-            frames.append((step, cols, rows))
+            yield step, lines[i + 8].split()[2:], lines[i + 9:i + 9 + n]
             i += 9 + n
         else:
             i += 1
+
+
+def read_dump(path):
+    """Read a text dump (last frame wins per step) -> list of (step, cols, {id: row})."""
+    frames = []
+    for step, cols, atoms in dump_frame_lines(path):
+        rows = {}
+        for line in atoms:
+            vals = line.split()
+            rows[int(vals[0])] = [float(v) for v in vals]
+        frames.append((step, cols, rows))
     return frames
 
 

@@ -66,6 +66,17 @@ def elastic_slope(r, emax=0.002):
     return float(np.polyfit(r["eps1"][sel], r["q"][sel], 1)[0])
 
 
+def check_step_fraction(test, out):
+    """The deck's time step (dtfrac x the normal-mode step of two Rmin spheres)
+    against the pair style's estimate with the shear-rotation mode: below the
+    warning fraction 0.6 at every run (doc/pair_bondgran.rst, committed decks)."""
+    fracs = [float(x) for x in re.findall(r"critical time step estimate [^;]*; timestep = "
+                                          r"[0-9.eE+-]+ \(([0-9.eE+-]+) of it\)", out)]
+    test.assertTrue(fracs, "no critical time step estimate printed")
+    test.assertNotIn("WARNING: Pair bondgran: timestep", out)
+    test.assertLess(max(fracs), 0.6)
+
+
 class TriaxialTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -82,16 +93,7 @@ class TriaxialTest(unittest.TestCase):
         bgtest.cleanup(cls.res.cwd)
 
     def test_time_step_within_safe_fraction(self):
-        """The deck's time step (dtfrac x the normal-mode step of two Rmin spheres)
-        against the pair style's estimate with the shear-rotation mode: below the
-        warning fraction 0.6 at every run (doc/pair_bondgran.rst, committed decks)."""
-        import re
-        fracs = [float(x) for x in re.findall(r"critical time step estimate [^;]*; timestep = "
-                                              r"[0-9.eE+-]+ \(([0-9.eE+-]+) of it\)",
-                                              self.res.out)]
-        self.assertTrue(fracs, "no critical time step estimate printed")
-        self.assertNotIn("WARNING: Pair bondgran: timestep", self.res.out)
-        self.assertLess(max(fracs), 0.6)
+        check_step_fraction(self, self.res.out)
 
     def test_servo_holds_confining_stress(self):
         r = self.r
@@ -146,16 +148,7 @@ class SandboxTest(unittest.TestCase):
         bgtest.cleanup(cls.res.cwd)
 
     def test_time_step_within_safe_fraction(self):
-        """The deck's time step (dtfrac x the normal-mode step of two Rmin spheres)
-        against the pair style's estimate with the shear-rotation mode: below the
-        warning fraction 0.6 at every run (doc/pair_bondgran.rst, committed decks)."""
-        import re
-        fracs = [float(x) for x in re.findall(r"critical time step estimate [^;]*; timestep = "
-                                              r"[0-9.eE+-]+ \(([0-9.eE+-]+) of it\)",
-                                              self.res.out)]
-        self.assertTrue(fracs, "no critical time step estimate printed")
-        self.assertNotIn("WARNING: Pair bondgran: timestep", self.res.out)
-        self.assertLess(max(fracs), 0.6)
+        check_step_fraction(self, self.res.out)
 
     def test_wall_moves_at_commanded_speed(self):
         t, xw, xmin = self.d[:, 1], self.d[:, 2], self.d[:, 5]

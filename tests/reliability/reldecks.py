@@ -113,19 +113,7 @@ def deck(newton="on", runs=(STEPS,), restart=None, append=False, tail="", dumpfi
 
 def dump_text(path):
     """{step: the frame's atom lines (text, sorted by id)} (a later frame of a step wins)."""
-    frames = {}
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            frames[step] = lines[i + 9:i + 9 + n]
-            i += 9 + n
-        else:
-            i += 1
-    return frames
+    return {step: atoms for step, _, atoms in bgtest.dump_frame_lines(path)}
 
 
 def event_lines(path):
