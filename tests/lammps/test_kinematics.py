@@ -6,10 +6,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bgtest  # noqa: E402
 
 E = 5.0e9

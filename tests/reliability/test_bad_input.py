@@ -4,10 +4,8 @@
 # argument): exit status 1, no signal, no exit 0.
 # SPDX-License-Identifier: GPL-2.0-only
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reldecks  # noqa: E402,F401
 from reldecks import bgtest  # noqa: E402
 

@@ -5,11 +5,9 @@
 import math
 import os
 import subprocess
-import sys
 import textwrap
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reldecks  # noqa: E402,F401
 from reldecks import bgtest  # noqa: E402
 

@@ -15,11 +15,9 @@
 import os
 import signal
 import subprocess
-import sys
 import time
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reldecks as rd  # noqa: E402
 from reldecks import bgtest  # noqa: E402
 

@@ -5,10 +5,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reldecks as rd  # noqa: E402
 from reldecks import bgtest  # noqa: E402
 

@@ -9,7 +9,6 @@ import re
 import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reldecks  # noqa: E402,F401
 from reldecks import bgtest  # noqa: E402
 
