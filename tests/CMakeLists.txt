@@ -18,14 +18,19 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
   set(_env "BONDGRAN_BUILD=${CMAKE_BINARY_DIR}" "BONDGRAN_SOURCE=${CMAKE_SOURCE_DIR}"
     "PYTHONPATH=${CMAKE_SOURCE_DIR}/python:${CMAKE_SOURCE_DIR}/tests/lammps"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")
-  file(GLOB _pytests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/lammps/test_*.py)
-  foreach(t ${_pytests})
-    get_filename_component(_name ${t} NAME_WE)
-    string(REPLACE "test_" "" _name ${_name})
-    add_test(NAME lammps_${_name} COMMAND ${SYSTEM_PYTHON} ${t}
-      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties(lammps_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 900)
-  endforeach()
+  # every DIR/test_NAME.py as the ctest PREFIX_NAME, run by Debian's python in the
+  # build directory with the environment above
+  function(bondgran_python_tests dir prefix timeout)
+    file(GLOB _pytests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${dir}/test_*.py)
+    foreach(t ${_pytests})
+      get_filename_component(_name ${t} NAME_WE)
+      string(REPLACE "test_" "" _name ${_name})
+      add_test(NAME ${prefix}_${_name} COMMAND ${SYSTEM_PYTHON} ${t}
+        WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+      set_tests_properties(${prefix}_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT ${timeout})
+    endforeach()
+  endfunction()
+  bondgran_python_tests(lammps lammps 900)
   # same-state comparison with YADE JCFpm (bench/yade/triaxial): 77 = yade not installed
   set_tests_properties(lammps_yade_triaxial PROPERTIES SKIP_RETURN_CODE 77)
 endif()
@@ -43,12 +48,5 @@ endif()
 # reliability suite (issue 15): restart exactness, kill safety, conventions,
 # the bad-input table; small systems, a few minutes in all
 if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
-  file(GLOB _reltests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/reliability/test_*.py)
-  foreach(t ${_reltests})
-    get_filename_component(_name ${t} NAME_WE)
-    string(REPLACE "test_" "" _name ${_name})
-    add_test(NAME reliability_${_name} COMMAND ${SYSTEM_PYTHON} ${t}
-      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties(reliability_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 600)
-  endforeach()
+  bondgran_python_tests(reliability reliability 600)
 endif()
