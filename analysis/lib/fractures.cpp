@@ -489,6 +489,7 @@ std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_patte
         if (cv < 0) throw InputError(f.where() + ": no column '" + column + "' (is this a strain dump?)");
         int cr = f.col("radius");
         int cval = f.col("valid");
+        int ctype = f.col("type");
         std::vector<double> pos = f.positions();
         const size_t n = f.natoms();
         s.x.resize(n);
@@ -496,6 +497,7 @@ std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_patte
         s.value.resize(n);
         if (cr >= 0) s.r.resize(n);
         if (cval >= 0) s.valid.resize(n);
+        if (ctype >= 0) s.type.resize(n);
         for (size_t i = 0; i < n; ++i) {
             s.x[i] = pos[3 * i];
             s.z[i] = pos[3 * i + 2];
@@ -510,6 +512,12 @@ std::vector<ParticleStrainXZ> read_strain_fields(const std::string& dir_or_patte
                     throw InputError(f.row_where(i) + ": bad radius " + csv_num(s.r[i]) + " in column radius");
             }
             if (cval >= 0) s.valid[i] = f.get(i, cval) != 0.0 && std::isfinite(s.value[i]);
+            if (ctype >= 0) {
+                double t = f.get(i, ctype);
+                if (!(t >= 0 && t <= 1e9 && t == std::floor(t)))
+                    throw InputError(f.row_where(i) + ": bad atom type " + csv_num(t) + " in column type");
+                s.type[i] = static_cast<int>(t);
+            }
         }
         if (!out.empty() && s.step <= out.back().step)
             throw InputError(f.where() + ": strain dump steps are not increasing");

@@ -126,6 +126,7 @@ struct ParticleStrainXZ {
     int64_t step = 0;        // step of the later frame (end of the increment)
     std::vector<double> x, z, r, value; // r may be empty (no radius column)
     std::vector<char> valid;
+    std::vector<int> type;   // atom types (layers), empty without a type column
     std::string where;       // "file F, frame K (step S)" (empty if not read from a file)
 };
 
