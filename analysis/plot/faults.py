@@ -27,6 +27,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.tri as mtri  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 
@@ -62,7 +63,7 @@ def read_vtu(path):
     for i in range(pd.GetNumberOfArrays()):
         points[pd.GetArrayName(i)] = vtk_to_numpy(pd.GetArray(i))
     tri = pts[conn][:, :, [0, 2]]
-    return tri, conn, cells, points
+    return tri, conn, cells, points, pts[:, [0, 2]]
 
 
 def pct(s):
@@ -102,14 +103,14 @@ def draw_faults(ax, rows, alive, step, label=True):
 
 
 def section_figure(d, fr, rows, tracks, out):
-    tri, conn, cells, points = read_vtu(os.path.join(d, fr["vtu"]) if not os.path.isabs(fr["vtu"])
-                                        else fr["vtu"])
+    tri, conn, cells, points, xz = read_vtu(fr["vtu"])
+    mesh = mtri.Triangulation(xz[:, 0], xz[:, 1], conn)
     step = int(fr["step"])
     alive = [t["fault"] for t in tracks if t["birth_step"] <= step <= t["death_step"]] \
         if tracks is not None else []
     x = tri[:, :, 0]
     z = tri[:, :, 1]
-    xlo, xhi = np.percentile(x, 0.05), np.percentile(x, 99.95)
+    xlo, xhi = min(np.percentile(x, 0.05), fr["wall_x"] - 4.0), np.percentile(x, 99.95)
     zlo, zhi = 0.0, np.percentile(z, 99.95) + 8.0
     width = xhi - xlo
     fig_w = 13.0
@@ -131,28 +132,27 @@ def section_figure(d, fr, rows, tracks, out):
     axs[0].set_title("layers and faults (F forethrust, B backthrust; dotted: alive, not active)",
                      fontsize=9)
     draw_faults(axs[0], rows, alive, step)
-    # deviatoric strain increment
-    sh = cells.get("shear")
+    # deviatoric strain increment: the particles' values (volume-weighted means of
+    # their cells) interpolated linearly over the cells
+    sh = points.get("shear")
     if sh is not None:
         pos = sh[sh > 0]
         lo = max(np.percentile(pos, 5), 1e-6) if pos.size else 1e-6
         hi = max(np.percentile(pos, 99.5), lo * 10) if pos.size else 1.0
-        pc = PolyCollection(tri, array=np.clip(sh, lo, hi), cmap="magma",
-                            norm=mcolors.LogNorm(lo, hi), edgecolors="face", linewidths=0.1)
-        axs[1].add_collection(pc)
+        pc = axs[1].tripcolor(mesh, np.log10(np.clip(sh, lo, hi)), shading="gouraud",
+                              cmap="magma", vmin=np.log10(lo), vmax=np.log10(hi))
+        pc = plt.cm.ScalarMappable(norm=mcolors.LogNorm(lo, hi), cmap="magma")
         cb = fig.colorbar(pc, ax=axs[1], shrink=0.9)
         cb.set_label("deviatoric strain\nincrement sqrt(J2)")
         draw_faults(axs[1], rows, alive, step, label=False)
     axs[1].set_title("deviatoric strain increment, %.1f to %.1f %% shortening"
                      % (pct(fr["ref_shortening"]), pct(fr["shortening"])), fontsize=9)
-    ev = cells.get("evol")
+    ev = points.get("evol")
     if ev is not None:
         a = np.percentile(np.abs(ev), 98) if ev.size else 1.0
         a = a if a > 0 else 1.0
-        pc = PolyCollection(tri, array=np.clip(ev, -a, a), cmap="RdBu_r",
-                            norm=mcolors.TwoSlopeNorm(0.0, -a, a), edgecolors="face",
-                            linewidths=0.1)
-        axs[2].add_collection(pc)
+        pc = axs[2].tripcolor(mesh, np.clip(ev, -a, a), shading="gouraud", cmap="RdBu_r",
+                              vmin=-a, vmax=a)
         cb = fig.colorbar(pc, ax=axs[2], shrink=0.9)
         cb.set_label("volumetric strain\nincrement (+ dilation)")
         draw_faults(axs[2], rows, alive, step, label=False)
@@ -187,12 +187,13 @@ def timeline_figure(rows, tracks, frames, out):
         for row in r:
             a, b = sh[int(row["step"])]
             ax.barh(i, b - a, left=a, height=0.7, color=cmap(norm(row["activity"])), zorder=2)
-        ax.text(pct(t["birth_shortening"]) - 0.3, i, t["fault"], ha="right", va="center",
-                fontsize=8, color=col)
-    ax.set_yticks([])
+    ax.set_yticks(range(n))
+    ax.set_yticklabels(names, fontsize=7 if n > 30 else 8)
+    for lab, t in zip(ax.get_yticklabels(), tracks):
+        lab.set_color(fault_style(t["polarity"])[0])
     ax.set_ylim(-1, n)
     ax.invert_yaxis()
-    ax.set_xlim(-2.5, max(pct(f["shortening"]) for f in frames) + 0.5)
+    ax.set_xlim(0, max(pct(f["shortening"]) for f in frames) + 0.5)
     ax.set_xlabel("shortening (%)")
     ax.set_title("fault activity: F forethrust (blue labels), B backthrust (red); a bar per "
                  "frame in which the fault is detected", fontsize=9)

@@ -172,4 +172,5 @@ def write_sandbox(out_dir, sequence=None, nframes=10, length=300.0, height=45.0,
             w = frames[s // steps_per_frame]["wall_x"]
             rec["dist_from_wall"][s] = fr["x_floor"] - w
     return {"faults": sorted(faults.values(), key=lambda f: (f["birth"], f["name"])),
-            "frames": frames, "spacing": spacing, "length": length, "height": height}
+            "frames": frames, "spacing": spacing, "length": length, "height": height,
+            "diameter": 2.0 * float(np.median(r))}
