@@ -16,10 +16,11 @@ add_test(NAME wall_law COMMAND test_wall_law)
 
 if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
   set(_env "BONDGRAN_BUILD=${CMAKE_BINARY_DIR}" "BONDGRAN_SOURCE=${CMAKE_SOURCE_DIR}"
-    "PYTHONPATH=${CMAKE_SOURCE_DIR}/python:${CMAKE_SOURCE_DIR}/tests/lammps"
+    "PYTHONPATH=${CMAKE_SOURCE_DIR}/python"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")
   # every DIR/test_NAME.py as the ctest PREFIX_NAME, run by Debian's python in the
-  # build directory with the environment above
+  # build directory with the environment above (PYTHONPATH: this clone's bondgran
+  # package, python/bondgran, whatever bondgran.pth says)
   function(bondgran_python_tests dir prefix timeout)
     file(GLOB _pytests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${dir}/test_*.py)
     foreach(t ${_pytests})
@@ -30,6 +31,7 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
       set_tests_properties(${prefix}_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT ${timeout})
     endforeach()
   endfunction()
+  bondgran_python_tests(python python 600)   # the bondgran package itself
   bondgran_python_tests(lammps lammps 900)
   # same-state comparison with YADE JCFpm (bench/yade/triaxial): 77 = yade not installed
   set_tests_properties(lammps_yade_triaxial PROPERTIES SKIP_RETURN_CODE 77)

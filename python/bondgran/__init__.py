@@ -1,6 +1,9 @@
 # BONDGRAN - bonded-granular rock mechanics for LAMMPS
 # SPDX-License-Identifier: GPL-2.0-only
-"""Register the BONDGRAN styles into a running LAMMPS instance.
+"""BONDGRAN from Python (doc/python.md).
+
+Register the BONDGRAN styles into a running LAMMPS instance (Debian's
+python3-lammps, run with /usr/bin/python3):
 
     from lammps import lammps
     import bondgran
@@ -8,11 +11,23 @@
     bondgran.register(lmp)
     lmp.file("in.mydeck")
 
-The shared library is looked up in $BONDGRAN_LIBRARY, then in build/ of the
-source tree this package lives in, then on the system library path.
+The shared library is $BONDGRAN_LIBRARY, else libbondgran.so in the build
+directory ($BONDGRAN_BUILD, default build/ of the source tree this package lives
+in), else the name alone, looked up on the system library path (bondgran.paths).
+
+The modules (imported on demand: `from bondgran import run, readers`):
+    paths      where the source tree, the build, lmp_bondgran, bondgran-analyze and
+               libbondgran.so are (one set of environment variables)
+    run        run a deck through lmp_bondgran (serial or mpirun) or in this process
+    readers    LAMMPS logs and thermo, dumps, the fracture log, the decks' records
+    triaxial   the triaxial analysis: E, Poisson's ratio, peak, Mohr-Coulomb fit
+    testing    unittest support for LAMMPS-level tests of decks
+    stability, bench, yade
+               what the benchmarks and their tests share (bench/)
 """
 import ctypes
-import os
+
+from . import paths
 
 __all__ = ["register", "library_path"]
 
@@ -20,14 +35,8 @@ _lib = None
 
 
 def library_path():
-    env = os.environ.get("BONDGRAN_LIBRARY")
-    if env:
-        return env
-    here = os.path.dirname(os.path.abspath(__file__))
-    cand = os.path.join(here, "..", "..", "build", "libbondgran.so")
-    if os.path.exists(cand):
-        return os.path.normpath(cand)
-    return "libbondgran.so"
+    """The libbondgran.so that register() loads (bondgran.paths.library())."""
+    return paths.library()
 
 
 def _load():
