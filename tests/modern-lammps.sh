@@ -141,7 +141,7 @@ PLUGIN="$PBUILD/bondgranplugin.so"
 # --------------------------------------------------------------- 4. the tests
 export BONDGRAN_LMP="$LMP" BONDGRAN_PLUGIN="$PLUGIN"
 export BONDGRAN_BUILD="$PBUILD" BONDGRAN_SOURCE="$ROOT"
-export PYTHONPATH="$ROOT/python:$ROOT/tests/lammps"
+export PYTHONPATH="$ROOT/python"
 export LD_LIBRARY_PATH="$LMPBUILD${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 

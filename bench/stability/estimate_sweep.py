@@ -5,7 +5,7 @@
 """usage: estimate_sweep.py RATIOS FRACTIONS STEPS
 e.g.   estimate_sweep.py 0.1,0.3333333333,1 0.6,0.9,1.0,1.1,1.2,1.3,1.5,2.0 20000
 
-Runs the stability block (stability_decks.py: 216 spheres, 648 bonds, undamped)
+Runs the stability block (bondgran.stability: 216 spheres, 648 bonds, undamped)
 at dt = fraction x the style's estimate for each ks/kn and prints rc and
 max |E|/E0 (stable: rc 0 and max |E|/E0 < 10, as in run_stability.py's sweep).
 The style refuses fractions above 1.0; the table in doc/pair_bondgran.rst was
@@ -13,17 +13,16 @@ measured with that error turned into a no-op in a local build (the `if` in
 PairBondgran::report_dt), which is what it takes to see where the block blows
 up. Fractions up to 1.0 run with the committed code."""
 import math
-import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "lammps"))
-import bgtest  # noqa: E402
-import stability_decks as sd  # noqa: E402
+from bondgran import stability as sd
+from bondgran.run import cleanup
 
 
 def main():
+    if len(sys.argv) != 4 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0 if sys.argv[1:2] in (["-h"], ["--help"]) else 2)
     ratios = [float(x) for x in sys.argv[1].split(",")]
     fracs = [float(x) for x in sys.argv[2].split(",")]
     steps = int(sys.argv[3])
@@ -36,7 +35,7 @@ def main():
             mx = max(abs(x) for x in e) / e[0] if ok else float("inf")
             print(f"ratio {ratio:.4g} estimate {est[0]:.6g} fraction {f} rc {r.run.rc} "
                   f"max|E|/E0 {mx:.4g} {r.error[:80]}", flush=True)
-            bgtest.cleanup(r.run.cwd)
+            cleanup(r.run.cwd)
 
 
 if __name__ == "__main__":

@@ -19,18 +19,14 @@ import csv
 import datetime
 import os
 import platform
-import re
-import subprocess
-import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import stability_decks as sd  # noqa: E402
-sys.path.insert(0, os.path.join(HERE, ".."))
-from benchinfo import cpu_model, source_commit  # noqa: E402
+from bondgran import paths
+from bondgran import stability as sd
+from bondgran.bench import cpu_model, lammps_version, source_commit, update_metrics
+from bondgran.run import cleanup, run_text
 
-ROOT = sd.ROOT
+ROOT = paths.source()
 RESULTS = os.path.join(ROOT, "bench", "results")
 CMD = "/usr/bin/python3 bench/stability/run_stability.py"
 
@@ -55,12 +51,6 @@ def machine():
                 lammps=lammps_version())
 
 
-def lammps_version():
-    p = subprocess.run([sd.bgtest.LMP, "-h"], capture_output=True, text=True)
-    m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.*)", p.stdout)
-    return m.group(1).strip() if m else "?"
-
-
 def write_csv(name, rows, header):
     path = os.path.join(RESULTS, name)
     with open(path, "w", newline="") as f:
@@ -73,19 +63,7 @@ def write_csv(name, rows, header):
 
 def update_summary(rows):
     """Replace this benchmark's rows (by metric) in bench/results/summary.csv."""
-    path = os.path.join(RESULTS, "summary.csv")
-    header = ["metric", "value", "unit", "target", "command"]
-    old = []
-    if os.path.exists(path):
-        with open(path, newline="") as f:
-            old = [r for r in csv.DictReader(f)]
-    mine = {r["metric"] for r in rows}
-    keep = [r for r in old if r["metric"] not in mine]
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=header)
-        w.writeheader()
-        for r in keep + rows:
-            w.writerow({h: r.get(h, "") for h in header})
+    update_metrics(os.path.join(RESULTS, "summary.csv"), rows)
 
 
 def plt():
@@ -165,7 +143,7 @@ def drift(steps, log):
                              first=(r.first["Step"], [e / e0 - 1.0 for e in r.first["E"]],
                                     [h / e0 - 1.0 for h in r.first["H"]]))
         log(f"drift f={f}: {row}")
-        sd.bgtest.cleanup(r.run.cwd)
+        cleanup(r.run.cwd)
     write_csv("stability_drift.csv", rows, DRIFT_COLS)
     p = plt()
     fig, ax = p.subplots(len(series), 3, figsize=(14, 2.5 * len(series)), squeeze=False,
@@ -215,7 +193,7 @@ def amplitude(steps, log):
         row["wall_s"] = round(time.time() - t0, 1)
         rows.append(row)
         log(f"amplitude f={f} v0={v0}: {row}")
-        sd.bgtest.cleanup(r.run.cwd)
+        cleanup(r.run.cwd)
     write_csv("stability_amplitude.csv", rows, DRIFT_COLS)
     return rows
 
@@ -244,7 +222,7 @@ def sweep(steps, log):
                              last_step=(r.col("Step") or [""])[-1],
                              stable=not unstable, error=r.error, wall_s=round(time.time() - t0, 1)))
             log(f"sweep {bd} np={np} f={f}: {rows[-1]}")
-            sd.bgtest.cleanup(r.run.cwd)
+            cleanup(r.run.cwd)
     write_csv("stability_sweep.csv", rows,
               ["boundary", "ranks", "fraction", "printed_fraction", "steps", "rc", "stable",
                "emax_over_e0", "max_fluct", "broken", "bonds", "nonfinite_thermo_rows",
@@ -273,25 +251,12 @@ def sweep(steps, log):
 
 
 # --------------------------------------------------------------- detection
-DETECT = {
-    "vx_nan": "set group one vx v_nan",
-    "vx_inf": "set group one vx v_inf",
-    "omega_nan": "set group one omega v_nan 0 0",
-    "omega_inf": "set group one omega v_inf 0 0",
-}
-
-
-def detect_deck(inject):
-    return sd.deck(1e-4, 20, n=4) + (
-        "variable nan atom 1e308*10-1e308*10\nvariable inf atom 1e308*10\n"
-        f"group one id 22\n{inject}\nrun 50\n")
-
-
+# (the injections and their deck: bondgran.stability)
 def detect(log):
     rows = []
-    for name, inj in DETECT.items():
+    for name, inj in sd.DETECT.items():
         for np in (1, 2):
-            r = sd.bgtest.run_lmp(detect_deck(inj), np=np, name=f"detect-{name}")
+            r = run_text(sd.detect_deck(inj), np=np, name=f"detect-{name}")
             th = sd.Result(r, 0.1, 0, 0)
             # rows after the injection (step > 20): the setup row of the second run
             # shows the injected value itself
@@ -302,96 +267,35 @@ def detect(log):
             rows.append(dict(injection=name, ranks=np, command=inj, rc=r.rc, error=r.error_message(),
                              nonfinite_rows_after=later))
             log(f"detect {name} np={np}: {rows[-1]}")
-            sd.bgtest.cleanup(r.cwd)
+            cleanup(r.cwd)
     write_csv("stability_detect.csv", rows,
               ["injection", "ranks", "command", "rc", "error", "nonfinite_rows_after"])
     return rows
 
 
 # ---------------------------------------------------------------- extreme
-def scaled(E, **kw):
-    """Case parameters with strengths scaled by E/E_REF and velocity by sqrt(E/E_REF)."""
-    s = E / sd.E_REF
-    p = dict(E=E, t=sd.T_REF * s, c=sd.C_REF * s, v0=0.01 * s ** 0.5)
-    p.update(kw)
-    return p
-
-
-CASES = [
-    ("E1e6", scaled(1e6)),
-    ("E1e9", scaled(1e9)),
-    ("E1e12", scaled(1e12)),
-    ("E1e12_brittle", scaled(1e12, t=sd.T_REF, c=sd.C_REF)),
-    ("radii1-3_gamma1.5", scaled(sd.E_REF, rr=3)),
-    ("zeta0", scaled(sd.E_REF, zeta=0.0)),
-    ("zeta1", scaled(sd.E_REF, zeta=1.0)),
-    ("zeta10", scaled(sd.E_REF, zeta=10.0)),
-    ("friction0_residual0", scaled(sd.E_REF, phib=0.0, phir=0.0)),
-    ("cohesion0", scaled(sd.E_REF, c=0.0)),
-    ("tensile0", scaled(sd.E_REF, t=0.0)),
-    ("worst_mix", scaled(1e12, rr=3, zeta=10.0, phib=0.0, phir=0.0)),
-]
+# (the cases and extreme_case: bondgran.stability)
 LONG = ("zeta10", "radii1-3_gamma1.5", "worst_mix")
 # (a 20x slower expansion, +50 % over 1e5 steps, leaves bonded clusters: 36 of
 # 1318 bonds of radii1-3_gamma1.5 intact; quasi-static clusters contract
 # against the remap instead of tearing)
-FRAC = 0.1
-# isotropic expansion at a strain rate of 1e-3 per critical estimate (1e-4 per
-# step at dt = 0.1 estimate) to +50 %, then compression back to 0.95 of the
-# initial size: every bond is stretched far beyond its rupture opening, then the
-# broken pieces are pressed into a dense frictional packing
-RATE = 1e-3
-EXPAND = 0.5
-SQUEEZE = 0.95 / (1.0 + EXPAND) - 1.0
-
-
-def extreme_case(name, p, steps1, steps2, nthermo, np=1, steps3=0):
-    est = sd.estimate(name=f"x-{name}-est", **p)
-    dt = FRAC * est[0]
-    erate = EXPAND / (steps1 * dt)
-    erate2 = SQUEEZE / (steps2 * dt)
-    t0 = time.time()
-    r = sd.run_case(FRAC, steps1, np=np, est=est, name=f"x-{name}", fracture=1,
-                    nthermo=nthermo, erate=erate, erate2=erate2, steps2=steps2, steps3=steps3, **p)
-    bad = sd.counter_checks(r, all_broken=True)
-    if r.run.rc != 0:
-        bad.insert(0, f"rc {r.run.rc}: {r.error}")
-    # the first run's estimate (the compression run's is over the contacts left then)
-    if r.printed_fracs and abs(r.printed_fracs[0] - FRAC) > 0.01 * FRAC:
-        bad.append(f"printed fraction {r.printed_fracs[0]}")
-    f1 = r.col("f_fr[1]")
-    steps = r.col("Step")
-    # step at which all bonds were broken
-    # steps counted from the start of the loading (the rr = 3 packing's compaction
-    # runs come first)
-    allb = next((s - steps[0] for s, a in zip(steps, f1) if a == est[1]), None) if steps else None
-    row = dict(case=name, E=p.get("E"), t=p.get("t"), c=p.get("c"), zeta=p.get("zeta", 0),
-               phib=p.get("phib", 18.0), phir=p.get("phir", 10.0), rr=p.get("rr", 1),
-               steps=steps1 + steps2 + steps3, ranks=np, bonds=est[1], estimate=est[0], dt=dt,
-               broken=f1[-1] if f1 else "", tensile=(r.col("f_fr[2]") or [""])[-1],
-               shear=(r.col("f_fr[3]") or [""])[-1], intact=(r.col("f_fr[4]") or [""])[-1],
-               all_broken_step=allb, emax_over_e0=(max(r.etot) / r.etot[0]) if r.etot else "",
-               passed=not bad, failures="; ".join(bad), wall_s=round(time.time() - t0, 1))
-    series = ([s - steps[0] for s in steps], [a / est[1] for a in f1])
-    sd.bgtest.cleanup(r.run.cwd)
-    return row, series
 
 
 def extreme(long_steps, log):
     rows, series = [], {}
-    for name, p in CASES:
-        row, s = extreme_case(name, p, 5000, 5000, 50)
+    for name, p in sd.CASES:
+        row, s = sd.extreme_case(name, p, 5000, 5000, 50)
         rows.append(row)
         series[name] = s
         log(f"extreme {name}: {row}")
-    for name, p in CASES:
+    for name, p in sd.CASES:
         if name in ("zeta10", "worst_mix"):
-            row, _ = extreme_case(name, p, 5000, 5000, 50, np=2)
+            row, _ = sd.extreme_case(name, p, 5000, 5000, 50, np=2)
             rows.append(row)
             log(f"extreme {name} np=2: {row}")
     long_series = {}
     if long_steps:
-        for name, p in CASES:
+        for name, p in sd.CASES:
             if name not in LONG:
                 continue
             # the short case's expansion and compression (every bond broken), then
@@ -400,7 +304,7 @@ def extreme(long_steps, log):
             # 2 of the 648 zeta = 10 bonds intact: softened bonds break during the
             # compression, and a 200x slower one never stresses them enough.)
             n1 = n2 = 5000
-            row, s = extreme_case(name, p, n1, n2, 1000, steps3=long_steps - n1 - n2)
+            row, s = sd.extreme_case(name, p, n1, n2, 1000, steps3=long_steps - n1 - n2)
             row["case"] = name + "_long"
             rows.append(row)
             long_series[name] = s
@@ -450,7 +354,7 @@ def main():
     a = ap.parse_args()
     parts = a.only.split(",")
     os.makedirs(RESULTS, exist_ok=True)
-    logf = open(os.path.join(sd.bgtest.BUILD, "stability-bench.log"), "a")
+    logf = open(os.path.join(paths.build(), "stability-bench.log"), "a")
 
     def log(s):
         print(s, flush=True)

@@ -12,11 +12,13 @@ the undamped force in the setup pass (v = 0) and F (1 - g) afterwards while
 it accelerates along F."""
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+import numpy as np
+
+from bondgran import readers
+from bondgran.run import cleanup, run_text, workdir
+from bondgran.testing import TestCase
 
 HEAD = """units lj
 atom_style {style}
@@ -36,10 +38,11 @@ def single_deck(style="sphere", ntypes=1, newton="on", boundary="p p p"):
 
 
 def last_frame(run, name):
-    return bgtest.dump_frames(run, name)[-1]
+    return readers.read_dump(os.path.join(run.cwd, name))[-1]
 
 
-col = bgtest.col
+def col(frame, atom_id, name):
+    return frame.value(atom_id, name)
 
 
 def verlet_const_force(F, m, n, dt, gamma_of_step, v0=0.0):
@@ -59,7 +62,7 @@ def verlet_const_force(F, m, n, dt, gamma_of_step, v0=0.0):
     return x, v
 
 
-Base = bgtest.TestCase
+Base = TestCase
 
 
 # ---------------------------------------------------------------------------
@@ -92,7 +95,7 @@ run {self.N}
         r = self.run_ok(deck)
         self.assertNotIn("damping/cundall d: fix(es)", r.out)
         fr = last_frame(r, "out.dump")
-        self.assertEqual(fr[0], self.N)
+        self.assertEqual(fr.step, self.N)
         m = col(fr, 1, "mass")
         self.assertAlmostEqual(m, 2.0 * math.pi / 6.0, places=12)
         t = self.N * self.DT
@@ -419,7 +422,7 @@ class TestPacking(Base):
         for i in range(1, len(et)):
             self.assertLessEqual(et[i], et[i - 1] + 1e-9 * e0, f"energy rose at sample {i}")
         peak = max(ek)
-        ipeak = ek.index(peak)
+        ipeak = int(np.argmax(ek))
         win = 30  # samples of 10 steps
         env = [max(ek[i:i + win]) for i in range(ipeak, len(ek) - win + 1, win)]
         env = [e for e in env if e > 1e-9 * peak]
@@ -469,8 +472,8 @@ class TestPacking(Base):
                 + FMT.format(id="o"))
         # create_atoms numbers atoms per rank: build the packing once, serially,
         # so that IDs (and the ID-based diameters) are the same in every run
-        d0 = bgtest.workdir("damping-data")
-        self.addCleanup(bgtest.cleanup, d0)
+        d0 = workdir("damping-data")
+        self.addCleanup(cleanup, d0)
         data = os.path.join(d0, "pack.data")
         self.run_ok("units lj\natom_style sphere\nboundary f f f\n" + PACK_BUILD
                     + f"write_data {data}\n")
@@ -483,21 +486,22 @@ class TestPacking(Base):
                     ke_peak = max(r.thermo()["v_ek"])
                 if np_ == 2:
                     self.assertIn("1 by 1 by 2", r.out)
-                runs[(np_, newton)] = {fr[0]: fr for fr in
-                                       bgtest.read_dump(os.path.join(r.cwd, "out.dump"))}
+                runs[(np_, newton)] = {fr.step: fr for fr in
+                                       readers.read_dump(os.path.join(r.cwd, "out.dump"))}
         ref = runs[(1, "on")]
         self.assertEqual(sorted(ref), [0, 500, 1000])
-        cols = ref[500][1]
+        cols = ref[500].columns
         ix = [cols.index(c) for c in ("x", "y", "z")]
         iv = [cols.index(c) for c in ("vx", "vy", "vz", "omegax", "omegay", "omegaz")]
-        mtot = sum(row[cols.index("mass")] for row in ref[0][2].values())
+        mtot = sum(row[cols.index("mass")] for row in ref[0].rows().values())
         vmax = math.sqrt(2.0 * ke_peak / mtot)
         self.assertGreater(vmax, 0.1)
-        disp = max(abs(ref[1000][2][a][k] - ref[0][2][a][k]) for a in ref[0][2] for k in ix)
+        rows0, rows1000 = ref[0].rows(), ref[1000].rows()
+        disp = max(abs(rows1000[a][k] - rows0[a][k]) for a in rows0 for k in ix)
         self.assertGreater(disp, 0.05)
         for key, fr in runs.items():
             for step, xtol, vtol in ((500, 1e-11, 1e-9), (1000, 1e-6 * disp, None)):
-                a_rows, b_rows = ref[step][2], fr[step][2]
+                a_rows, b_rows = ref[step].rows(), fr[step].rows()
                 self.assertEqual(set(a_rows), set(b_rows), key)
                 for aid, row in a_rows.items():
                     for k in ix:
@@ -534,12 +538,12 @@ minimize 0.0 0.0 5 50
                              ("", (2.0, 2.0, 2.0))):
             r = self.run_ok(base.format(damp=damp, fmt=FMT.format(id="o")))
             self.assertIn("Minimization stats", r.out)
-            frames = bgtest.read_dump(os.path.join(r.cwd, "out.dump"))
+            frames = readers.read_dump(os.path.join(r.cwd, "out.dump"))
             self.assertGreaterEqual(len(frames), 2)
             for fr in frames:
                 got = [col(fr, 1, c) for c in ("fx", "fy", "fz")]
                 for a, b in zip(got, expect):
-                    self.assertAlmostEqual(a, b, places=12, msg=f"{damp}: step {fr[0]}")
+                    self.assertAlmostEqual(a, b, places=12, msg=f"{damp}: step {fr.step}")
 
 
 # ---------------------------------------------------------------------------
@@ -553,8 +557,8 @@ pair_coeff * *
 {fixline}
 {post}
 """
-        r = bgtest.run_lmp(deck, np=np)
-        self.addCleanup(bgtest.cleanup, r.cwd)
+        r = run_text(deck, np=np)
+        self.addCleanup(cleanup, r.cwd)
         self.assertEqual(r.rc, 1, f"expected a clean LAMMPS error, rc={r.rc}\n{r.out[-2000:]}"
                          f"\n{r.err[-2000:]}")
         msg = r.error_message()

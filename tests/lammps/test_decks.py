@@ -14,15 +14,14 @@ spheres, a few thousand steps) asserting physics:
 Run with /usr/bin/python3 (ctest does)."""
 import os
 import re
-import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran import paths, readers, triaxial
+from bondgran.run import cleanup, run_text
 
-SRC = bgtest.SOURCE
+SRC = paths.source()
 TRIAX = os.path.join(SRC, "inputs", "triaxial", "in.triaxial")
 SANDBOX = os.path.join(SRC, "inputs", "sandbox", "in.sandbox")
 
@@ -55,12 +54,6 @@ def deck_text(path):
         return f.read()
 
 
-def read_triax(path):
-    d = np.loadtxt(path, comments="#", ndmin=2)
-    cols = ["step", "eps1", "epsv", "s1", "sxx", "syy", "q", "ke", "nt", "ns", "ni"]
-    return {c: d[:, k] for k, c in enumerate(cols)}
-
-
 def elastic_slope(r, emax=0.002):
     sel = r["eps1"] <= emax
     return float(np.polyfit(r["eps1"][sel], r["q"][sel], 1)[0])
@@ -81,16 +74,16 @@ class TriaxialTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.pconf = 15.0
-        cls.res = bgtest.run_lmp(deck_text(TRIAX), np=1, name="triax",
+        cls.res = run_text(deck_text(TRIAX), np=1, name="triax",
                                  variables={"scale": "test", "pconf": cls.pconf, "seed": 4928,
                                             "strain": 0.04, "out": "triax"})
         if cls.res.rc != 0:
             raise AssertionError("in.triaxial failed: " + cls.res.error_message() + cls.res.err[-2000:])
-        cls.r = read_triax(os.path.join(cls.res.cwd, "triax.txt"))
+        cls.r = triaxial.read_run(os.path.join(cls.res.cwd, "triax.txt"))[1]
 
     @classmethod
     def tearDownClass(cls):
-        bgtest.cleanup(cls.res.cwd)
+        cleanup(cls.res.cwd)
 
     def test_time_step_within_safe_fraction(self):
         check_step_fraction(self, self.res.out)
@@ -136,7 +129,7 @@ class SandboxTest(unittest.TestCase):
     def setUpClass(cls):
         cls.vwall = 5.0
         cls.L, cls.W = 60.0, 2.0     # the test scale's box
-        cls.res = bgtest.run_lmp(deck_text(SANDBOX), np=2, name="sandbox",
+        cls.res = run_text(deck_text(SANDBOX), np=2, name="sandbox",
                                  variables={"scale": "test", "vwall": cls.vwall, "out": "sb"})
         if cls.res.rc != 0:
             raise AssertionError("in.sandbox failed: " + cls.res.error_message() + cls.res.err[-2000:])
@@ -145,7 +138,7 @@ class SandboxTest(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        bgtest.cleanup(cls.res.cwd)
+        cleanup(cls.res.cwd)
 
     def test_time_step_within_safe_fraction(self):
         check_step_fraction(self, self.res.out)
@@ -180,12 +173,11 @@ class SandboxTest(unittest.TestCase):
         # (expected overlap ~ weight of the column / wall stiffness ~ 1e-3 m, << 0.05 m)
         dumps = sorted((int(f.split(".")[-1]), f) for f in os.listdir(self.out) if f.startswith("dump."))
         self.assertGreaterEqual(len(dumps), 2)
-        frames = bgtest.read_dump(os.path.join(self.out, dumps[-1][1]))
-        step, cols, rows = frames[-1]
-        a = np.array(list(rows.values()))
-        x, y, z, rad = (a[:, cols.index(c)] for c in ("x", "y", "z", "radius"))
+        frames = readers.read_dump(os.path.join(self.out, dumps[-1][1]))
+        step = frames[-1].step
+        x, y, z, rad = (frames[-1][c] for c in ("x", "y", "z", "radius"))
         xw = d[d[:, 0] == step, 2][0] if (d[:, 0] == step).any() else d[-1, 2]
-        self.assertEqual(len(a), int(d[0, 4]))
+        self.assertEqual(frames[-1].natoms, int(d[0, 4]))
         for lo, name in (((x - rad) - xw, "left wall"), (self.L - (x + rad), "right wall"),
                          (y - rad, "front wall"), (self.W - (y + rad), "back wall"),
                          (z - rad, "floor")):
@@ -217,7 +209,7 @@ class SampleIndependentOfRanks(unittest.TestCase):
     every random choice of the decks is a hash of a lattice site's position."""
 
     def sample(self, deck, np_, scale):
-        run = bgtest.run_lmp(deck_text(deck), np=np_, name="gen%d" % np_,
+        run = run_text(deck_text(deck), np=np_, name="gen%d" % np_,
                              variables={"scale": scale, "genonly": 1,
                                         "out": "gen"})
         try:
@@ -225,7 +217,7 @@ class SampleIndependentOfRanks(unittest.TestCase):
             f = "gen/sample.txt" if deck == SANDBOX else "gen.sample.txt"
             d = np.loadtxt(os.path.join(run.cwd, f), skiprows=9)
         finally:
-            bgtest.cleanup(run.cwd)
+            cleanup(run.cwd)
         # ids are numbered per processor, so compare the sets of spheres
         rows = d[:, 1:5]
         return rows[np.lexsort(rows.T[::-1])]
@@ -252,12 +244,12 @@ class SampleIndependentOfRanks(unittest.TestCase):
 
 class BadVariables(unittest.TestCase):
     def check(self, deck, var, msg):
-        run = bgtest.run_lmp(deck_text(deck), variables=var, name="badvar")
+        run = run_text(deck_text(deck), variables=var, name="badvar")
         try:
             self.assertNotEqual(run.rc, 0)
             self.assertIn(msg, run.out)
         finally:
-            bgtest.cleanup(run.cwd)
+            cleanup(run.cwd)
 
     def test_bad_values(self):
         self.check(TRIAX, {"scale": "huge"}, "ERROR: scale must be full, small or test")
@@ -272,7 +264,7 @@ class BadVariables(unittest.TestCase):
         # spheres at rest: the first it meets goes about v sqrt(m/kw) deep
         # (kw = 3.75e9 N/m, m = 2,500-20,000 kg: 4-12 mm), so the halt must fire
         # at the first check, with an error naming the step and the depth
-        run = bgtest.run_lmp(deck_text(SANDBOX), variables={"scale": "test", "maxpen": 0.001,
+        run = run_text(deck_text(SANDBOX), variables={"scale": "test", "maxpen": 0.001,
                                                             "out": "pen"}, name="maxpen")
         try:
             self.assertNotEqual(run.rc, 0)
@@ -291,7 +283,7 @@ class BadVariables(unittest.TestCase):
             # the bookkeeping written so far is kept
             self.assertTrue(os.path.exists(os.path.join(run.cwd, "pen", "fractures.txt")))
         finally:
-            bgtest.cleanup(run.cwd)
+            cleanup(run.cwd)
 
 
 if __name__ == "__main__":

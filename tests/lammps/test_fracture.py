@@ -1,17 +1,16 @@
 # BONDGRAN: fix bondgran/fracture, events against the analytic packing of
-# test_fracture_decks.py, decomposition/newton independence, restart, kill safety
+# fracture_decks.py, decomposition/newton independence, restart, kill safety
 # SPDX-License-Identifier: GPL-2.0-only
 import math
 import os
 import signal
 import subprocess
-import sys
 import time
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
-import test_fracture_decks as fd  # noqa: E402
+import fracture_decks as fd
+from bondgran import paths, readers
+from bondgran.run import MPI_ENV, cleanup, deck_text, run_text, workdir
 
 FIX = "fix fr all bondgran/fracture {n} events.txt {kw}"
 DUMP_LINKS = ("group links id {ids}\n"
@@ -27,7 +26,7 @@ def link_ids(expect):
 
 
 def run_ok(tc, deck, np=1, name="fracture", **kw):
-    r = bgtest.run_lmp(deck, np=np, name=name, **kw)
+    r = run_text(deck, np=np, name=name, **kw)
     tc.assertEqual(r.rc, 0, f"lmp failed:\n{r.out[-3000:]}\n{r.err[-3000:]}")
     return r
 
@@ -45,6 +44,35 @@ def assert_same_events(tc, rows_a, rows_b, what):
                           f"{what}: column {k} differs: {a} vs {b}")
 
 
+class FractureDeckDesign(unittest.TestCase):
+    """The properties of the scripted packing (fracture_decks.py) that the
+    expectations below rest on."""
+
+    def test_only_neighbours_bond(self):
+        atoms, _ = fd.chain_layout()
+        for a in atoms:
+            for b in atoms:
+                if a[0] >= b[0]:
+                    continue
+                d = math.hypot(a[3] - b[3], a[4] - b[4])
+                bonded = d < 1.01 * (a[2] + b[2])
+                neighbours = abs(a[0] - b[0]) == 1 and a[4] == b[4]
+                self.assertEqual(bonded, neighbours, (a, b))
+
+    def test_ruptures_inside_run_and_both_halves(self):
+        _, expect = fd.chain_layout()
+        steps = [e["step"] for e in expect if e["kind"] == "chain"]
+        self.assertTrue(all(0 < s < 0.9 * fd.STEPS for s in steps))
+        self.assertTrue(any(s < fd.STEPS / 2 for s in steps))
+        self.assertTrue(any(s > fd.STEPS / 2 for s in steps))
+        tanphi = math.tan(math.radians(fd.PHI))
+        for e in (x for x in expect if x["kind"] == "shear"):
+            t = fd.C * e["A"] / (e["ks"] * fd.VS + e["sign"] * e["kn"] * fd.VN * tanphi)
+            self.assertLess(t / fd.DT, fd.STEPS)
+            # the opening pair stays below the tensile limit until it shears
+            self.assertLess(e["kn"] * fd.VN * t, fd.T * e["A"])
+
+
 class FractureEvents(unittest.TestCase):
     """One run of the scripted packing: every expected event, nothing else."""
 
@@ -57,19 +85,19 @@ class FractureEvents(unittest.TestCase):
                  + DUMP_LINKS.format(ids=link_ids(cls.expect))
                  + f"dump pa all custom {fd.STEPS} peratom.txt id f_fr[1] f_fr[2] f_fr[3] f_fr[4]")
         deck = fd.deck(fixes=fixes, extra="thermo 10")
-        cls.r = bgtest.run_lmp(deck, np=1, name="fracture-events")
+        cls.r = run_text(deck, np=1, name="fracture-events")
         cls.cwd = cls.r.cwd
 
     @classmethod
     def tearDownClass(cls):
-        bgtest.cleanup(cls.cwd)
+        cleanup(cls.cwd)
 
     def setUp(self):
         self.assertEqual(self.r.rc, 0, self.r.out[-3000:] + self.r.err[-3000:])
         self.head, self.rows, self.text = events_of(self.cwd)
         self.links = {}
-        for step, cols, rows in bgtest.read_dump(os.path.join(self.cwd, "links.txt")):
-            self.links[step] = {i: v[1:4] for i, v in rows.items()}
+        for fr in readers.read_dump(os.path.join(self.cwd, "links.txt")):
+            self.links[fr.step] = {i: v[1:4] for i, v in fr.rows().items()}
 
     def test_header(self):
         self.assertEqual(self.head[0], "# bondgran/fracture events, fix fr group all, units si")
@@ -190,11 +218,10 @@ class FractureEvents(unittest.TestCase):
         self.assertEqual(sum(th["f_fr[5]"]), ntot)
 
     def test_peratom(self):
-        frames = bgtest.read_dump(os.path.join(self.cwd, "peratom.txt"))
-        self.assertEqual([f[0] for f in frames], [0, fd.STEPS])
-        step0, cols, rows0 = frames[0]
-        step, cols, rows = frames[-1]
-        self.assertEqual(cols, ["id", "f_fr[1]", "f_fr[2]", "f_fr[3]", "f_fr[4]"])
+        frames = readers.read_dump(os.path.join(self.cwd, "peratom.txt"))
+        self.assertEqual([f.step for f in frames], [0, fd.STEPS])
+        rows0, rows = frames[0].rows(), frames[-1].rows()
+        self.assertEqual(frames[-1].columns, ["id", "f_fr[1]", "f_fr[2]", "f_fr[3]", "f_fr[4]"])
         broken_t = {}
         broken_s = {}
         for r in self.rows:
@@ -247,7 +274,7 @@ class FractureDecomposition(unittest.TestCase):
                 base = rows
             else:
                 assert_same_events(self, base, rows, f"np {np} newton {newton}")
-            bgtest.cleanup(r.cwd)
+            cleanup(r.cwd)
 
     def test_peratom_migrates(self):
         # after the run the whole packing is shifted across the processor
@@ -260,14 +287,14 @@ class FractureDecomposition(unittest.TestCase):
                        "dump pb all custom 10 pa2.txt id x f_fr[1] f_fr[2] f_fr[3] f_fr[4]\n"
                        "run 10\n")
         r = run_ok(self, deck, np=2, name="fracture-migrate")
-        before = bgtest.read_dump(os.path.join(r.cwd, "pa1.txt"))[-1][2]
-        after = bgtest.read_dump(os.path.join(r.cwd, "pa2.txt"))[-1][2]
+        before = readers.read_dump(os.path.join(r.cwd, "pa1.txt"))[-1].rows()
+        after = readers.read_dump(os.path.join(r.cwd, "pa2.txt"))[-1].rows()
         crossed = [i for i in before if before[i][1] < 0.0125 <= after[i][1]]
         self.assertTrue(any(before[i][3] + before[i][4] > 0 for i in crossed), crossed)
         self.assertEqual(sorted(before), sorted(after))
         for i in before:
             self.assertEqual(before[i][2:], after[i][2:], f"atom {i}")
-        bgtest.cleanup(r.cwd)
+        cleanup(r.cwd)
 
 
 def fix_ids():
@@ -283,14 +310,14 @@ def fix_ids():
 class FractureRestart(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.ref = bgtest.run_lmp(fd.deck(fixes=FIX.format(n=10, kw="")), np=2,
+        cls.ref = run_text(fd.deck(fixes=FIX.format(n=10, kw="")), np=2,
                                  name="fracture-ref")
         _, cls.ref_rows, _ = events_of(cls.ref.cwd)
         cls.ref_thermo = cls.ref.thermo()
 
     @classmethod
     def tearDownClass(cls):
-        bgtest.cleanup(cls.ref.cwd)
+        cleanup(cls.ref.cwd)
 
     def test_restart_continues_file(self):
         half = fd.STEPS // 2
@@ -316,13 +343,13 @@ class FractureRestart(unittest.TestCase):
             self.assertEqual(th[col][-1], self.ref_thermo[col][-1], col)
         self.assertEqual(th["f_fr[1]"][0], sum(1 for r in self.ref_rows if r[0] <= half))
         # per-atom broken counts came through the restart file
-        frames = bgtest.read_dump(os.path.join(cwd, "pa.txt"))
-        rows0 = frames[0][2]
+        frames = readers.read_dump(os.path.join(cwd, "pa.txt"))
+        rows0 = frames[0].rows()
         before = [r for r in self.ref_rows if r[0] <= half]
         self.assertEqual(sum(v[1] + v[2] for v in rows0.values()), 2 * len(before))
         for r in before:
             self.assertEqual(rows0[r[2]][1 if r[4] == 1 else 2], 1.0)
-        bgtest.cleanup(cwd)
+        cleanup(cwd)
 
     def test_restart_drops_lines_past_restart_step(self):
         # a run that went on past its last restart file (as if killed later):
@@ -341,17 +368,17 @@ class FractureRestart(unittest.TestCase):
         _, rows, text = events_of(cwd)
         assert_same_events(self, self.ref_rows, rows, "truncated and continued")
         self.assertFalse(os.path.exists(os.path.join(cwd, "events.txt.tmp")))
-        bgtest.cleanup(cwd)
+        cleanup(cwd)
 
     def test_killed_run_leaves_complete_lines(self):
         # a long run, SIGKILLed once all ruptures are in the file: the events
         # must already be on disk (flushed) while the process still runs
-        cwd = bgtest.workdir("fracture-kill")
+        cwd = workdir("fracture-kill")
         with open(os.path.join(cwd, "in.deck"), "w") as f:
-            f.write(bgtest.deck_text(fd.deck(fixes=FIX.format(n=10, kw=""), run=2000000)))
+            f.write(deck_text(fd.deck(fixes=FIX.format(n=10, kw=""), run=2000000)))
         env = dict(os.environ)
-        env.update(bgtest.MPIENV)
-        p = subprocess.Popen([bgtest.LMP, "-in", "in.deck", "-echo", "none", "-log", "none",
+        env.update(MPI_ENV)
+        p = subprocess.Popen([paths.lmp(), "-in", "in.deck", "-echo", "none", "-log", "none",
                               "-screen", "none"], cwd=cwd, env=env)
         path = os.path.join(cwd, "events.txt")
         want = len(fd.CHAINS) + len(fd.SHEAR)
@@ -374,7 +401,7 @@ class FractureRestart(unittest.TestCase):
         _, rows, text = events_of(cwd)
         self.assertTrue(text.endswith("\n"))
         assert_same_events(self, self.ref_rows, rows, "killed run")
-        bgtest.cleanup(cwd)
+        cleanup(cwd)
 
 
 class FractureMinimize(unittest.TestCase):
@@ -430,7 +457,7 @@ print "BROKEN $(f_fr[1]) TENSILE $(f_fr[2]) INTACT $(f_fr[4])"
             fn = e[11]
             self.assertLess(abs(fn - t * A), kn * dmax + 1e-9 * t * A, e)
         finally:
-            bgtest.cleanup(r.cwd)
+            cleanup(r.cwd)
 
 
 # the argument errors of fix bondgran/fracture are rows of

@@ -8,7 +8,7 @@ import math
 import os
 import unittest
 
-import bgtest  # noqa: E402
+from bondgran.testing import TestCase
 
 E = 5.0e9
 RATIO = 1.0 / 3.0
@@ -133,8 +133,8 @@ thermo 1
 
 
 def rows_of(table):
-    keys = list(table.keys())
-    return [{k: table[k][i] for k in keys} for i in range(len(table["Step"]))]
+    cols = {k: v.tolist() for k, v in table.items()}
+    return [{k: v[i] for k, v in cols.items()} for i in range(table.nrows)]
 
 
 def branch_of(row):
@@ -142,7 +142,7 @@ def branch_of(row):
     return minimum_image(row, d)
 
 
-class AffineCell(bgtest.TestCase):
+class AffineCell(TestCase):
     """Forces on atom 1 at output row n come from the positions of row n-1 (fix
     deform moves the atoms at the end of each step, after the forces)."""
 

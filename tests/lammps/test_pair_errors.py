@@ -2,12 +2,9 @@
 # BONDGRAN - pair bondgran and bondgran/create on good input (the bad-input cases
 # are in tests/reliability/bad_inputs.tsv).
 # SPDX-License-Identifier: GPL-2.0-only
-import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran.run import cleanup, run_text
 
 BASE = """
 units si
@@ -38,7 +35,7 @@ def deck(style="sphere", comm="comm_modify vel yes", coeff=GOOD_COEFF, pre="", p
 
 class BadInput(unittest.TestCase):
     def expect_error(self, text, *fragments):
-        run = bgtest.run_lmp(text, name="err")
+        run = run_text(text, name="err")
         self.assertNotEqual(run.rc, 0, "expected an error:\n" + run.out[-1500:])
         msg = run.error_message()
         self.assertTrue(msg.startswith("ERROR"), f"no LAMMPS ERROR line:\n{run.out[-1500:]}\n{run.err[-1500:]}")
@@ -47,12 +44,12 @@ class BadInput(unittest.TestCase):
         # a clean error, not a crash (no signal)
         self.assertGreater(run.rc, 0)
         self.assertNotIn("Segmentation", run.out + run.err)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_good_deck_runs(self):
-        run = bgtest.run_lmp(deck(post="bondgran/create all\nfix 1 all nve/sphere\nrun 10"), name="ok")
+        run = run_text(deck(post="bondgran/create all\nfix 1 all nve/sphere\nrun 10"), name="ok")
         self.assertEqual(run.rc, 0, run.out[-1500:])
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     # the bad-input cases (pair_coeff values, ranges and keywords, atom style,
     # comm_modify vel, bondgran/create) are rows of tests/reliability/bad_inputs.tsv,
@@ -81,10 +78,10 @@ pair_coeff 1 1 5e9 0.333 4.5e6 5e6 18 10
 pair_coeff 2 2 5e9 0.333 0 0 18 10
 bondgran/create all gamma 1.01
 """
-        run = bgtest.run_lmp(text, name="nobond")
+        run = run_text(text, name="nobond")
         self.assertEqual(run.rc, 0, run.out[-1500:])
         self.assertIn("1 bonds created", run.out)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
 
 if __name__ == "__main__":

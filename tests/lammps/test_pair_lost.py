@@ -4,11 +4,9 @@
 # logged; without an atom map the loss is reported as a warning.
 # SPDX-License-Identifier: GPL-2.0-only
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran.run import cleanup, run_text
 
 DECK = """
 units si
@@ -43,7 +41,7 @@ class LostBonds(unittest.TestCase):
         deck = DECK.format(mapline="atom_modify map array",
                            fracfix="fix fr all bondgran/fracture 5 frac.txt",
                            thermo="f_fr[1] f_fr[2] f_fr[4]")
-        run = bgtest.run_lmp(deck, name="lost")
+        run = run_text(deck, name="lost")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         self.assertIn("2 bonds created", run.out)
         th = run.thermo()
@@ -56,14 +54,14 @@ class LostBonds(unittest.TestCase):
         step, _, id1, id2, mode = lines[0][:5]
         self.assertEqual((int(step), int(id1), int(id2), int(mode)), (10, 1, 2, 1))
         self.assertNotIn("WARNING: Pair bondgran", run.out)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_without_atom_map_the_loss_is_a_warning(self):
         deck = DECK.format(mapline="", fracfix="", thermo="")
-        run = bgtest.run_lmp(deck, name="lost-nomap")
+        run = run_text(deck, name="lost-nomap")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         self.assertIn("WARNING: Pair bondgran: 1 intact bonds were lost since the last run", run.out)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
 
 UNBREAKABLE = """
@@ -95,20 +93,20 @@ class PracticallyUnbreakable(unittest.TestCase):
     def test_periodic_box_runs_with_a_bounded_cutoff(self):
         # the list reach is capped at an opening of one radius sum: without the
         # cap the ghost cutoff would be ~1572 in a box of 20
-        run = bgtest.run_lmp(UNBREAKABLE.format(extra=""), name="unbreakable", timeout=120)
+        run = run_text(UNBREAKABLE.format(extra=""), name="unbreakable", timeout=120)
         self.assertEqual(run.rc, 0, run.out[-2000:])
         self.assertIn("1 bonds can open by more than their radius sum", run.out)
         import re
         cut = float(re.search(r"ghost atom cutoff = ([0-9.]+)", run.out).group(1))
         self.assertLess(cut, 1.01 + 1.0 + 0.5)    # d0 + radius sum + skin (lj default 0.3)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_stretched_beyond_the_reach_is_an_error(self):
-        run = bgtest.run_lmp(UNBREAKABLE.format(extra="displace_atoms mobile move 3.0 0 0 units box\nrun 10"),
+        run = run_text(UNBREAKABLE.format(extra="displace_atoms mobile move 3.0 0 0 units box\nrun 10"),
                              name="unbreakable-err", timeout=120)
         self.assertNotEqual(run.rc, 0)
         self.assertIn("stretched beyond the neighbour range", run.error_message())
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
 
 if __name__ == "__main__":

@@ -4,11 +4,10 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import os
 import re
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran import readers
+from bondgran.run import cleanup, run_text
 
 # A periodic, jittered simple-cubic packing of 512 spheres with radii spread by a
 # hash of the atom id (independent of the processor decomposition), bonded with
@@ -90,7 +89,7 @@ class Packing(unittest.TestCase):
         for np in (1, 2):
             for newton in ("on", "off"):
                 deck = SETUP.format(newton=newton) + RUN + DUMPF.format(every=60) + "run 60\n"
-                cls.runs[(np, newton)] = bgtest.run_lmp(deck, np=np, name=f"pack-{np}-{newton}")
+                cls.runs[(np, newton)] = run_text(deck, np=np, name=f"pack-{np}-{newton}")
 
     def test_runs_succeed(self):
         for key, run in self.runs.items():
@@ -108,14 +107,14 @@ class Packing(unittest.TestCase):
             self.assertEqual(c, ref, f"bond count for {k}")
 
     def test_forces_agree(self):
-        ref = bgtest.read_dump(os.path.join(self.runs[(1, "on")].cwd, "forces.dump"))
+        ref = readers.read_dump(os.path.join(self.runs[(1, "on")].cwd, "forces.dump"))
         self.assertEqual(len(ref), 2)
         for k, run in self.runs.items():
-            other = bgtest.read_dump(os.path.join(run.cwd, "forces.dump"))
-            for (s1, _, fa), (s2, _, fb) in zip(ref, other):
-                self.assertEqual(s1, s2)
-                self.assertEqual(len(fa), 512)
-                self.assertLess(max_rel_diff(fa, fb), 1e-10, f"{k} step {s1}")
+            other = readers.read_dump(os.path.join(run.cwd, "forces.dump"))
+            for a, b in zip(ref, other):
+                self.assertEqual(a.step, b.step)
+                self.assertEqual(a.natoms, 512)
+                self.assertLess(max_rel_diff(a.rows(), b.rows()), 1e-10, f"{k} step {a.step}")
             th_ref = self.runs[(1, "on")].thermo()
             th = run.thermo()
             for col in ("E_pair", "Press"):
@@ -139,10 +138,10 @@ class Packing(unittest.TestCase):
 class Restart(unittest.TestCase):
     def _compare(self, np):
         full = SETUP.format(newton="on") + RUN + DUMPX.format(every=200) + "run 200\n"
-        a = bgtest.run_lmp(full, np=np, name=f"restart-full-{np}")
+        a = run_text(full, np=np, name=f"restart-full-{np}")
         self.assertEqual(a.rc, 0, a.out[-3000:])
         first = SETUP.format(newton="on") + RUN + "run 100\nwrite_restart state.restart\n"
-        b = bgtest.run_lmp(first, np=np, name=f"restart-a-{np}")
+        b = run_text(first, np=np, name=f"restart-a-{np}")
         self.assertEqual(b.rc, 0, b.out[-3000:])
         second = """
 read_restart state.restart
@@ -150,12 +149,12 @@ comm_modify vel yes
 neighbor 0.02 bin
 neigh_modify every 1 delay 0 check yes
 """ + RUN + DUMPX.format(every=100) + "run 100\n"
-        c = bgtest.run_lmp(second, np=np, cwd=b.cwd)
+        c = run_text(second, np=np, cwd=b.cwd)
         self.assertEqual(c.rc, 0, c.out[-3000:])
-        fa = bgtest.read_dump(os.path.join(a.cwd, "pos.dump"))
-        fc = bgtest.read_dump(os.path.join(b.cwd, "pos.dump"))
-        sa = {s: rows for s, _, rows in fa}
-        sc = {s: rows for s, _, rows in fc}
+        fa = readers.read_dump(os.path.join(a.cwd, "pos.dump"))
+        fc = readers.read_dump(os.path.join(b.cwd, "pos.dump"))
+        sa = {f.step: f.rows() for f in fa}
+        sc = {f.step: f.rows() for f in fc}
         self.assertIn(200, sa)
         self.assertIn(200, sc)
         # positions to 1e-12 (relative to the box size 16), velocities/spins too
@@ -168,8 +167,8 @@ neigh_modify every 1 delay 0 check yes
         self.assertLess(max_rel_diff(sa[200], sc[200]), 1e-10)
         # the run did something: bonds broke before the restart point
         self.assertEqual(b.thermo()["c_maxflag"][-1], 2.0)
-        bgtest.cleanup(a.cwd)
-        bgtest.cleanup(b.cwd)
+        cleanup(a.cwd)
+        cleanup(b.cwd)
 
     def test_restart_serial(self):
         self._compare(1)

@@ -4,11 +4,10 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran import paths
+from bondgran.run import cleanup, run_text, workdir
 
 E = 5.0e9
 RATIO = 1.0 / 3.0
@@ -81,7 +80,7 @@ class TwoParticles(unittest.TestCase):
         d_el = T * A / kn
         nbreak = math.floor(d_el / (v * DT)) + 1   # first step with opening > d_el
         nsteps = nbreak + 200
-        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", nsteps), name="tension")
+        run = run_text(two_particle_deck(d0, R, f"linear {v} 0 0", nsteps), name="tension")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         self.assertIn("1 bonds created", run.out)
         th = run.thermo()
@@ -106,7 +105,7 @@ class TwoParticles(unittest.TestCase):
                 self.assertEqual(th["E_pair"][k], 0.0)
         # the break happens at exactly the analytic step: run to nbreak-1 and nbreak
         for n, bonded in ((nbreak - 1, True), (nbreak, False)):
-            r = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", n, thermo=n),
+            r = run_text(two_particle_deck(d0, R, f"linear {v} 0 0", n, thermo=n),
                                name="tension-step")
             f = r.thermo()["f_fa[1]"][-1]
             if bonded:
@@ -114,20 +113,20 @@ class TwoParticles(unittest.TestCase):
                 self.assertLessEqual(f, T * A * (1 + 1e-12))
             else:
                 self.assertEqual(f, 0.0)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_compression(self):
         R = 0.8
         d0 = 2 * R
         v = -0.3
         kn = kn_of(E, R, E, R)
-        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", 1000), name="compress")
+        run = run_text(two_particle_deck(d0, R, f"linear {v} 0 0", 1000), name="compress")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         th = run.thermo()
         for k, step in enumerate(th["Step"]):
             un = d0 - th["c_xb[1]"][k]
             self.assertLess(abs(-th["f_fa[1]"][k] - kn * un), 1e-9 * max(kn * un, 1.0))
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_shear_force_and_torque(self):
         # b slides along +y at speed v past the fixed a: Fs on a = ks*v*t along +y,
@@ -138,7 +137,7 @@ class TwoParticles(unittest.TestCase):
         n = 2000
         kn = kn_of(E, R, E, R)
         ks = RATIO * kn
-        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear 0 {v} 0", n), name="shear")
+        run = run_text(two_particle_deck(d0, R, f"linear 0 {v} 0", n), name="shear")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         th = run.thermo()
         for k, step in enumerate(th["Step"]):
@@ -153,7 +152,7 @@ class TwoParticles(unittest.TestCase):
             self.assertLess(abs(th["c_tqb[3]"][k] - rb * ks * s), rb * tol + 1e-9)
             # normal force from the tension D - d0 (tiny)
             self.assertLess(abs(th["f_fa[1]"][k] - kn * (D - d0)), 1e-3 * ks * s + 1e-6)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_spin_slip(self):
         # b spins in place about z at angular velocity w: its contact point moves
@@ -166,14 +165,14 @@ class TwoParticles(unittest.TestCase):
         kn = kn_of(E, R, E, R)
         ks = RATIO * kn
         deck = two_particle_deck(d0, R, f"rotate {d0} 0 0 0 0 1 {period}", n)
-        run = bgtest.run_lmp(deck, name="spin")
+        run = run_text(deck, name="spin")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         th = run.thermo()
         rb = d0 * R / (2 * R)
         for k, step in enumerate(th["Step"]):
             expect = -ks * rb * w * step * DT
             self.assertLess(abs(th["f_fa[2]"][k] - expect), 1e-9 * abs(expect) + 1e-9, f"step {step}")
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
     def test_gamma_15_bond_is_kept_and_evaluated(self):
         # bonded at 1.49 (Ra+Rb): far beyond contact; with a tiny skin the list is
@@ -184,7 +183,7 @@ class TwoParticles(unittest.TestCase):
         kn = kn_of(E, R, E, R)
         d_el = T * math.pi * R * R / kn
         nbreak = math.floor(d_el / (v * DT)) + 1
-        run = bgtest.run_lmp(two_particle_deck(d0, R, f"linear {v} 0 0", nbreak + 100,
+        run = run_text(two_particle_deck(d0, R, f"linear {v} 0 0", nbreak + 100,
                                                gamma=1.5, skin=1e-4), name="gamma15")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         self.assertIn("1 bonds created", run.out)
@@ -201,7 +200,7 @@ class TwoParticles(unittest.TestCase):
         # neighbour lists were rebuilt many times meanwhile
         m = [int(x) for x in __import__("re").findall(r"Neighbor list builds = (\d+)", run.out)]
         self.assertGreater(m[-1], 10)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
 
 class CreateAgain(unittest.TestCase):
@@ -221,14 +220,14 @@ run 10
 bondgran/create all
 bondgran/create all gamma 1.2
 """
-        run = bgtest.run_lmp(deck, name="create2")
+        run = run_text(deck, name="create2")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         import re
         counts = [int(c) for c in re.findall(r"bondgran/create: (\d+) bonds created", run.out)]
         totals = [int(c) for c in re.findall(r"; (\d+) intact bonds in all", run.out)]
         self.assertEqual(counts, [1, 1, 0])
         self.assertEqual(totals, [1, 2, 2])
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
 
 class CriticalStep(unittest.TestCase):
@@ -243,7 +242,7 @@ class CriticalStep(unittest.TestCase):
         shear = math.sqrt(1.0 / (RATIO * kn * 7.0 / m))
         expect = min(normal, shear)
         deck = two_particle_deck(2.0, R, "linear 0 0 0", 10)
-        run = bgtest.run_lmp(deck, name="dtcrit")
+        run = run_text(deck, name="dtcrit")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         got = float(re.search(r"min\(sqrt\(m_eff/kn\), sqrt\(m_t/ks\)\) = ([0-9.eE+-]+)",
                               run.out).group(1))
@@ -255,23 +254,23 @@ class CriticalStep(unittest.TestCase):
         self.assertNotIn("WARNING: Pair bondgran: timestep", run.out)
         # above the warning fraction (0.5) but below the estimate: a warning
         big = deck.replace(f"timestep {DT}", f"timestep {0.7 * expect}")
-        run2 = bgtest.run_lmp(big, name="dtcrit-warn")
+        run2 = run_text(big, name="dtcrit-warn")
         self.assertEqual(run2.rc, 0, run2.out[-2000:])
         self.assertIn("WARNING: Pair bondgran: timestep", run2.out)
         # at 0.45 of it (the decks' range): no warning
         ok = deck.replace(f"timestep {DT}", f"timestep {0.45 * expect}")
-        run4 = bgtest.run_lmp(ok, name="dtcrit-ok")
+        run4 = run_text(ok, name="dtcrit-ok")
         self.assertEqual(run4.rc, 0, run4.out[-2000:])
         self.assertNotIn("WARNING: Pair bondgran: timestep", run4.out)
-        bgtest.cleanup(run4.cwd)
+        cleanup(run4.cwd)
         # beyond the estimate: refused with a clear error
         over = deck.replace(f"timestep {DT}", f"timestep {1.5 * expect}")
-        run3 = bgtest.run_lmp(over, name="dtcrit-err")
+        run3 = run_text(over, name="dtcrit-err")
         self.assertNotEqual(run3.rc, 0)
         self.assertIn("exceeds the critical time step estimate", run3.error_message())
-        bgtest.cleanup(run.cwd)
-        bgtest.cleanup(run2.cwd)
-        bgtest.cleanup(run3.cwd)
+        cleanup(run.cwd)
+        cleanup(run2.cwd)
+        cleanup(run3.cwd)
 
 
 class ThreeParticles(unittest.TestCase):
@@ -318,7 +317,7 @@ thermo_modify format float %.17g
 thermo 50
 run {nsteps}
 """
-        run = bgtest.run_lmp(deck, name="three")
+        run = run_text(deck, name="three")
         self.assertEqual(run.rc, 0, run.out[-2000:])
         self.assertIn("2 bonds created", run.out)
         th = run.thermo()
@@ -333,21 +332,20 @@ run {nsteps}
                 self.assertLess(abs(th["E_pair"][k] - eng), 1e-7 * max(eng, 1e-6))
             else:
                 self.assertEqual(th["c_fa"][k], 0.0)
-        bgtest.cleanup(run.cwd)
+        cleanup(run.cwd)
 
 
-@unittest.skipIf(bgtest.PLUGIN, "Python hook: Debian's lammps module, not the plugin host")
+@unittest.skipIf(paths.plugin(), "Python hook: Debian's lammps module, not the plugin host")
 class PythonHook(unittest.TestCase):
     def test_register_and_run_same_numbers(self):
         from lammps import lammps
-        sys.path.insert(0, os.path.join(bgtest.SOURCE, "python"))
         import bondgran
         R = 1.0
         d0 = 2.01
         v = 0.5
         n = 1500
         deck = two_particle_deck(d0, R, f"linear {v} 0 0", n)
-        d = bgtest.workdir("pyhook")
+        d = workdir("pyhook")
         path = os.path.join(d, "in.deck")
         with open(path, "w") as f:
             f.write(deck)
@@ -366,10 +364,10 @@ class PythonHook(unittest.TestCase):
         kn = kn_of(E, R, E, R)
         self.assertLess(abs(fx - kn * v * n * DT), 1e-9 * kn * v * n * DT)
         # the launcher gives the same number
-        run = bgtest.run_lmp(deck, name="pyhook-cmp")
+        run = run_text(deck, name="pyhook-cmp")
         self.assertEqual(run.thermo()["f_fa[1]"][-1], fx)
-        bgtest.cleanup(d)
-        bgtest.cleanup(run.cwd)
+        cleanup(d)
+        cleanup(run.cwd)
 
 
 if __name__ == "__main__":

@@ -4,14 +4,12 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran import paths
 
-SETUP = os.path.join(bgtest.SOURCE, "scripts", "setup.sh")
+SETUP = paths.source("scripts", "setup.sh")
 
 
 def run_setup(src=None):

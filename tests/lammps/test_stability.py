@@ -9,16 +9,10 @@
 # every bond under extreme parameters with consistent fracture counters.
 # SPDX-License-Identifier: GPL-2.0-only
 import math
-import os
-import sys
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "bench", "stability"))
-import bgtest  # noqa: E402
-import stability_decks as sd  # noqa: E402
-import run_stability as rs  # noqa: E402
+from bondgran import stability as sd
+from bondgran.run import cleanup, run_text
 
 N = 6                    # 6^3 spheres, periodic
 RATIO = 0.333333333      # ks / kn of the decks
@@ -68,7 +62,7 @@ class Energy(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         for r in cls.res.values():
-            bgtest.cleanup(r.run.cwd)
+            cleanup(r.run.cwd)
 
     def test_block(self):
         # every lattice neighbour bonded (spacing 2.06 +- jitter < 1.1 x 1.96), no
@@ -130,7 +124,7 @@ class Energy(unittest.TestCase):
 
 class Shadow(unittest.TestCase):
     """The shadow energy H~ = E - dt^2/8 sum_i (|F_i|^2/m_i + |T_i|^2/I_i) (see
-    stability_decks.py) every step at the triaxial deck's fraction 0.3, at the
+    bondgran.stability) every step at the triaxial deck's fraction 0.3, at the
     benchmark's velocity spread v0 = 0.01 and at 10 x that."""
 
     FRAC = 0.3
@@ -149,7 +143,7 @@ class Shadow(unittest.TestCase):
                 ok=ok, out=r.out[-3000:], broken=(r.col("f_fr[1]") or [-1])[-1],
                 E=max(abs(x - e0) for x in r.avg["E"]) / e0 if ok else float("nan"),
                 H=max(abs(x - e0) for x in r.avg["H"]) / e0 if ok else float("nan"))
-            bgtest.cleanup(r.run.cwd)
+            cleanup(r.run.cwd)
 
     def test_runs(self):
         for v0, d in self.dev.items():
@@ -192,7 +186,7 @@ class Sweep(unittest.TestCase):
     def _run(self, f, steps, np=1):
         r = sd.run_case(f, steps, np=np, est=self.est, name=f"stab-s{f}", nthermo=100,
                         fracture=1)
-        bgtest.cleanup(r.run.cwd)
+        cleanup(r.run.cwd)
         return r
 
     def test_stable_below_the_guaranteed_limit(self):
@@ -224,9 +218,9 @@ class Detection(unittest.TestCase):
     coordinates at re-neighbouring, and lost atoms at thermo output)."""
 
     def test_injections(self):
-        for name, inj in rs.DETECT.items():
+        for name, inj in sd.DETECT.items():
             for np in (1, 2):
-                r = bgtest.run_lmp(rs.detect_deck(inj), np=np, name=f"stab-d-{name}")
+                r = run_text(sd.detect_deck(inj), np=np, name=f"stab-d-{name}")
                 msg = r.error_message()
                 self.assertNotEqual(r.rc, 0, f"{name} np {np}:\n{r.out[-2000:]}")
                 self.assertRegex(msg, r"(Pair bondgran: (atoms \d+ and \d+ coincide or have "
@@ -237,7 +231,7 @@ class Detection(unittest.TestCase):
                 bad = [s for k, s in enumerate(th.col("Step")) if s > 20 and not all(
                     math.isfinite(th.cols[c][k]) for c in th.cols)]
                 self.assertEqual(bad, [], f"{name} np {np}: non-finite thermo rows")
-                bgtest.cleanup(r.cwd)
+                cleanup(r.cwd)
 
 
 class Extreme(unittest.TestCase):
@@ -248,8 +242,8 @@ class Extreme(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.rows = {}
-        for name, p in rs.CASES:
-            cls.rows[name] = rs.extreme_case(name, p, 5000, 5000, 50)[0]
+        for name, p in sd.CASES:
+            cls.rows[name] = sd.extreme_case(name, p, 5000, 5000, 50)[0]
 
     def test_cases(self):
         for name, row in self.rows.items():
@@ -258,7 +252,7 @@ class Extreme(unittest.TestCase):
 
     def test_two_ranks(self):
         for name in ("zeta10", "worst_mix"):
-            row = rs.extreme_case(name, dict(rs.CASES)[name], 5000, 5000, 50, np=2)[0]
+            row = sd.extreme_case(name, dict(sd.CASES)[name], 5000, 5000, 50, np=2)[0]
             self.assertTrue(row["passed"], f"{name} np 2: {row['failures']}")
 
     def test_scale_invariance_in_E(self):

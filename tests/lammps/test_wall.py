@@ -15,11 +15,11 @@ linearly in time (the Hookean contact is linear; there is no chaotic
 amplification without sphere-sphere contacts)."""
 import math
 import os
-import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran import readers
+from bondgran.run import cleanup, run_text
+from bondgran.testing import TestCase
 
 HEAD = """units si
 atom_style sphere
@@ -43,9 +43,15 @@ def mass(R):
     return 4.0 / 3.0 * math.pi * R ** 3 * RHO
 
 
-frames = bgtest.dump_frames
-col = bgtest.col
-Base = bgtest.TestCase
+def frames(run, name):
+    return readers.read_dump(os.path.join(run.cwd, name))
+
+
+def col(frame, atom_id, name):
+    return frame.value(atom_id, name)
+
+
+Base = TestCase
 
 DT = 1.0e-4
 R1 = 0.5    # the single sphere's radius
@@ -141,7 +147,7 @@ run 40000
         fr = frames(r, "out.dump")
         a = MU * G
         dv = col(fr[-1], 1, "vx") - col(fr[1], 1, "vx")
-        nsteps = fr[-1][0] - fr[1][0]
+        nsteps = fr[-1].step - fr[1].step
         self.assertLess(abs(dv / (a * nsteps * DT) - 1.0), 1e-9)
 
     def test_rolling(self):
@@ -170,10 +176,10 @@ run 6000
         for fr in frames(r, "out.dump"):
             vx, wy = col(fr, 1, "vx"), col(fr, 1, "omegay")
             L = m * R * vx + inertia * wy
-            self.assertLess(abs(L / (m * R * v0) - 1.0), 1e-11, f"step {fr[0]}")
-            if fr[0] * DT > 1.5 * t_slide:
+            self.assertLess(abs(L / (m * R * v0) - 1.0), 1e-11, f"step {fr.step}")
+            if fr.step * DT > 1.5 * t_slide:
                 late += 1
-                self.assertLess(abs(vx - 5.0 / 7.0 * v0), 1.1 * amp, f"step {fr[0]}")
+                self.assertLess(abs(vx - 5.0 / 7.0 * v0), 1.1 * amp, f"step {fr.step}")
         self.assertGreater(late, 20)
 
 
@@ -236,11 +242,12 @@ fix left all wall/gran/region hooke/history {KN} {KT} 1e-300 0.0 {MU} 1 region l
 
 def max_diff(fa, fb, names):
     worst = 0.0
-    for (sa, ca, ra), (sb, cb, rb) in zip(fa, fb):
-        assert sa == sb and set(ra) == set(rb)
+    for a, b in zip(fa, fb):
+        ra, rb = a.rows(), b.rows()
+        assert a.step == b.step and set(ra) == set(rb)
         for i in ra:
             for nm in names:
-                worst = max(worst, abs(ra[i][ca.index(nm)] - rb[i][cb.index(nm)]))
+                worst = max(worst, abs(ra[i][a.columns.index(nm)] - rb[i][b.columns.index(nm)]))
     return worst
 
 
@@ -319,9 +326,9 @@ dump o all custom 500 out.dump id x y z vx vy vz omegax omegay omegaz
 run 1500
 """
             b = self.run_ok(b_deck, np=np)
-            fa = [f for f in frames(a, "out.dump") if f[0] >= 3000]
+            fa = [f for f in frames(a, "out.dump") if f.step >= 3000]
             fa = fa[-1:]
-            fb = [f for f in frames(b, "out.dump") if f[0] == 3000]
+            fb = [f for f in frames(b, "out.dump") if f.step == 3000]
             self.assertEqual(len(fa), 1)
             self.assertEqual(len(fb), 1)
             self.assertEqual(max_diff(fa, fb, ("x", "y", "z", "vx", "vy", "vz", "omegax",
@@ -332,8 +339,8 @@ run 1500
             fewer = b_deck.replace(f"zlo 0.0 {KN} {KT} {MU}", f"zlo 0.0 {KN} {KT} 0.0")
             other = fewer.replace(f"ylo 0.0 {KN} {KT} 0.0", f"ylo 0.0 {KN} {KT} {MU}")
             for bad, have in ((fewer, "xlo xhi"), (other, "xlo xhi ylo")):
-                r = bgtest.run_lmp(bad, np=np)
-                self.addCleanup(bgtest.cleanup, r.cwd)
+                r = run_text(bad, np=np)
+                self.addCleanup(cleanup, r.cwd)
                 self.assertNotEqual(r.rc, 0)
                 self.assertIn(f"the restart file's frictional faces are 'xlo xhi zlo', this fix "
                               f"has '{have}'", r.out + r.err)
@@ -345,8 +352,8 @@ class TestErrors(Base):
         deck = HEAD.format(newton="on").replace("boundary f f f", f"boundary {boundary}")
         deck = deck.replace("atom_style sphere", f"atom_style {style}")
         deck += "create_atoms 1 single 10 2 5 units box\n" + pre + "\n" + fixline + "\nrun 1\n"
-        r = bgtest.run_lmp(deck, np=np)
-        self.addCleanup(bgtest.cleanup, r.cwd)
+        r = run_text(deck, np=np)
+        self.addCleanup(cleanup, r.cwd)
         self.assertNotEqual(r.rc, 0, r.out[-2000:])
         self.assertIn(message, r.out + r.err)
         self.assertIn("ERROR", r.out + r.err)

@@ -8,11 +8,7 @@ import shutil
 import sys
 import unittest
 
-import bgtest
-
-sys.path.insert(0, os.path.join(bgtest.SOURCE, "bench", "yade", "triaxial"))
-import triaxcmp as tc  # noqa: E402
-import run_triax  # noqa: E402
+from bondgran import paths, yade
 
 PCONF = 5.0
 SEED = 4928
@@ -33,13 +29,13 @@ PLATEAU = 0.95
 class YadeTriaxial(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        work = os.path.join(bgtest.BUILD, "tests-work", "yade-triax")
+        work = paths.build("work", "yade-triax")
         shutil.rmtree(work, ignore_errors=True)
-        cls.info = run_triax.run_one(work, "test", SEED, PCONF, EMAX)
+        cls.info = yade.run_one(work, "test", SEED, PCONF, EMAX)
         d = os.path.join(work, f"test-p{PCONF:g}-s{SEED}")
         cls.dir = d
-        cls.rows = {"lammps": tc.lammps_series(d), "yade": tc.yade_series(d)}
-        cls.m = {c: tc.macro(cls.rows[c]) for c in cls.rows}
+        cls.rows = {"lammps": yade.lammps_series(d), "yade": yade.yade_series(d)}
+        cls.m = {c: yade.macro(cls.rows[c]) for c in cls.rows}
         for c in ("lammps", "yade"):
             print(c, {k: round(v, 4) if isinstance(v, float) else v for k, v in cls.m[c].items()})
 
@@ -70,7 +66,7 @@ class YadeTriaxial(unittest.TestCase):
 
     def check(self, key):
         a, b = self.m["lammps"][key], self.m["yade"][key]
-        d = tc.rel(a, b)
+        d = yade.rel(a, b)
         self.assertLessEqual(abs(d), TOL[key],
                              f"{key}: LAMMPS {a:.4g} YADE {b:.4g} ({100 * d:+.1f}%, "
                              f"tolerance {100 * TOL[key]:.0f}%)")
@@ -114,7 +110,7 @@ class YadeTriaxial(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    if not tc.have_yade():
+    if not yade.have_yade():
         print("yade not installed: skipped")
         sys.exit(77)
     unittest.main()

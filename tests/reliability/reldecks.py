@@ -11,13 +11,9 @@ Bond rupture opening t pi R / E = 2.8e-3 m per bond, six bonds in series:
 the first ruptures after about 6 x 2.8e-3 / VZ = 0.085 s = 420 steps of DT
 (earlier, ~350, at the top where the damped block lags behind the pulled
 layer); the block is torn apart within STEPS."""
-import os
 import re
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "lammps"))
-import bgtest  # noqa: E402,F401
+from bondgran import readers
 
 E, RATIO, T, C, PHIB, PHIR = 5e9, 1.0 / 3.0, 4.5e6, 5e6, 18.0, 10.0
 DT = 2.0e-4            # 0.22 of the block's critical estimate (9.2e-4 s)
@@ -113,18 +109,14 @@ def deck(newton="on", runs=(STEPS,), restart=None, append=False, tail="", dumpfi
 
 def dump_text(path):
     """{step: the frame's atom lines (text, sorted by id)} (a later frame of a step wins)."""
-    return {step: atoms for step, _, atoms in bgtest.dump_frame_lines(path)}
+    return {step: atoms for step, _, atoms in readers.dump_frames_text(path)}
 
 
 def event_lines(path):
-    """The event lines of a fracture log (no comments), as text."""
+    """The event lines of a fracture log (no comments), as text (for bit-for-bit
+    comparisons; bondgran.readers.read_fracture_log reads them into numbers)."""
     with open(path) as f:
         return [ln.rstrip("\n") for ln in f if ln.strip() and not ln.startswith("#")]
-
-
-def parse_event(line):
-    p = line.split()
-    return [int(p[0]), float(p[1]), int(p[2]), int(p[3]), int(p[4])] + [float(x) for x in p[5:]]
 
 
 RE_ERROR = re.compile(r"^ERROR.*$", re.M)

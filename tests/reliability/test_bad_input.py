@@ -6,8 +6,7 @@
 import os
 import unittest
 
-import reldecks  # noqa: E402,F401
-from reldecks import bgtest  # noqa: E402
+from bondgran.run import cleanup, run_text
 
 TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bad_inputs.tsv")
 
@@ -73,7 +72,7 @@ class BadInputTable(unittest.TestCase):
                 text = head(kind) + deck + "\n"
                 if not any(ln.split()[:1] in (["run"], ["minimize"]) for ln in deck.splitlines()):
                     text += "run 0\n"
-                r = bgtest.run_lmp(text, name="bad-" + cid)
+                r = run_text(text, name="bad-" + cid)
                 out = r.out + r.err
                 msg = r.error_message()
                 self.assertEqual(r.rc, 1, f"{cid}: exit status {r.rc} (want a LAMMPS error, "
@@ -82,7 +81,7 @@ class BadInputTable(unittest.TestCase):
                 self.assertIn(expected, msg, f"{cid}")
                 self.assertNotIn("Segmentation", out)
                 self.assertNotIn("Signal:", out)
-                bgtest.cleanup(r.cwd)
+                cleanup(r.cwd)
 
 
 if __name__ == "__main__":

@@ -8,8 +8,8 @@ import subprocess
 import textwrap
 import unittest
 
-import reldecks  # noqa: E402,F401
-from reldecks import bgtest  # noqa: E402
+from bondgran import paths
+from bondgran.run import cleanup, run_text, workdir
 
 # two bonded spheres pulled apart by a constant force F on one of them, the
 # other held: the bond (kn = E R for equal spheres of radius R) stretches to
@@ -74,22 +74,22 @@ class Clear(unittest.TestCase):
         deck = ("variable E index " + " ".join(str(e) for e, f in SWEEP) + "\n"
                 "variable F index " + " ".join(str(f) for e, f in SWEEP) + "\n"
                 "label loop\n" + CASE + "next E\nnext F\njump SELF loop\n")
-        r = bgtest.run_lmp(deck, name="clear-lmp")
+        r = run_text(deck, name="clear-lmp")
         self.assertEqual(r.rc, 0, r.out[-3000:])
         self.assertNotIn("Unrecognized", r.out)
         self.assertEqual(r.out.count("BONDGRAN styles registered again after clear"), len(SWEEP))
         self.check_cases(r.out)
-        bgtest.cleanup(r.cwd)
+        cleanup(r.cwd)
 
     def python(self, code, name):
-        cwd = bgtest.workdir(name)
+        cwd = workdir(name)
         env = dict(os.environ)
-        env["PYTHONPATH"] = os.path.join(bgtest.SOURCE, "python") + os.pathsep + env.get(
+        env["PYTHONPATH"] = paths.source("python") + os.pathsep + env.get(
             "PYTHONPATH", "")
-        env["BONDGRAN_LIBRARY"] = os.path.join(bgtest.BUILD, "libbondgran.so")
+        env["BONDGRAN_LIBRARY"] = paths.build("libbondgran.so")
         p = subprocess.run(["/usr/bin/python3", "-c", textwrap.dedent(code)], cwd=cwd, env=env,
                            capture_output=True, text=True, timeout=300)
-        self.addCleanup(bgtest.cleanup, cwd)
+        self.addCleanup(cleanup, cwd)
         return p
 
     def test_sweep_python(self):
@@ -126,9 +126,9 @@ class Clear(unittest.TestCase):
 class Register(unittest.TestCase):
     def run_py(self, code):
         env = dict(os.environ)
-        env["PYTHONPATH"] = os.path.join(bgtest.SOURCE, "python") + os.pathsep + env.get(
+        env["PYTHONPATH"] = paths.source("python") + os.pathsep + env.get(
             "PYTHONPATH", "")
-        env["BONDGRAN_LIBRARY"] = os.path.join(bgtest.BUILD, "libbondgran.so")
+        env["BONDGRAN_LIBRARY"] = paths.build("libbondgran.so")
         return subprocess.run(["/usr/bin/python3", "-c", textwrap.dedent(code)], env=env,
                               capture_output=True, text=True, timeout=120)
 
@@ -181,8 +181,8 @@ PAIR = "pair_style bondgran\npair_coeff * * 5e9 0.333 4.5e6 5e6 18 10\nbondgran/
 
 class Conventions(unittest.TestCase):
     def error_of(self, deck, name):
-        r = bgtest.run_lmp(deck, name=name)
-        self.addCleanup(bgtest.cleanup, r.cwd)
+        r = run_text(deck, name=name)
+        self.addCleanup(cleanup, r.cwd)
         self.assertGreater(r.rc, 0, r.out[-2000:])
         return r.error_message()
 
@@ -197,15 +197,15 @@ class Conventions(unittest.TestCase):
         self.assertIn("does not support run_style respa", msg)
 
     def test_fix_nve_warned(self):
-        r = bgtest.run_lmp(BASE + PAIR + "fix 1 all nve\ntimestep 1e-5\nrun 1\nrun 1\n",
+        r = run_text(BASE + PAIR + "fix 1 all nve\ntimestep 1e-5\nrun 1\nrun 1\n",
                            name="conv-nve")
-        self.addCleanup(bgtest.cleanup, r.cwd)
+        self.addCleanup(cleanup, r.cwd)
         self.assertEqual(r.rc, 0, r.out[-2000:])
         self.assertEqual(r.out.count("WARNING: Pair bondgran: fix 1 (nve) integrates the "
                                      "translation only"), 1)      # once, not every run
-        r2 = bgtest.run_lmp(BASE + PAIR + "fix 1 all nve/sphere\ntimestep 1e-5\nrun 1\n",
+        r2 = run_text(BASE + PAIR + "fix 1 all nve/sphere\ntimestep 1e-5\nrun 1\n",
                             name="conv-nvesphere")
-        self.addCleanup(bgtest.cleanup, r2.cwd)
+        self.addCleanup(cleanup, r2.cwd)
         self.assertEqual(r2.rc, 0)
         self.assertNotIn("integrates the translation only", r2.out)
 
@@ -214,10 +214,10 @@ class Conventions(unittest.TestCase):
                             "fix b all bondgran/fracture 10 ./ev.txt\n", "conv-twofix")
         self.assertIn("file ./ev.txt is already written by fix a", msg)
         # two files, or the same fix redefined: fine
-        r = bgtest.run_lmp(BASE + PAIR + "fix a all bondgran/fracture 10 ev.txt\n"
+        r = run_text(BASE + PAIR + "fix a all bondgran/fracture 10 ev.txt\n"
                            "fix b all bondgran/fracture 10 ev2.txt\n"
                            "fix a all bondgran/fracture 20 ev.txt\nrun 0\n", name="conv-twofix-ok")
-        self.addCleanup(bgtest.cleanup, r.cwd)
+        self.addCleanup(cleanup, r.cwd)
         self.assertEqual(r.rc, 0, r.out[-2000:])
 
 

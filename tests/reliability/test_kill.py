@@ -18,8 +18,9 @@ import subprocess
 import time
 import unittest
 
-import reldecks as rd  # noqa: E402
-from reldecks import bgtest  # noqa: E402
+import reldecks as rd
+from bondgran import paths
+from bondgran.run import MPI_ENV, cleanup, deck_text, run_text, workdir
 
 NFRAC = 50             # write interval of the fracture fix in the kill test
 NRST = 300             # restart file interval
@@ -29,13 +30,13 @@ class PartialLine(unittest.TestCase):
     def test_append_after_partial_line(self):
         """A log whose last line is cut mid-way (no newline) gets the next
         run's header on a line of its own: the partial line is removed."""
-        cwd = bgtest.workdir("kill-partial")
+        cwd = workdir("kill-partial")
         path = os.path.join(cwd, "events.txt")
         good = "12 0.0024 3 4 1 0 0 0 1 0 0 1.0 0.0 2.0 0.5\n"
         partial = "13 0.0026 5 6 1 0.1"
         with open(path, "w") as f:
             f.write("# old header\n" + good + partial)
-        r = bgtest.run_lmp(rd.deck(runs=(rd.NFRAC,), append=True), cwd=cwd)
+        r = run_text(rd.deck(runs=(rd.NFRAC,), append=True), cwd=cwd)
         self.assertEqual(r.rc, 0, r.out[-2000:])
         self.assertIn(f"removed an incomplete last line ({len(partial)} bytes) from events.txt",
                       r.out)
@@ -47,20 +48,20 @@ class PartialLine(unittest.TestCase):
             self.assertNotIn(partial, ln)
             if not ln.startswith("#"):
                 self.assertEqual(len(ln.split()), 15, ln)
-        bgtest.cleanup(cwd)
+        cleanup(cwd)
 
     def test_append_to_complete_file_untouched(self):
-        cwd = bgtest.workdir("kill-complete")
+        cwd = workdir("kill-complete")
         path = os.path.join(cwd, "events.txt")
         text = "# old header\n12 0.0024 3 4 1 0 0 0 1 0 0 1.0 0.0 2.0 0.5\n"
         with open(path, "w") as f:
             f.write(text)
-        r = bgtest.run_lmp(rd.deck(runs=(rd.NFRAC,), append=True), cwd=cwd)
+        r = run_text(rd.deck(runs=(rd.NFRAC,), append=True), cwd=cwd)
         self.assertEqual(r.rc, 0, r.out[-2000:])
         self.assertNotIn("incomplete last line", r.out)
         with open(path) as f:
             self.assertTrue(f.read().startswith(text))
-        bgtest.cleanup(cwd)
+        cleanup(cwd)
 
 
 def parse_lines(path):
@@ -76,31 +77,31 @@ class Kill(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         # the uninterrupted run: the same deck, same 2 ranks
-        cls.ref = bgtest.run_lmp(rd.deck(nfrac=NFRAC, runs=(rd.STEPS,)), np=2, name="kill-ref")
+        cls.ref = run_text(rd.deck(nfrac=NFRAC, runs=(rd.STEPS,)), np=2, name="kill-ref")
         cls.ref_events = rd.event_lines(os.path.join(cls.ref.cwd, "events.txt"))
 
     @classmethod
     def tearDownClass(cls):
-        bgtest.cleanup(cls.ref.cwd)
+        cleanup(cls.ref.cwd)
 
     def killed_run(self):
         """A 2-rank run far longer than the reference, killed with SIGKILL once
         its screen shows a step past two restart files; returns its work dir
         and the last step the screen showed."""
-        cwd = bgtest.workdir("kill-run")
+        cwd = workdir("kill-run")
         # thermo every NFRAC steps (flushed) tells how far the run got; restart
         # files every NRST steps; the run is 20x the reference's length, so on a
         # loaded machine it is still running when the kill comes
         deck = rd.deck(nfrac=NFRAC, nthermo=NFRAC, runs=(20 * rd.STEPS,),
                        extra=f"restart {NRST} rst.*\n")
         with open(os.path.join(cwd, "in.deck"), "w") as f:
-            f.write(bgtest.deck_text(deck))
+            f.write(deck_text(deck))
         env = dict(os.environ)
-        env.update(bgtest.MPIENV)
+        env.update(MPI_ENV)
         log = os.path.join(cwd, "screen.txt")
         with open(log, "w") as out:
             p = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", "--allow-run-as-root",
-                                  bgtest.LMP, "-in", "in.deck", "-echo", "none", "-log", "none"],
+                                  paths.lmp(), "-in", "in.deck", "-echo", "none", "-log", "none"],
                                  cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
                                  start_new_session=True)
         target = 2 * NRST + NFRAC      # past two restart files and into a cascade
@@ -131,7 +132,7 @@ class Kill(unittest.TestCase):
             cwd, reached = self.killed_run()
             if reached < rd.STEPS:
                 break
-            bgtest.cleanup(cwd)
+            cleanup(cwd)
         self.assertLess(reached, rd.STEPS)
         lines, partial = parse_lines(os.path.join(cwd, "events.txt"))
         n = len(lines)
@@ -155,7 +156,7 @@ class Kill(unittest.TestCase):
         # continue from the last restart file the run wrote
         rst = max(int(n.split(".")[1]) for n in os.listdir(cwd) if n.startswith("rst."))
         self.assertGreaterEqual(rst, NRST)
-        r2 = bgtest.run_lmp(rd.deck(nfrac=NFRAC, restart=f"rst.{rst}", append=True,
+        r2 = run_text(rd.deck(nfrac=NFRAC, restart=f"rst.{rst}", append=True,
                                     runs=(rd.STEPS - rst,), dumpfile="pos2.dump"),
                             np=2, cwd=cwd)
         self.assertEqual(r2.rc, 0, r2.out[-2000:])
@@ -173,7 +174,7 @@ class Kill(unittest.TestCase):
         self.assertEqual(len(keys), len(set(keys)), "a bond ruptured twice in the log")
         th = r2.thermo()
         self.assertEqual(th["f_fr[1]"][-1], len(lines2))
-        bgtest.cleanup(cwd)
+        cleanup(cwd)
 
 
 if __name__ == "__main__":

@@ -7,8 +7,9 @@ import math
 import os
 import unittest
 
-import reldecks as rd  # noqa: E402
-from reldecks import bgtest  # noqa: E402
+import reldecks as rd
+from bondgran import readers
+from bondgran.run import cleanup, run_text
 
 SPLIT = 400            # inside the first rupture cascade (ruptures before and after)
 assert SPLIT % rd.NEIGH_EVERY == 0
@@ -16,7 +17,7 @@ CONFIGS = ((1, "on"), (1, "off"), (2, "on"), (2, "off"))
 
 
 def run_ok(tc, deck, np, name, cwd=None):
-    r = bgtest.run_lmp(deck, np=np, name=name, cwd=cwd)
+    r = run_text(deck, np=np, name=name, cwd=cwd)
     tc.assertEqual(r.rc, 0, f"LAMMPS failed:\n{r.out[-3000:]}\n{r.err[-2000:]}")
     return r
 
@@ -32,13 +33,13 @@ class RestartExact(unittest.TestCase):
     def setUpClass(cls):
         cls.ref = {}
         for np, newton in CONFIGS:
-            cls.ref[np, newton] = bgtest.run_lmp(rd.deck(newton=newton), np=np,
+            cls.ref[np, newton] = run_text(rd.deck(newton=newton), np=np,
                                                  name=f"rx-ref{np}{newton}")
 
     @classmethod
     def tearDownClass(cls):
         for r in cls.ref.values():
-            bgtest.cleanup(r.cwd)
+            cleanup(r.cwd)
 
     def reference(self, np, newton):
         r = self.ref[np, newton]
@@ -72,7 +73,7 @@ class RestartExact(unittest.TestCase):
                 self.assert_same(f"run {SPLIT}; run {rd.STEPS - SPLIT} (np {np}, newton {newton})",
                                  frames0, events0, rd.dump_text(os.path.join(r.cwd, "pos.dump")),
                                  rd.event_lines(os.path.join(r.cwd, "events.txt")))
-                bgtest.cleanup(r.cwd)
+                cleanup(r.cwd)
 
     def restarted(self, np, newton, columns=None):
         """run SPLIT, write_restart; read_restart in a new process, run the rest."""
@@ -109,8 +110,8 @@ class RestartExact(unittest.TestCase):
                 self.assertEqual(len(got), rd.MID_IDS[1] - rd.MID_IDS[0] + 1)
                 self.assertEqual(got, want, f"setup forces after read_restart (np {np}, newton "
                                  f"{newton})")
-                bgtest.cleanup(ref.cwd)
-                bgtest.cleanup(r1.cwd)
+                cleanup(ref.cwd)
+                cleanup(r1.cwd)
 
     def test_write_read_restart(self):
         """write_restart at SPLIT, read_restart in a new process and the rest of
@@ -124,7 +125,7 @@ class RestartExact(unittest.TestCase):
                 self.assert_same(f"write_restart/read_restart at {SPLIT} (np {np}, newton "
                                  f"{newton})", frames0, events0, frames,
                                  rd.event_lines(os.path.join(r1.cwd, "events.txt")))
-                bgtest.cleanup(r1.cwd)
+                cleanup(r1.cwd)
 
     def test_rank_and_newton_statistics(self):
         """Across rank counts the runs are the same up to round-off (a different
@@ -140,7 +141,9 @@ class RestartExact(unittest.TestCase):
         runs = {}
         for key in CONFIGS:
             frames, events = self.reference(*key)
-            runs[key] = [rd.parse_event(e) for e in events]
+            t = readers.read_fracture_log(os.path.join(self.ref[key].cwd, "events.txt"))
+            runs[key] = list(zip(*(t[c].tolist() for c in readers.FRACTURE_COLUMNS)))
+            self.assertEqual(len(runs[key]), len(events))
             th = self.ref[key].thermo()
             self.assertEqual(th["f_fr[1]"][-1], len(events))
             self.assertEqual(th["f_fr[1]"][-1] + th["f_fr[4]"][-1], th["f_fr[4]"][0])
@@ -182,8 +185,8 @@ class RestartDefaultSettings(unittest.TestCase):
                         for x, y in zip(va[1:], vb[1:]):
                             self.assertLessEqual(abs(x - y), 1e-12 * max(1.0, abs(x)),
                                                  f"step {s}: {la} vs {lb}")
-                bgtest.cleanup(a.cwd)
-                bgtest.cleanup(b.cwd)
+                cleanup(a.cwd)
+                cleanup(b.cwd)
 
 
 if __name__ == "__main__":

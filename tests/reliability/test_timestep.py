@@ -4,17 +4,12 @@
 # validated range.
 # SPDX-License-Identifier: GPL-2.0-only
 import math
-import os
 import re
-import sys
 import unittest
 
-import reldecks  # noqa: E402,F401
-from reldecks import bgtest  # noqa: E402
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "bench", "stability"))
-import stability_decks as sd  # noqa: E402
+from bondgran import paths
+from bondgran import stability as sd
+from bondgran.run import cleanup, run_text
 
 SAFE = 0.6      # DT_SAFE_FRACTION of pair_bondgran.cpp
 RE_MODES = re.compile(r"critical time step estimate min\(sqrt\(m_eff/kn\), sqrt\(m_t/ks\)\) = "
@@ -24,11 +19,11 @@ RE_MODES = re.compile(r"critical time step estimate min\(sqrt\(m_eff/kn\), sqrt\
 
 def block_modes(ratio):
     """(estimate, normal, shear) the style prints for the stability block."""
-    r = bgtest.run_lmp(sd.deck(1e-6, 0, ratio=ratio), name="ts-est")
+    r = run_text(sd.deck(1e-6, 0, ratio=ratio), name="ts-est")
     m = RE_MODES.findall(r.out)
     if r.rc != 0 or not m:
         raise AssertionError(f"setup pass (ratio {ratio}) rc {r.rc}:\n{r.out[-1500:]}\n{r.err[-1500:]}")
-    bgtest.cleanup(r.cwd)
+    cleanup(r.cwd)
     return tuple(float(x) for x in (m[-1][0], m[-1][2], m[-1][3]))
 
 
@@ -51,13 +46,13 @@ class Estimate(unittest.TestCase):
     def test_ratio_range(self):
         base = sd.deck(1e-6, 0)
         for bad in ("30", "1.5", "-0.1"):
-            r = bgtest.run_lmp(base.replace("pair_coeff * * 5000000000.0 0.333333333",
+            r = run_text(base.replace("pair_coeff * * 5000000000.0 0.333333333",
                                             f"pair_coeff * * 5000000000.0 {bad}"), name="ts-ratio")
             self.assertNotEqual(r.rc, 0, bad)
             msg = r.error_message()
             self.assertIn("ratio (ks/kn) must be >= 0 and <= 1", msg)
             self.assertIn(f"got {bad}", msg)
-            bgtest.cleanup(r.cwd)
+            cleanup(r.cwd)
 
     def test_stiff_shear_refused(self):
         """ratio 1 at 0.75 of the old (normal-mode) estimate: the old style
@@ -65,12 +60,12 @@ class Estimate(unittest.TestCase):
         (measured: 1.46 x the shear-rotation estimate, energy x 6e4); now it
         is refused, naming the shear-rotation mode."""
         est, normal, shear = block_modes(1.0)
-        r = bgtest.run_lmp(sd.deck(0.75 * normal, 1000, ratio=1.0), name="ts-stiff")
+        r = run_text(sd.deck(0.75 * normal, 1000, ratio=1.0), name="ts-stiff")
         self.assertNotEqual(r.rc, 0, "accepted:\n" + r.out[-2000:])
         msg = r.error_message()
         self.assertIn("exceeds the critical time step estimate", msg)
         self.assertIn("shear-rotation mode", msg)
-        bgtest.cleanup(r.cwd)
+        cleanup(r.cwd)
 
     def test_safe_fraction_stable(self):
         """At the safe fraction of the new estimate the undamped elastic block
@@ -87,15 +82,15 @@ class Estimate(unittest.TestCase):
             e = res.etot
             self.assertTrue(all(math.isfinite(v) for v in e))
             self.assertLessEqual(max(abs(v - e[0]) for v in e) / e[0], bound, ratio)
-            bgtest.cleanup(res.run.cwd)
+            cleanup(res.run.cwd)
 
     def test_warning_above_safe_fraction(self):
         est, normal, shear = block_modes(1.0 / 3.0)
-        r = bgtest.run_lmp(sd.deck(0.8 * est, 10), name="ts-warn")
+        r = run_text(sd.deck(0.8 * est, 10), name="ts-warn")
         self.assertEqual(r.rc, 0, r.out[-2000:])
         self.assertIn(f"WARNING: Pair bondgran: timestep", r.out)
         self.assertIn(f"exceeds {SAFE} x the critical estimate", r.out)
-        bgtest.cleanup(r.cwd)
+        cleanup(r.cwd)
 
     def test_committed_decks_fraction(self):
         """The decks set dt = dtfrac sqrt(2/3 pi rho Rmin^2 / E) (two touching
@@ -104,7 +99,7 @@ class Estimate(unittest.TestCase):
         run at 0.5 sqrt(3.5/3) = 0.54 and 0.32 of the new estimate: below SAFE
         (no new warning)."""
         for deck, frac in (("inputs/sandbox/in.sandbox", 0.5), ("inputs/triaxial/in.triaxial", 0.3)):
-            with open(os.path.join(bgtest.SOURCE, deck)) as f:
+            with open(paths.source(deck)) as f:
                 text = f.read()
             self.assertRegex(text, r"variable dtfrac\s+index %s\b" % frac)
             self.assertRegex(text, r"variable ratio\s+equal 1.0/3.0")

@@ -15,11 +15,10 @@ import csv
 import datetime
 import json
 import os
-import platform
 import statistics
 import sys
 
-import triaxcmp as tc
+from bondgran import bench, paths, yade
 
 
 def load_runs(work):
@@ -30,15 +29,15 @@ def load_runs(work):
             continue
         info = json.load(open(p))
         info["dir"] = os.path.join(work, d)
-        info["rows"] = {"lammps": tc.lammps_series(info["dir"]), "yade": tc.yade_series(info["dir"])}
-        info["macro"] = {c: tc.macro(r) for c, r in info["rows"].items()}
-        tc.add_breaks_at_yade_peak(info["macro"], info["rows"])
+        info["rows"] = {"lammps": yade.lammps_series(info["dir"]), "yade": yade.yade_series(info["dir"])}
+        info["macro"] = {c: yade.macro(r) for c, r in info["rows"].items()}
+        yade.add_breaks_at_yade_peak(info["macro"], info["rows"])
         runs.append(info)
     return runs
 
 
 def fmt(key, v):
-    if key in tc.BREAK_KEYS:
+    if key in yade.BREAK_KEYS:
         return "%d" % v
     return {"E": "%.3f", "qpk": "%.2f", "epk": "%.3f", "nu": "%.3f"}[key] % v
 
@@ -48,18 +47,6 @@ def spread(xs):
     m = statistics.mean(xs)
     sd = statistics.stdev(xs) if len(xs) > 1 else 0.0
     return ((max(xs) - min(xs)) / m, sd / m) if m else (0.0, 0.0)
-
-
-def machine():
-    cpu = "?"
-    try:
-        for ln in open("/proc/cpuinfo"):
-            if ln.startswith("model name"):
-                cpu = ln.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{platform.system()} {platform.release()}, {cpu}, {os.cpu_count()} cores"
 
 
 def figure(runs, main, path):
@@ -100,13 +87,13 @@ def figure(runs, main, path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--work", default=tc.default_work())
+    ap.add_argument("--work", default=yade.default_work())
     ap.add_argument("--main", default="full", help="the scale of the main comparison")
     ap.add_argument("--tol", type=float, default=0.05)
     ap.add_argument("--tol-epk", type=float, default=None, help="tolerance of eps1 at peak")
     ap.add_argument("--tol-breaks", type=float, default=None, help="tolerance of break counts")
     ap.add_argument("--label", default="")
-    ap.add_argument("--out", default=os.path.join(tc.ROOT, "bench", "results", "yade_triaxial"))
+    ap.add_argument("--out", default=paths.source("bench", "results", "yade_triaxial"))
     ap.add_argument("--command", default="", help="the command line to quote in the report")
     ap.add_argument("--check", action="store_true")
     a = ap.parse_args()
@@ -115,18 +102,18 @@ def main():
         sys.exit("no runs in " + a.work)
     # by pressure, the main scale first
     runs.sort(key=lambda r: (r["pconf"], r["scale"] != a.main, r["seed"]))
-    tol = {k: a.tol for k, _, _ in tc.QUANTITIES}
+    tol = {k: a.tol for k, _, _ in yade.QUANTITIES}
     if a.tol_epk is not None:
         tol["epk"] = a.tol_epk
     if a.tol_breaks is not None:
-        for k in tc.BREAK_KEYS:
+        for k in yade.BREAK_KEYS:
             tol[k] = a.tol_breaks
 
     rows, fails = [], []
     for r in runs:
         m = r["macro"]
-        for k, label, unit in tc.QUANTITIES:
-            d = tc.rel(m["lammps"][k], m["yade"][k])
+        for k, label, unit in yade.QUANTITIES:
+            d = yade.rel(m["lammps"][k], m["yade"][k])
             ok = abs(d) <= tol[k]
             rows.append({"scale": r["scale"], "atoms": r["atoms"], "pconf": r["pconf"],
                          "seed": r["seed"], "quantity": k, "unit": unit,
@@ -162,9 +149,9 @@ def main():
     commits = sorted({r["commit"] for r in runs})
     L = [f"# Same-state triaxial comparison with YADE JCFpm{' — ' + a.label if a.label else ''}", ""]
     L.append(f"Written by `bench/yade/triaxial/compare_triax.py` on {datetime.date.today()}, "
-             f"{machine()}; runs by `bench/yade/triaxial/run_triax.py` at source commit(s) "
+             f"{bench.machine()}; runs by `bench/yade/triaxial/run_triax.py` at source commit(s) "
              f"{', '.join(commits)} (src/, the pair style, as of "
-             f"{', '.join(sorted({tc.src_commit(c) for c in commits}))}); YADE {runs[0].get('yade_version', '?')} (1 thread), LAMMPS "
+             f"{', '.join(sorted({yade.src_commit(c) for c in commits}))}); YADE {runs[0].get('yade_version', '?')} (1 thread), LAMMPS "
              f"`lmp_bondgran` (1 MPI rank). {a.command}")
     L.append("")
     L.append("One periodic bonded sample written by `inputs/triaxial/in.triaxial -var state` right "
@@ -193,8 +180,8 @@ def main():
         L.append("")
         L.append("| quantity | LAMMPS bondgran | YADE JCFpm | difference | within tolerance |")
         L.append("| --- | --- | --- | --- | --- |")
-        for k, label, unit in tc.QUANTITIES:
-            d = tc.rel(m["lammps"][k], m["yade"][k])
+        for k, label, unit in yade.QUANTITIES:
+            d = yade.rel(m["lammps"][k], m["yade"][k])
             u = "" if unit == "-" else f" ({unit})"
             L.append(f"| {label}{u} | {fmt(k, m['lammps'][k])} | {fmt(k, m['yade'][k])} | "
                      f"{100 * d:+.1f}% | {'yes' if abs(d) <= tol[k] else '**no**'} |")
@@ -214,20 +201,20 @@ def main():
         L.append("| scale | sigma_3 (MPa) | seeds | quantity | LAMMPS mean | spread | YADE mean | spread | difference (range) |")
         L.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
         for (sc, p), rs in sorted(multi.items()):
-            for k, label, unit in tc.QUANTITIES:
+            for k, label, unit in yade.QUANTITIES:
                 vl = [r["macro"]["lammps"][k] for r in rs]
                 vy = [r["macro"]["yade"][k] for r in rs]
                 sl, sy = spread(vl), spread(vy)
-                ds = [tc.rel(x, y) for x, y in zip(vl, vy)]
+                ds = [yade.rel(x, y) for x, y in zip(vl, vy)]
                 L.append(f"| {sc} | {p:g} | {','.join(str(r['seed']) for r in rs)} | {label} | "
-                         f"{fmt(k, statistics.mean(vl)) if k not in tc.BREAK_KEYS else '%.0f' % statistics.mean(vl)} | "
+                         f"{fmt(k, statistics.mean(vl)) if k not in yade.BREAK_KEYS else '%.0f' % statistics.mean(vl)} | "
                          f"{100 * sl[0]:.1f}% ({100 * sl[1]:.1f}%) | "
-                         f"{fmt(k, statistics.mean(vy)) if k not in tc.BREAK_KEYS else '%.0f' % statistics.mean(vy)} | "
+                         f"{fmt(k, statistics.mean(vy)) if k not in yade.BREAK_KEYS else '%.0f' % statistics.mean(vy)} | "
                          f"{100 * sy[0]:.1f}% ({100 * sy[1]:.1f}%) | "
                          f"{100 * min(ds):+.1f}% to {100 * max(ds):+.1f}% |")
         L.append("")
         wide = sorted({f"{label} ({sc}, {p:g} MPa)" for (sc, p), rs in multi.items()
-                       for k, label, _ in tc.QUANTITIES for c in ("lammps", "yade")
+                       for k, label, _ in yade.QUANTITIES for c in ("lammps", "yade")
                        if spread([r["macro"][c][k] for r in rs])[0] > tol[k]})
         if wide:
             L.append("Quantities whose seed-to-seed spread (max - min) in one code exceeds their "
@@ -238,12 +225,12 @@ def main():
     L.append("")
     L.append("Per run, each quantity within its tolerance (yes) or not (no: the difference).")
     L.append("")
-    L.append("| run | bonds equal | " + " | ".join(k for k, _, _ in tc.QUANTITIES) + " |")
-    L.append("| --- | --- | " + " | ".join("---" for _ in tc.QUANTITIES) + " |")
+    L.append("| run | bonds equal | " + " | ".join(k for k, _, _ in yade.QUANTITIES) + " |")
+    L.append("| --- | --- | " + " | ".join("---" for _ in yade.QUANTITIES) + " |")
     for r in runs:
         cells = []
-        for k, _, _ in tc.QUANTITIES:
-            d = tc.rel(r["macro"]["lammps"][k], r["macro"]["yade"][k])
+        for k, _, _ in yade.QUANTITIES:
+            d = yade.rel(r["macro"]["lammps"][k], r["macro"]["yade"][k])
             cells.append("yes" if abs(d) <= tol[k] else f"no ({100 * d:+.0f}%)")
         L.append(f"| {r['scale']} {r['pconf']:g} MPa seed {r['seed']} | "
                  f"{'yes' if r['bonds_lammps'] == r['bonds_yade'] else 'no'} | " + " | ".join(cells) + " |")

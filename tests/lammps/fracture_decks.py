@@ -1,4 +1,5 @@
-# BONDGRAN: decks and analytic expectations for the fix bondgran/fracture tests
+# BONDGRAN: the deck library of the fix bondgran/fracture tests (test_fracture.py):
+# decks and their analytic expectations
 # SPDX-License-Identifier: GPL-2.0-only
 """A scripted packing whose ruptures are known in advance.
 
@@ -16,8 +17,12 @@ history is exactly scripted): atom b slides past atom a along y at VS while
 closing (compressive pair) or opening (tensile pair) at VN along x.  The bond
 breaks in shear on the Mohr-Coulomb line fs = c A + Fn tan(phi_b), Fn signed
 (compression positive).
+The properties of this design that the expectations rest on are checked by
+test_fracture.py (FractureDeckDesign).
 """
 import math
+
+from bondgran import readers
 
 E = 5e9
 RATIO = 0.333
@@ -145,51 +150,10 @@ def restart_head():
 
 
 def read_events(path):
-    """(header lines, list of event rows); a row is (step, time, id1, id2, mode, floats...)."""
-    head, rows = [], []
+    """(header lines, event rows, text) of a fracture log; a row is the tuple
+    (step, time, id1, id2, mode, x, y, z, nx, ny, nz, fn, fs, d0, energy)."""
+    t = readers.read_fracture_log(path)
     with open(path) as f:
         text = f.read()
-    for line in text.splitlines():
-        if line.startswith("#"):
-            head.append(line)
-            continue
-        if not line.strip():
-            continue
-        p = line.split()
-        assert len(p) == 15, f"bad line {line!r}"
-        rows.append((int(p[0]), float(p[1]), int(p[2]), int(p[3]), int(p[4]))
-                    + tuple(float(x) for x in p[5:]))
-    return head, rows, text
-
-
-# ---------------------------------------------------------------------------
-# The expectations of test_fracture.py rest on these properties of the design.
-if __name__ == "__main__":
-    import unittest
-
-    class DeckDesign(unittest.TestCase):
-        def test_only_neighbours_bond(self):
-            atoms, _ = chain_layout()
-            for a in atoms:
-                for b in atoms:
-                    if a[0] >= b[0]:
-                        continue
-                    d = math.hypot(a[3] - b[3], a[4] - b[4])
-                    bonded = d < 1.01 * (a[2] + b[2])
-                    neighbours = abs(a[0] - b[0]) == 1 and a[4] == b[4]
-                    self.assertEqual(bonded, neighbours, (a, b))
-
-        def test_ruptures_inside_run_and_both_halves(self):
-            _, expect = chain_layout()
-            steps = [e["step"] for e in expect if e["kind"] == "chain"]
-            self.assertTrue(all(0 < s < 0.9 * STEPS for s in steps))
-            self.assertTrue(any(s < STEPS / 2 for s in steps))
-            self.assertTrue(any(s > STEPS / 2 for s in steps))
-            tanphi = math.tan(math.radians(PHI))
-            for e in (x for x in expect if x["kind"] == "shear"):
-                t = C * e["A"] / (e["ks"] * VS + e["sign"] * e["kn"] * VN * tanphi)
-                self.assertLess(t / DT, STEPS)
-                # the opening pair stays below the tensile limit until it shears
-                self.assertLess(e["kn"] * VN * t, T * e["A"])
-
-    unittest.main(verbosity=2)
+    rows = list(zip(*(t[c].tolist() for c in readers.FRACTURE_COLUMNS)))
+    return t.header, rows, text

@@ -1,7 +1,15 @@
-# BONDGRAN same-state triaxial comparison with YADE JCFpm: the reusable part
-# (runners of the three codes' steps, readers, the macro quantities), imported by
-# run_triax.py, compare_triax.py and the ctest test. See bench/yade/README.md.
+# BONDGRAN - bonded-granular rock mechanics for LAMMPS
 # SPDX-License-Identifier: GPL-2.0-only
+"""YADE (Debian's yade, the study's own code) beside LAMMPS: the executable, and
+the same-state triaxial comparison with JCFpm of bench/yade/triaxial (runners of
+its three steps, readers of its records, the macro quantities), used by
+run_triax.py, compare_triax.py and tests/lammps/test_yade_triaxial.py. See
+bench/yade/README.md.
+
+    run_one(work, "test", seed, pconf, emax)   # state, LAMMPS run, YADE run
+    rows = lammps_series(d), yade_series(d)    # the loading records
+    m = macro(rows)                            # E, peak q, eps1 at peak, nu, breaks
+"""
 import json
 import math
 import os
@@ -11,15 +19,20 @@ import subprocess
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
-DECK = os.path.join(ROOT, "inputs", "triaxial", "in.triaxial")
-SAME_STATE = os.path.join(HERE, "same_state.lmp")
-SCENE = os.path.join(HERE, "jcfpm_triax.py")
-BUILD = os.path.abspath(os.environ.get("BONDGRAN_BUILD") or os.path.join(ROOT, "build"))
-LMP = os.environ.get("BONDGRAN_LMP") or os.path.join(BUILD, "lmp_bondgran")
-YADE = os.environ.get("YADE") or shutil.which("yade") or "yade"
-NICE = ["nice", "-n", os.environ.get("BONDGRAN_NICE", "5")]
+from . import bench, paths, readers, run
+from .readers import read_vars
+
+# the deck, the LAMMPS loading of the bonded state and YADE's scene
+DECK = paths.source("inputs", "triaxial", "in.triaxial")
+SAME_STATE = paths.source("bench", "yade", "triaxial", "same_state.lmp")
+SCENE = paths.source("bench", "yade", "triaxial", "jcfpm_triax.py")
+NICE = int(os.environ.get("BONDGRAN_NICE", "5"))
+
+
+def executable():
+    """YADE: $YADE, else yade on the PATH, else "yade"."""
+    return os.environ.get("YADE") or shutil.which("yade") or "yade"
+
 
 # the quantities compared, (key, label, unit)
 QUANTITIES = [("E", "E secant 10-50% of peak", "GPa"),
@@ -58,50 +71,41 @@ def add_breaks_at_yade_peak(m, rows):
 
 
 def have_yade():
-    return shutil.which(YADE) is not None or os.path.exists(YADE)
+    y = executable()
+    return shutil.which(y) is not None or os.path.exists(y)
 
 
 def source_commit():
-    try:
-        c = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
-                           capture_output=True, text=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", "src"],
-                               capture_output=True, text=True).stdout.strip()
-        return c + ("+dirty-src" if dirty else "")
-    except OSError:
-        return "?"
+    """The short HEAD commit, with "+dirty-src" when src/ has changes."""
+    c, dirty = bench.source_commit()
+    return (c or "?") + ("+dirty-src" if dirty else "")
 
 
 def default_work():
     """build/yade-triax/src-<last commit of src/>[-dirty]: runs of another pair style
     (a fix in src/) go to a fresh directory; a run whose run.json exists is kept."""
     c = src_commit("HEAD")
-    try:
-        dirty = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", "src"],
-                               capture_output=True, text=True).stdout.strip()
-    except OSError:
-        dirty = ""
-    return os.path.join(BUILD, "yade-triax", "src-" + c + ("-dirty" if dirty else ""))
+    dirty = bench.source_commit()[1]
+    return paths.build("yade-triax", "src-" + c + ("-dirty" if dirty else ""))
 
 
 def src_commit(commit):
     """The last commit that changed src/ (the pair style) up to `commit`."""
     c = commit.split("+")[0]
     try:
-        return subprocess.run(["git", "-C", ROOT, "log", "-1", "--format=%h", c, "--", "src"],
+        return subprocess.run(["git", "-C", paths.source(), "log", "-1", "--format=%h", c, "--",
+                               "src"],
                               capture_output=True, text=True).stdout.strip() or "?"
     except OSError:
         return "?"
 
 
-def _run(cmd, cwd, what, env=None):
-    t0 = time.time()
-    p = subprocess.run(NICE + cmd, cwd=cwd, capture_output=True, text=True, env=env)
-    wall = time.time() - t0
-    if p.returncode != 0:
-        sys.exit(f"{what} failed ({p.returncode}): {' '.join(cmd)}\n"
-                 f"{p.stdout[-3000:]}\n{p.stderr[-3000:]}")
-    return p.stdout, wall
+def _check(res, what):
+    """Stop the script (as the comparison's drivers expect) unless res succeeded."""
+    if res.rc != 0:
+        sys.exit(f"{what} failed ({res.rc}): {' '.join(res.cmd)}\n"
+                 f"{res.out[-3000:]}\n{res.err[-3000:]}")
+    return res
 
 
 def make_state(work, scale, seed, pconf):
@@ -110,81 +114,39 @@ def make_state(work, scale, seed, pconf):
     if os.path.exists(os.path.join(work, "state.vars")):
         return 0.0
     os.makedirs(work, exist_ok=True)
-    _, wall = _run([LMP, "-echo", "none", "-screen", "none", "-log", "deck.log", "-in", DECK,
-                    "-var", "pconf", str(pconf), "-var", "scale", scale, "-var", "seed", str(seed),
-                    "-var", "state", "state", "-var", "stateonly", "1", "-var", "out", "deck"],
-                   work, "in.triaxial (state)")
-    return wall
-
-
-def read_vars(path, raw=False):
-    """PREFIX.vars of in.triaxial: one line of 'key value' pairs (numbers as floats,
-    or, raw=True, every value as the text the deck printed)."""
-    w = open(path).read().split()
-    out = {}
-    for k, v in zip(w[0::2], w[1::2]):
-        if raw:
-            out[k] = v
-            continue
-        try:
-            out[k] = float(v)
-        except ValueError:
-            out[k] = v
-    return out
+    r = run.run(DECK, cwd=work, log="deck.log", screen=False, nice=NICE,
+                variables=dict(pconf=pconf, scale=scale, seed=seed, state="state", stateonly=1,
+                               out="deck"))
+    return _check(r, "in.triaxial (state)").wall
 
 
 def run_lammps(work, emax):
     """same_state.lmp on work/state.data: work/lammps.txt, lammps.iso.txt, lammps.log."""
+    var = dict(state="state.data", emax=emax, out="lammps")
     par = read_vars(os.path.join(work, "state.vars"), raw=True)
-    args = []
     for k, v in par.items():
         if k not in ("scale", "seed", "natoms"):
-            args += ["-var", k, v]     # the deck's own text of each value
-    _, wall = _run([LMP, "-echo", "none", "-screen", "none", "-log", "lammps.log", "-in",
-                    SAME_STATE, "-var", "state", "state.data", "-var", "emax", str(emax),
-                    "-var", "out", "lammps"] + args, work, "LAMMPS same-state run")
-    log = open(os.path.join(work, "lammps.log")).read()
-    m = re.search(r"bondgran/create: (\d+) bonds created", log)
+            var[k] = v     # the deck's own text of each value
+    r = _check(run.run(SAME_STATE, cwd=work, log="lammps.log", screen=False, nice=NICE,
+                       variables=var), "LAMMPS same-state run")
+    m = re.search(r"bondgran/create: (\d+) bonds created", r.log)
     iso = read_vars(os.path.join(work, "lammps.iso.txt"))
-    return {"wall": wall, "bonds_created": int(m.group(1)), "niso": int(iso["niso"]), "iso": iso}
-
-
-def read_data(path):
-    """Box and atoms of a write_data file of atom_style sphere: {id: [type, diameter,
-    density, x, y, z, vx, vy, vz, wx, wy, wz]} (zero velocities if none)."""
-    box, atoms, sect = {}, {}, None
-    with open(path) as f:
-        f.readline()
-        for ln in f:
-            w = ln.split("#")[0].split()
-            if not w:
-                continue
-            if len(w) == 4 and w[2].endswith("lo") and w[3].endswith("hi"):
-                box[w[2][0]] = (float(w[0]), float(w[1]))
-                continue
-            if w[0] in ("Atoms", "Velocities", "Masses", "Pair", "Bonds"):
-                sect = w[0]
-                continue
-            if sect == "Atoms":
-                atoms[int(w[0])] = [float(v) for v in w[1:7]] + [0.0] * 6
-            elif sect == "Velocities":
-                atoms[int(w[0])][6:12] = [float(v) for v in w[1:7]]
-    return box, atoms
+    return {"wall": r.wall, "bonds_created": int(m.group(1)), "niso": int(iso["niso"]),
+            "iso": iso}
 
 
 def write_spheres(data, out):
     """The YADE sphere file of a data file: cell, then id x y z radius density v w."""
-    box, atoms = read_data(data)
-    lo = [box[c][0] for c in "xyz"]
-    L = [box[c][1] - box[c][0] for c in "xyz"]
+    d = readers.read_data(data)
+    lo = [d.box[c][0] for c in "xyz"]
+    L = [d.box[c][1] - d.box[c][0] for c in "xyz"]
     with open(out, "w") as f:
         f.write("# cell %.17g %.17g %.17g\n" % tuple(L))
-        for i in sorted(atoms):
-            a = atoms[i]
-            x = [(a[3 + k] - lo[k]) % L[k] for k in range(3)]
+        for a, v in zip(d.atoms.tolist(), d.velocities.tolist()):
+            x = [(a[4 + k] - lo[k]) % L[k] for k in range(3)]
             f.write("%d %.17g %.17g %.17g %.17g %.17g %s\n" % (
-                i, x[0], x[1], x[2], 0.5 * a[1], a[2], " ".join("%.17g" % v for v in a[6:12])))
-    return len(atoms)
+                int(a[0]), x[0], x[1], x[2], 0.5 * a[2], a[3], " ".join("%.17g" % w for w in v[1:])))
+    return len(d.atoms)
 
 
 def run_yade(work, niso, emax, postpk=0.85, pastpk=0.005):
@@ -195,8 +157,12 @@ def run_yade(work, niso, emax, postpk=0.85, pastpk=0.005):
     write_spheres(os.path.join(work, "state.data"), os.path.join(work, "state.spheres"))
     env = dict(os.environ, OMP_NUM_THREADS="1")
     env.pop("DISPLAY", None)
-    out, wall = _run([YADE, "-n", "-x", "-j1", SCENE, "state.spheres", "yade.params.json", "yade"],
-                     work, "YADE same-state run", env)
+    cmd = ["nice", "-n", str(NICE), executable(), "-n", "-x", "-j1", SCENE, "state.spheres",
+           "yade.params.json", "yade"]
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=work, capture_output=True, text=True, env=env)
+    wall = time.time() - t0
+    _check(run.Result(p.returncode, p.stdout, p.stderr, work, cmd=cmd), "YADE same-state run")
     res = json.load(open(os.path.join(work, "yade.json")))
     res["wall"] = wall
     return res
@@ -275,3 +241,32 @@ def macro(rows):
 def rel(a, b):
     """Relative difference of LAMMPS (a) to YADE (b)."""
     return (a - b) / b if b else (0.0 if a == b else math.inf)
+
+
+def run_one(work, scale, seed, pconf, emax, only_lammps=False):
+    """One comparison run in WORK/<scale>-p<pconf>-s<seed>/: the bonded state of
+    in.triaxial, its loading in LAMMPS (same_state.lmp) and in YADE (jcfpm_triax.py);
+    the wall times and bond counts in run.json there. A run whose run.json exists
+    is kept. Returns that record."""
+    d = os.path.join(work, f"{scale}-p{pconf:g}-s{seed}")
+    done = os.path.join(d, "run.json")
+    if os.path.exists(done):
+        return json.load(open(done))
+    os.makedirs(d, exist_ok=True)
+    info = {"scale": scale, "seed": seed, "pconf": pconf, "emax": emax,
+            "commit": source_commit()}
+    info["wall_state"] = make_state(d, scale, seed, pconf)
+    print(f"{d}: state {info['wall_state']:.0f} s", flush=True)
+    res = run_lammps(d, emax)
+    info.update(wall_lammps=res["wall"], bonds_lammps=res["bonds_created"], niso=res["niso"])
+    print(f"{d}: LAMMPS {res['wall']:.0f} s, {res['bonds_created']} bonds, re-load {res['niso']} steps",
+          flush=True)
+    if only_lammps:
+        return info
+    y = run_yade(d, res["niso"], emax)
+    info.update(wall_yade=y["wall"], bonds_yade=y["bonds_created"], atoms=y["atoms"],
+                yade_intact_check=[y["intact_end_counted"], y["intact_end_formula"]],
+                yade_version=y["yade_version"])
+    print(f"{d}: YADE {y['wall']:.0f} s, {y['bonds_created']} bonds", flush=True)
+    json.dump(info, open(done, "w"), indent=1)
+    return info

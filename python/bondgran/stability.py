@@ -1,9 +1,12 @@
-# BONDGRAN numerical stability stress tests: deck builder and output checks,
-# shared by bench/stability/run_stability.py (long runs, tables, plots) and
-# tests/lammps/test_stability.py (short versions in ctest).
+# BONDGRAN - bonded-granular rock mechanics for LAMMPS
 # SPDX-License-Identifier: GPL-2.0-only
-"""Decks for a small bonded periodic block (n^3 spheres) and helpers that run
-them through build/lmp_bondgran and check their thermo output.
+"""The numerical stability stress tests: deck builder, runs and output checks,
+shared by bench/stability/run_stability.py (long runs, tables, plots),
+tests/lammps/test_stability.py and tests/reliability/test_timestep.py (short
+versions in ctest).
+
+Decks for a small bonded periodic block (n^3 spheres) and helpers that run
+them through the LAMMPS executable (bondgran.run) and check their thermo output.
 
 Two packings:
   rr = 1: jittered simple-cubic lattice (spacing 2.06 m), diameters in
@@ -40,12 +43,10 @@ steps (energy_first.txt; the run is split there) for the per-step maximum.
 import math
 import os
 import re
-import sys
+import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tests", "lammps"))
-import bgtest  # noqa: E402
+from . import readers
+from .run import cleanup, run_text
 
 # reference material (the decks' granite-like values); strengths are scaled
 # with E unless a case says otherwise, so that the rupture opening over the
@@ -210,14 +211,14 @@ RE_BONDS = re.compile(r"bondgran/create: (\d+) bonds created")
 
 def estimate(name="est", **kw):
     """(critical estimate, bonds created) of the block with these parameters."""
-    r = bgtest.run_lmp(deck(1e-6, 0, **kw), name=name)
+    r = run_text(deck(1e-6, 0, **kw), name=name)
     if r.rc != 0:
         raise RuntimeError(f"setup pass failed:\n{r.out[-3000:]}{r.err[-2000:]}")
     m = RE_EST.findall(r.out)
     b = RE_BONDS.search(r.out)
     if not m or not b:
         raise RuntimeError("no critical time step estimate / bond count in:\n" + r.out[-3000:])
-    bgtest.cleanup(r.cwd)
+    cleanup(r.cwd)
     return float(m[-1][0]), int(b.group(1))
 
 
@@ -232,19 +233,11 @@ class Result:
         self.cols = {}
         self.nonfinite_rows = 0
         self.nan_text = bool(re.search(r"^\s*\d+\s.*\b(-?nan|-?inf)\b", run.out, re.M | re.I))
-        tables = []
-        k = 0
-        while True:
-            try:
-                tables.append(bgtest.parse_thermo(run.out, k))
-                k += 1
-            except (IndexError, AssertionError):
-                break
-        for t in tables:
+        for t in readers.thermo_tables(run.out):
             if "v_etot" not in t:
                 continue    # compaction runs of the rr = 3 packing
             for c, vals in t.items():
-                self.cols.setdefault(c, []).extend(vals)
+                self.cols.setdefault(c, []).extend(vals.tolist())
         for vals in zip(*self.cols.values()):
             if not all(math.isfinite(v) for v in vals):
                 self.nonfinite_rows += 1
@@ -265,9 +258,8 @@ def read_avg(path, cols):
     """fix ave/time file -> {column: list}; {} if there is none."""
     if not os.path.exists(path):
         return {}
-    rows = [[float(x) for x in line.split()] for line in open(path)
-            if line.strip() and not line.startswith("#")]
-    return {c: [r[k] for r in rows] for k, c in enumerate(cols)}
+    t = readers.read_columns(path, cols)
+    return {c: t[c].tolist() for c in cols}
 
 
 def run_case(frac, steps, np=1, name="stab", est=None, timeout=3600, **kw):
@@ -275,7 +267,7 @@ def run_case(frac, steps, np=1, name="stab", est=None, timeout=3600, **kw):
     if est is None:
         est = estimate(name=name + "-est", **kw)
     dt = frac * est[0]
-    r = bgtest.run_lmp(deck(dt, steps, **kw), np=np, name=name, timeout=timeout)
+    r = run_text(deck(dt, steps, **kw), np=np, name=name, timeout=timeout)
     return Result(r, frac, est[0], est[1])
 
 
@@ -346,3 +338,87 @@ def counter_checks(res, all_broken=False):
     if all_broken and f4[-1] != 0:
         bad.append(f"{int(f4[-1])} of {res.nbonds} bonds still intact")
     return bad
+
+
+# ------------------------------------------------- non-finite values injected
+# (the `set` command that injects them into atom 22 of a 4^3 block at step 20)
+DETECT = {
+    "vx_nan": "set group one vx v_nan",
+    "vx_inf": "set group one vx v_inf",
+    "omega_nan": "set group one omega v_nan 0 0",
+    "omega_inf": "set group one omega v_inf 0 0",
+}
+
+
+def detect_deck(inject):
+    return deck(1e-4, 20, n=4) + (
+        "variable nan atom 1e308*10-1e308*10\nvariable inf atom 1e308*10\n"
+        f"group one id 22\n{inject}\nrun 50\n")
+
+
+# ------------------------------------------ extreme parameters, heavy breakage
+def scaled(E, **kw):
+    """Case parameters with strengths scaled by E/E_REF and velocity by sqrt(E/E_REF)."""
+    s = E / E_REF
+    p = dict(E=E, t=T_REF * s, c=C_REF * s, v0=0.01 * s ** 0.5)
+    p.update(kw)
+    return p
+
+
+CASES = [
+    ("E1e6", scaled(1e6)),
+    ("E1e9", scaled(1e9)),
+    ("E1e12", scaled(1e12)),
+    ("E1e12_brittle", scaled(1e12, t=T_REF, c=C_REF)),
+    ("radii1-3_gamma1.5", scaled(E_REF, rr=3)),
+    ("zeta0", scaled(E_REF, zeta=0.0)),
+    ("zeta1", scaled(E_REF, zeta=1.0)),
+    ("zeta10", scaled(E_REF, zeta=10.0)),
+    ("friction0_residual0", scaled(E_REF, phib=0.0, phir=0.0)),
+    ("cohesion0", scaled(E_REF, c=0.0)),
+    ("tensile0", scaled(E_REF, t=0.0)),
+    ("worst_mix", scaled(1e12, rr=3, zeta=10.0, phib=0.0, phir=0.0)),
+]
+FRAC = 0.1
+# isotropic expansion at a strain rate of 1e-3 per critical estimate (1e-4 per
+# step at dt = 0.1 estimate) to +50 %, then compression back to 0.95 of the
+# initial size: every bond is stretched far beyond its rupture opening, then the
+# broken pieces are pressed into a dense frictional packing
+RATE = 1e-3
+EXPAND = 0.5
+SQUEEZE = 0.95 / (1.0 + EXPAND) - 1.0
+
+
+def extreme_case(name, p, steps1, steps2, nthermo, np=1, steps3=0):
+    """Case `name` (parameters p, see CASES) at dt = FRAC x its estimate: expansion
+    over steps1 steps, compression over steps2, then steps3 steps holding. Returns
+    (the row of checks and counts, (steps, broken fraction) series)."""
+    est = estimate(name=f"x-{name}-est", **p)
+    dt = FRAC * est[0]
+    erate = EXPAND / (steps1 * dt)
+    erate2 = SQUEEZE / (steps2 * dt)
+    t0 = time.time()
+    r = run_case(FRAC, steps1, np=np, est=est, name=f"x-{name}", fracture=1,
+                 nthermo=nthermo, erate=erate, erate2=erate2, steps2=steps2, steps3=steps3, **p)
+    bad = counter_checks(r, all_broken=True)
+    if r.run.rc != 0:
+        bad.insert(0, f"rc {r.run.rc}: {r.error}")
+    # the first run's estimate (the compression run's is over the contacts left then)
+    if r.printed_fracs and abs(r.printed_fracs[0] - FRAC) > 0.01 * FRAC:
+        bad.append(f"printed fraction {r.printed_fracs[0]}")
+    f1 = r.col("f_fr[1]")
+    steps = r.col("Step")
+    # step at which all bonds were broken
+    # steps counted from the start of the loading (the rr = 3 packing's compaction
+    # runs come first)
+    allb = next((s - steps[0] for s, a in zip(steps, f1) if a == est[1]), None) if steps else None
+    row = dict(case=name, E=p.get("E"), t=p.get("t"), c=p.get("c"), zeta=p.get("zeta", 0),
+               phib=p.get("phib", 18.0), phir=p.get("phir", 10.0), rr=p.get("rr", 1),
+               steps=steps1 + steps2 + steps3, ranks=np, bonds=est[1], estimate=est[0], dt=dt,
+               broken=f1[-1] if f1 else "", tensile=(r.col("f_fr[2]") or [""])[-1],
+               shear=(r.col("f_fr[3]") or [""])[-1], intact=(r.col("f_fr[4]") or [""])[-1],
+               all_broken_step=allb, emax_over_e0=(max(r.etot) / r.etot[0]) if r.etot else "",
+               passed=not bad, failures="; ".join(bad), wall_s=round(time.time() - t0, 1))
+    series = ([s - steps[0] for s in steps], [a / est[1] for a in f1])
+    cleanup(r.run.cwd)
+    return row, series
