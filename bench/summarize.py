@@ -3,6 +3,10 @@
 # bench/results/summary.csv (metric,value,unit,target,command), one row each.
 # Rows already in summary.csv for metrics not listed here are kept.
 # SPDX-License-Identifier: GPL-2.0-only
+"""Collect the headline figures of the benchmark result tables into
+bench/results/summary.csv (metric,value,unit,target,command), one row each; rows
+of summary.csv for metrics not listed here are kept. Writes bench/results/MACHINE.md."""
+import argparse
 import csv
 import os
 import subprocess
@@ -58,6 +62,7 @@ def read(name):
 
 
 def main():
+    argparse.ArgumentParser(description=__doc__).parse_args()
     summary_path = os.path.join(RES, "summary.csv")
     old = read("summary.csv")
     produced = {h[2] for h in HEADLINES}

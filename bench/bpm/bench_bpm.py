@@ -10,23 +10,29 @@
 # written into the BPM data file, so both sides carry exactly the same bonds.
 # Writes bench/results/bpm.csv. See bench/bpm/README.md.
 # SPDX-License-Identifier: GPL-2.0-only
+"""Cost per atom-step of pair bondgran against LAMMPS's BPM package on the same
+bonded packing, with LAMMPS 4Feb2025 and bondgranplugin.so (tests/modern-lammps.sh
+builds both). Writes bench/results/bpm.csv; see bench/bpm/README.md.
+
+Environment: BENCH_N (spheres, 8000), BENCH_STEPS (2000), BENCH_REPEATS (3);
+BONDGRAN_LMP, BONDGRAN_PLUGIN, BONDGRAN_MODERN_CACHE, BONDGRAN_MODERN_BUILD
+(bondgran.paths)."""
+import argparse
 import os
 import re
 import statistics
-import subprocess
 import sys
 import time
 
 import numpy as np
 from scipy.spatial import cKDTree
 
+from bondgran import paths, readers, run
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-CACHE = os.environ.get("BONDGRAN_MODERN_CACHE", "/var/cache/bondgran/lammps-20250204")
-LMP = os.environ.get("BONDGRAN_LMP") or os.path.join(CACHE, "build", "lmp")
-PLUGIN = os.environ.get("BONDGRAN_PLUGIN") or os.path.join(ROOT, "build-modern",
-                                                           "bondgranplugin.so")
-WORK = os.path.join(ROOT, "build-modern", "bench-bpm")
+LMP = paths.modern_lmp()
+PLUGIN = paths.modern_plugin()
+WORK = paths.modern_build("bench-bpm")
 N = int(os.environ.get("BENCH_N", "8000"))
 STEPS = int(os.environ.get("BENCH_STEPS", "2000"))
 REPEATS = int(os.environ.get("BENCH_REPEATS", "3"))
@@ -42,51 +48,23 @@ FSC = 5e6 * AREA
 COMMCUT = 2.6
 
 
-def lmp(args, cwd):
-    t0 = os.times()
-    p = subprocess.run([LMP, "-echo", "none", "-screen", "none", "-log", "log.lammps"] + args,
-                       cwd=cwd, capture_output=True, text=True)
-    t1 = os.times()
-    log = open(os.path.join(cwd, "log.lammps")).read() if os.path.exists(
-        os.path.join(cwd, "log.lammps")) else ""
-    if p.returncode != 0:
-        sys.exit("lammps failed: " + " ".join(args) + "\n" + log[-3000:] + p.stderr[-2000:])
-    cpu = (t1.children_user - t0.children_user) + (t1.children_system - t0.children_system)
-    return log, cpu
+def lmp(deck, variables, cwd):
+    """Run input file `deck` (screen off): (log text, CPU seconds). Stops on failure."""
+    r = run.run(deck, cwd=cwd, variables=variables, screen=False, lmp=LMP)
+    if r.rc != 0:
+        sys.exit("lammps failed: " + " ".join(r.cmd) + "\n" + r.log[-3000:] + r.err[-2000:])
+    return r.log, r.cpu
 
 
 def timings(log):
-    """Loop time, steps, atoms and the avg time of each section of the last run."""
-    loop = re.findall(r"Loop time of ([0-9.e+-]+) on \d+ procs for (\d+) steps with (\d+) atoms",
-                      log)[-1]
-    last = log[log.rfind("Loop time of"):]
-    sec = {}
-    for name in ("Pair", "Bond", "Neigh", "Comm", "Modify", "Output", "Other"):
-        m = re.search(r"^%s\s+\|\s+([0-9.e+-]+)\s+\|\s+([0-9.e+-]+)" % name, last, re.M)
-        sec[name] = float(m.group(2)) if m and name != "Other" else (
-            float(m.group(1)) if m else 0.0)
-    press = float(re.findall(r"^\s*%d\s+(\S+)\s+\S+\s*$" % (200 + STEPS), log, re.M)[-1])
-    return float(loop[0]), int(loop[1]), int(loop[2]), sec, press
-
-
-def read_sphere_data(path):
-    lines = open(path).read().splitlines()
-    box = {}
-    atoms = []
-    i = 0
-    while i < len(lines):
-        ln = lines[i].split("#")[0].split()
-        if len(ln) == 4 and ln[2:] in (["xlo", "xhi"], ["ylo", "yhi"], ["zlo", "zhi"]):
-            box[ln[2][0]] = (float(ln[0]), float(ln[1]))
-        if ln[:1] == ["Atoms"]:
-            i += 2
-            while i < len(lines) and lines[i].strip():
-                atoms.append([float(v) for v in lines[i].split()[:7]])
-                i += 1
-            continue
-        i += 1
-    a = np.array(sorted(atoms))
-    return box, a    # columns: id type diameter density x y z
+    """Loop time, steps, atoms, the avg time of the force sections (Pair + Bond) of
+    the last run, and the pressure at its last step."""
+    last = readers.loops(log)[-1]
+    sec = last["sections"]
+    force = sum(sec.get(name, {}).get("avg", 0.0) for name in ("Pair", "Bond"))
+    th = readers.thermo(log)
+    press = float(th["Press"][th["Step"] == 200 + STEPS][-1])
+    return last["time"], last["steps"], last["atoms"], force, press
 
 
 def bonds_of(box, a):
@@ -127,6 +105,8 @@ def write_data(path, box, a, style, bonds=None):
 
 
 def main():
+    argparse.ArgumentParser(description=__doc__,
+                            formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
     for f, what in ((LMP, "LAMMPS executable (BONDGRAN_LMP)"), (PLUGIN, "plugin (BONDGRAN_PLUGIN)")):
         if not os.path.exists(f):
             sys.exit(f"{what} not found: {f}; run tests/modern-lammps.sh first")
@@ -134,11 +114,12 @@ def main():
     sdata = os.path.join(WORK, f"packing-{N}-sphere.data")
     bdata = os.path.join(WORK, f"packing-{N}-bpm.data")
     if not os.path.exists(bdata):
-        lmp(["-in", os.path.join(ROOT, "bench", "pair", "packing.lmp"), "-var", "N", str(N)], WORK)
+        lmp(paths.source("bench", "pair", "packing.lmp"), {"N": N}, WORK)
         with open(os.path.join(WORK, "in.todata"), "w") as f:
             f.write("read_restart packing.restart\nwrite_data packing.data nocoeff\n")
-        lmp(["-in", "in.todata"], WORK)
-        box, a = read_sphere_data(os.path.join(WORK, "packing.data"))
+        lmp("in.todata", {}, WORK)
+        d = readers.read_data(os.path.join(WORK, "packing.data"))
+        box, a = d.box, d.atoms
         bonds = bonds_of(box, a)
         write_data(sdata, box, a, "sphere")
         write_data(bdata + ".tmp", box, a, "bpm/sphere", bonds)
@@ -147,28 +128,28 @@ def main():
     with open(os.path.join(WORK, "in.bondgran"), "w") as f:
         f.write(f"plugin load {PLUGIN}\n" + open(os.path.join(HERE, "bondgran.lmp")).read())
 
-    common = ["-var", "nsteps", str(STEPS), "-var", "commcut", str(COMMCUT)]
+    common = {"nsteps": STEPS, "commcut": COMMCUT}
     decks = {
-        "bondgran": ["-in", "in.bondgran", "-var", "data", sdata] + common,
-        "bpm": ["-in", os.path.join(HERE, "bpm.lmp"), "-var", "data", bdata,
-                "-var", "kr", f"{KR:.6g}", "-var", "ks", f"{KS:.6g}",
-                "-var", "frc", f"{FRC:.6g}", "-var", "fsc", f"{FSC:.6g}"] + common,
+        "bondgran": ("in.bondgran", dict(data=sdata, **common)),
+        "bpm": (os.path.join(HERE, "bpm.lmp"),
+                dict(data=bdata, kr=f"{KR:.6g}", ks=f"{KS:.6g}", frc=f"{FRC:.6g}",
+                     fsc=f"{FSC:.6g}", **common)),
     }
     rows = []
     for load in ("rest", "load"):
         res = {s: {"loop": [], "force": [], "cpu": [], "press": []} for s in decks}
         for rep in range(REPEATS):
-            for style, args in decks.items():
-                log, cpu = lmp(args + ["-var", "LOAD", load], WORK)
+            for style, (deck, var) in decks.items():
+                log, cpu = lmp(deck, dict(var, LOAD=load), WORK)
                 if style == "bondgran":
                     m = re.search(r"bondgran/create: (\d+) bonds created", log)
                     if not m or int(m.group(1)) != nbonds:
                         sys.exit(f"bond networks differ: bondgran/create made "
                                  f"{m.group(1) if m else '?'}, the BPM data file has {nbonds}")
-                loop, steps, natoms, sec, press = timings(log)
+                loop, steps, natoms, force, press = timings(log)
                 per = 1e9 / (steps * natoms)
                 res[style]["loop"].append(loop * per)
-                res[style]["force"].append((sec["Pair"] + sec["Bond"]) * per)
+                res[style]["force"].append(force * per)
                 res[style]["cpu"].append(cpu)
                 res[style]["press"].append(press)
         med = {s: {k: statistics.median(v) for k, v in d.items()} for s, d in res.items()}
@@ -178,7 +159,7 @@ def main():
               f"(ratio {b['loop'] / p['loop']:.3f}); force bondgran {b['force']:.1f} / bpm "
               f"{p['force']:.1f} (ratio {b['force'] / p['force']:.3f}); final press "
               f"{b['press']:.4g} / {p['press']:.4g} Pa")
-    out = os.path.join(ROOT, "bench", "results")
+    out = paths.source("bench", "results")
     os.makedirs(out, exist_ok=True)
     cmd = f"BENCH_N={N} BENCH_STEPS={STEPS} BENCH_REPEATS={REPEATS} bench/bpm/bench_bpm.py"
     with open(os.path.join(out, "bpm.csv"), "w") as f:

@@ -7,16 +7,20 @@
 # dumped every 1000 steps, the fix interval). Writes bench/results/features.csv and features.md.
 #   bench/features/bench_features.py     (BENCH_N, BENCH_STEPS, BENCH_REPEATS)
 # SPDX-License-Identifier: GPL-2.0-only
+"""The cost of each optional feature, off and on against a baseline in the same
+script (medians of interleaved repeats), on the benchmark packing. Writes
+bench/results/features.csv and features.md.
+
+Environment: BENCH_N (spheres, 5000), BENCH_STEPS (2000), BENCH_REPEATS (5);
+BONDGRAN_BUILD, BONDGRAN_LMP (bondgran.paths)."""
+import argparse
 import os
-import re
 import statistics
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "bench", "pair"))
-import bench_pair as bp  # noqa: E402
+from bondgran import bench, paths, readers, run
 
+HERE = os.path.dirname(os.path.abspath(__file__))
 N = int(os.environ.get("BENCH_N", "5000"))
 STEPS = int(os.environ.get("BENCH_STEPS", "2000"))
 REPEATS = int(os.environ.get("BENCH_REPEATS", "5"))
@@ -33,33 +37,32 @@ CASES = [
 ]
 
 
-def run(var, work, restart):
-    args = ["-in", os.path.join(HERE, "features.lmp"), "-var", "restart", restart,
-            "-var", "nsteps", str(STEPS)]
-    for k, v in dict(BASE, **var).items():
-        args += ["-var", k, str(v)]
-    log = bp.lmp(args, work)
-    tp, steps, natoms, loop = bp.pair_time(log)
-    return tp / (steps * natoms), loop / (steps * natoms)
+def measure(var, work, restart):
+    """(Pair time, loop time) per atom-step of features.lmp with these variables."""
+    r = run.run(os.path.join(HERE, "features.lmp"), cwd=work, screen=False,
+                variables=dict({"restart": restart, "nsteps": STEPS}, **dict(BASE, **var)))
+    if r.rc != 0:
+        sys.exit("lammps failed:\n" + r.log[-3000:])
+    last = readers.loops(r.log)[-1]
+    per = last["steps"] * last["atoms"]
+    return last["sections"]["Pair"]["avg"] / per, last["time"] / per
 
 
 def main():
-    work = os.path.join(bp.BUILD, "bench-features")
+    argparse.ArgumentParser(description=__doc__,
+                            formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
+    work = paths.build("bench-features")
     os.makedirs(work, exist_ok=True)
-    restart = os.path.join(bp.WORK, f"packing-{N}.restart")
-    if not os.path.exists(restart):
-        os.makedirs(bp.WORK, exist_ok=True)
-        bp.lmp(["-in", os.path.join(ROOT, "bench", "pair", "packing.lmp"), "-var", "N", str(N)], bp.WORK)
-        os.rename(os.path.join(bp.WORK, "packing.restart"), restart)
+    restart = bench.packing_restart(N)
     res = {name: ([], []) for name, _, _ in CASES}
     for rep in range(REPEATS):
         for name, var, _ in CASES:
-            p, l = run(var, work, restart)
+            p, l = measure(var, work, restart)
             res[name][0].append(p)
             res[name][1].append(l)
     med = {n: (statistics.median(a), statistics.median(b)) for n, (a, b) in res.items()}
     cmd = f"BENCH_N={N} BENCH_STEPS={STEPS} BENCH_REPEATS={REPEATS} bench/features/bench_features.py"
-    out = os.path.join(ROOT, "bench", "results")
+    out = paths.source("bench", "results")
     rows = []
     for name, var, what in CASES:
         if what is None:

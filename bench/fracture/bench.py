@@ -8,32 +8,25 @@ import argparse
 import os
 import re
 import statistics
-import subprocess
 import tempfile
 
+from bondgran import paths, run
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-LMP = os.path.join(ROOT, "build", "lmp_bondgran")
+ROOT = paths.source()
 CASES = {"intact": "4.5e6", "breaking": "4.5e4"}
 TARGETS = {"intact": 1.02, "breaking": 1.10}
 
 
-def run(cwd, t, fix, a):
-    cmd = [LMP, "-in", os.path.join(HERE, "in.bench"), "-echo", "none", "-log", "none",
-           "-var", "n", str(a.n), "-var", "t", t, "-var", "v", "0.05",
-           "-var", "steps", str(a.steps), "-var", "fix", str(fix), "-var", "nsync", str(a.nsync)]
-    with tempfile.TemporaryFile(mode="w+") as so:
-        proc = subprocess.Popen(cmd, cwd=cwd, stdout=so, stderr=subprocess.DEVNULL)
-        _, status, ru = os.wait4(proc.pid, 0)
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        if proc.returncode != 0:
-            raise RuntimeError(f"{cmd} failed")
-        so.seek(0)
-        out = so.read()
-    loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", out).group(1))
-    cpu = ru.ru_utime + ru.ru_stime
-    m = re.search(r"fix bondgran/fracture fr: (\d+) bond ruptures", out)
-    return loop, cpu, int(m.group(1)) if m else None, " ".join(cmd[1:]).replace(ROOT + "/", "")
+def measure(cwd, t, fix, a):
+    r = run.run(os.path.join(HERE, "in.bench"), cwd=cwd, log=None,
+                variables={"n": a.n, "t": t, "v": "0.05", "steps": a.steps, "fix": fix,
+                           "nsync": a.nsync})
+    if r.rc != 0:
+        raise RuntimeError(f"{r.cmd} failed")
+    loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", r.out).group(1))
+    m = re.search(r"fix bondgran/fracture fr: (\d+) bond ruptures", r.out)
+    return loop, r.cpu, int(m.group(1)) if m else None, " ".join(r.cmd[1:]).replace(ROOT + "/", "")
 
 
 def main():
@@ -42,7 +35,7 @@ def main():
     p.add_argument("--n", type=int, default=16)
     p.add_argument("--steps", type=int, default=2000)
     p.add_argument("--nsync", type=int, default=100)
-    p.add_argument("--csv", default=os.path.join(ROOT, "bench", "results", "fracture.csv"))
+    p.add_argument("--csv", default=paths.source("bench", "results", "fracture.csv"))
     a = p.parse_args()
     rows = []
     table = []
@@ -54,7 +47,7 @@ def main():
             cmds = {}
             for _ in range(a.repeats):
                 for fix in (0, 1):
-                    loop, cpu, ev, cmd = run(cwd, t, fix, a)
+                    loop, cpu, ev, cmd = measure(cwd, t, fix, a)
                     times[fix].append(loop)
                     cpus[fix].append(cpu)
                     cmds[fix] = cmd

@@ -6,56 +6,48 @@
 # time (the same row's %CPU, from `timer full`), which a process sharing the
 # cores with other jobs does not accumulate while it is descheduled.
 # SPDX-License-Identifier: GPL-2.0-only
+"""Cost per atom-step of pair bondgran against gran/hooke/history on the benchmark
+packing, at rest and under isotropic compression: Pair wall and CPU time, medians
+of interleaved repeats. Writes bench/results/pair.csv; see bench/pair/README.md.
+
+Environment: BENCH_N (spheres, 20000), BENCH_STEPS (2000), BENCH_REPEATS (3);
+BONDGRAN_BUILD, BONDGRAN_LMP (bondgran.paths)."""
+import argparse
 import os
-import re
 import statistics
-import subprocess
 import sys
 import time
 
+from bondgran import bench, paths, readers, run
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-# BONDGRAN_BUILD: the build directory whose lmp_bondgran runs (default build/)
-BUILD = os.path.abspath(os.environ.get("BONDGRAN_BUILD") or os.path.join(ROOT, "build"))
-LMP = os.path.join(BUILD, "lmp_bondgran")
-WORK = os.path.join(BUILD, "bench-pair")
 N = int(os.environ.get("BENCH_N", "20000"))
 STEPS = int(os.environ.get("BENCH_STEPS", "2000"))
 REPEATS = int(os.environ.get("BENCH_REPEATS", "3"))
 
 
-def lmp(args, cwd):
-    p = subprocess.run([LMP, "-echo", "none", "-screen", "none", "-log", "log.lammps"] + args,
-                       cwd=cwd, capture_output=True, text=True)
-    log = open(os.path.join(cwd, "log.lammps")).read()
-    if p.returncode != 0:
-        sys.exit("lammps failed:\n" + log[-3000:])
-    return log
+def lmp(deck, variables, cwd):
+    """Run input file `deck` (screen off): the text of its log. Stops on failure."""
+    r = run.run(deck, cwd=cwd, variables=variables, screen=False)
+    if r.rc != 0:
+        sys.exit("lammps failed:\n" + r.log[-3000:])
+    return r.log
 
 
 def pair_times(log):
     """Pair wall time, Pair CPU time, steps, atoms and loop time of the last run in a
-    log written with `timer full` (Pair | min | avg | max | %varavg | %CPU | %total)."""
-    t = re.findall(r"^Pair\s+\|\s+([0-9.e+-]+)\s+\|\s+([0-9.e+-]+)\s+\|\s+([0-9.e+-]+)\s+\|"
-                   r"\s+([0-9.e+-]+)\s+\|\s+([0-9.e+-]+)\s+\|", log, re.M)[-1]
-    wall = float(t[1])
-    _, steps, natoms, loop = pair_time(log)
-    return wall, wall * float(t[4]) / 100.0, steps, natoms, loop
-
-
-def pair_time(log):
-    """Pair wall time, steps, atoms and loop time of the last run in a log."""
-    t = re.findall(r"^Pair\s+\|\s+([0-9.e+-]+)\s+\|\s+([0-9.e+-]+)", log, re.M)[-1]
-    loop = re.findall(r"Loop time of ([0-9.e+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", log)[-1]
-    return float(t[1]), int(loop[1]), int(loop[2]), float(loop[0])
+    log written with `timer full` (the breakdown's %CPU column)."""
+    last = readers.loops(log)[-1]
+    pair = last["sections"]["Pair"]
+    wall = pair["avg"]
+    return wall, wall * pair["cpu"] / 100.0, last["steps"], last["atoms"], last["time"]
 
 
 def main():
-    os.makedirs(WORK, exist_ok=True)
-    restart = os.path.join(WORK, f"packing-{N}.restart")
-    if not os.path.exists(restart):
-        lmp(["-in", os.path.join(HERE, "packing.lmp"), "-var", "N", str(N)], WORK)
-        os.rename(os.path.join(WORK, "packing.restart"), restart)
+    argparse.ArgumentParser(description=__doc__,
+                            formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
+    restart = bench.packing_restart(N)
+    work = paths.build("bench-pair")
     rows = []
     load0 = os.getloadavg()
     for load in ("rest", "load"):
@@ -63,9 +55,9 @@ def main():
         cpu = {"bondgran": [], "hooke": []}
         for rep in range(REPEATS):
             for style in ("hooke", "bondgran"):
-                log = lmp(["-in", os.path.join(HERE, "cost.lmp"), "-var", "restart", restart,
-                           "-var", "STYLE", style, "-var", "LOAD", load,
-                           "-var", "nsteps", str(STEPS)], WORK)
+                log = lmp(os.path.join(HERE, "cost.lmp"),
+                          {"restart": restart, "STYLE": style, "LOAD": load, "nsteps": STEPS},
+                          work)
                 tp, tc, steps, natoms, loop = pair_times(log)
                 res[style].append(tp / (steps * natoms))
                 cpu[style].append(tc / (steps * natoms))
@@ -77,7 +69,7 @@ def main():
         print(f"{load}: bondgran {b*1e9:.1f} ns/atom-step, gran/hooke/history {h*1e9:.1f} "
               f"ns/atom-step, ratio {b/h:.3f}; CPU {bc*1e9:.1f} / {hc*1e9:.1f}, ratio {bc/hc:.3f}")
     load1 = os.getloadavg()
-    out = os.path.join(ROOT, "bench", "results")
+    out = paths.source("bench", "results")
     os.makedirs(out, exist_ok=True)
     cmd = f"BENCH_N={N} BENCH_STEPS={STEPS} " + (f"BENCH_REPEATS={REPEATS} " if REPEATS != 3 else "") + \
         "bench/pair/bench_pair.py"

@@ -32,24 +32,17 @@ import argparse
 import csv
 import math
 import os
-import re
 import subprocess
-import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "inputs", "triaxial"))
-import analyze_triaxial as at  # noqa: E402
+from bondgran import paths, readers, run
+from bondgran.triaxial import read_run, young
 
-LMP = os.environ.get("BONDGRAN_LMP", os.path.join(ROOT, "build", "lmp_bondgran"))
-BGA = os.environ.get("BONDGRAN_ANALYZE", os.path.join(ROOT, "build", "bondgran-analyze"))
-RES = os.path.join(ROOT, "bench", "results")
-MPIENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-          "OMP_NUM_THREADS": "1"}
+ROOT = paths.source()
+RES = paths.source("bench", "results")
 
 # ----------------------------------------------------------------- the runs
 # triaxial: (dtfracl, erate, dampl, skin, np); baseline = the first calibration's
@@ -117,35 +110,24 @@ def run_lammps(d, deck, np_, variables, done_marker):
     tfile = os.path.join(d, "wall.txt")
     if os.path.exists(tfile) and os.path.exists(log) and done_marker in open(log).read():
         return float(open(tfile).read())
-    cmd = [LMP, "-in", deck, "-echo", "none", "-screen", "none", "-log", "log.lammps"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    if np_ > 1:
-        cmd = ["mpirun", "-np", str(np_), "--oversubscribe"] + cmd
-    env = dict(os.environ)
-    env.update(MPIENV)
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=d, env=env, capture_output=True, text=True)
-    wall = time.time() - t0
-    if p.returncode != 0 or done_marker not in open(log).read():
-        raise RuntimeError(f"run in {d} failed (rc {p.returncode}); see {log}\n{p.stdout[-1500:]}{p.stderr[-1500:]}")
+    r = run.run(deck, cwd=d, np=np_, variables=variables, screen=False)
+    if r.rc != 0 or done_marker not in r.log:
+        raise RuntimeError(f"run in {d} failed (rc {r.rc}); see {log}\n{r.out[-1500:]}{r.err[-1500:]}")
     with open(tfile, "w") as f:
-        f.write("%.3f\n" % wall)
-    return wall
+        f.write("%.3f\n" % r.wall)
+    return r.wall
 
 
 def loop_totals(log, after):
     """Totals of the runs after the first line containing `after`: CPU seconds
     (loop time x ranks, as measured) and sphere-steps (steps x spheres, the cost
     independent of the machine's load)."""
-    cpu, n, on = 0.0, 0, False
-    for line in open(log):
-        if after in line:
-            on = True
-        m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
-        if on and m:
-            cpu += float(m.group(1)) * int(m.group(2))
-            n += int(m.group(3)) * int(m.group(4))
+    text = open(log).read()
+    start = text.find(after)
+    cpu, n = 0.0, 0
+    for lp in (readers.loops(text[start:]) if start >= 0 else []):
+        cpu += lp["time"] * lp["procs"]
+        n += lp["steps"] * lp["atoms"]
     return cpu, n
 
 
@@ -186,8 +168,8 @@ def triaxial(work, slots):
             res = {}
             for c in runs:
                 d = os.path.join(work, "triaxial", tri_name(c, seed, pconf))
-                meta, r = at.read_run(os.path.join(d, "triax.txt"))
-                E, _ = at.young(r)
+                meta, r = read_run(os.path.join(d, "triax.txt"))
+                E, _ = young(r)
                 ipk = int(np.argmax(r["q"]))
                 res[c] = dict(E=E / 1e3, qpk=r["q"][ipk], epk=r["eps1"][ipk], N=meta["N"],
                               cpu=loop_totals(os.path.join(d, "log.lammps"), "BONDGRAN-TRIAX: after bonding")[0],
@@ -243,14 +225,14 @@ def tri_recommend(mean):
 
 # ----------------------------------------------------------------- sandbox
 def read_fractures(path):
-    d = np.loadtxt(path, comments="#", usecols=(1, 4, 5), ndmin=2)   # time mode x
-    return d
+    """Columns time, mode, x of a fracture log."""
+    t = readers.read_fracture_log(path)
+    return np.column_stack((t["time"], t["mode"], t["x"]))
 
 
 def sandbox_metrics(d, vwall, L):
     """Fracture counts and front per 2% of shortening, persistent faults."""
-    hist = np.loadtxt(os.path.join(d, "sandbox.txt"), comments="#", ndmin=2)
-    t0 = hist[0, 1]
+    t0 = readers.read_columns(os.path.join(d, "sandbox.txt"))["time"][0]
     fr = read_fractures(os.path.join(d, "fractures.txt"))
     shortening = vwall * (fr[:, 0] - t0) / L
     xw = vwall * (fr[:, 0] - t0)
@@ -278,9 +260,9 @@ def analyse_sandbox(d):
     dumps = sorted((f for f in os.listdir(d) if f.startswith("dump.sandbox.")),
                    key=lambda f: int(f.split(".")[-1]))
     dumps = [os.path.join(d, f) for f in dumps]
-    subprocess.run([BGA, "strain", "--increment", "--2d", "--out", os.path.join(d, "strain")] + dumps,
+    subprocess.run([paths.analyze(), "strain", "--increment", "--2d", "--out", os.path.join(d, "strain")] + dumps,
                    check=True, capture_output=True)
-    subprocess.run([BGA, "faults", "--strain", os.path.join(d, "strain"), "--fractures",
+    subprocess.run([paths.analyze(), "faults", "--strain", os.path.join(d, "strain"), "--fractures",
                     os.path.join(d, "fractures.txt"), "--out", os.path.join(d, "faults")],
                    check=True, capture_output=True)
 

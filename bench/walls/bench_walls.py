@@ -15,19 +15,13 @@ import csv
 import os
 import re
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "bench"))
-import benchinfo  # noqa: E402
+from bondgran import bench, paths, readers, run
 
-DECK = os.path.join(ROOT, "inputs", "sandbox", "in.sandbox")
-LMP = os.path.join(ROOT, "build", "lmp_bondgran")
-RES = os.path.join(ROOT, "bench", "results")
+DECK = paths.source("inputs", "sandbox", "in.sandbox")
+RES = paths.source("bench", "results")
 
 
 def replace_once(text, old, new):
@@ -85,25 +79,16 @@ def stock_deck(text):
     return t
 
 
-def run(deck_path, out, scale, np):
-    cmd = ["mpirun", "-np", str(np), "--oversubscribe", "--allow-run-as-root", LMP, "-in",
-           deck_path, "-echo", "none", "-log", os.path.join(out, "log.lammps"), "-var", "out", out,
-           "-var", "scale", scale]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMP_NUM_THREADS="1")
-    t0 = time.time()
-    p = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=ROOT)
-    wall = time.time() - t0
-    log = open(os.path.join(out, "log.lammps")).read() if os.path.exists(
-        os.path.join(out, "log.lammps")) else ""
-    if p.returncode != 0:
-        raise SystemExit(f"bench_walls: run failed:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
-    loops = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps with (\d+) atoms", log)
-    modify = re.findall(r"^Modify\s*\|\s*(\S+)\s*\|\s*(\S+)\s*\|\s*(\S+)", log, re.M)
+def run_deck(deck_path, out, scale, np):
+    r = run.run(deck_path, cwd=paths.source(), np=np, log=os.path.join(out, "log.lammps"),
+                variables={"out": out, "scale": scale})
+    if r.rc != 0:
+        raise SystemExit(f"bench_walls: run failed:\n{r.out[-2000:]}\n{r.err[-2000:]}")
+    last = readers.loops(r.log)[-1]
     done = re.search(r"BONDGRAN-SANDBOX: done, shortening (\S+), broken (\d+), tensile (\d+), "
-                     r"shear (\d+)", p.stdout)
-    return {"wall": wall, "loop": float(loops[-1][0]), "steps": int(loops[-1][1]),
-            "atoms": int(loops[-1][2]), "modify": float(modify[-1][1]),
+                     r"shear (\d+)", r.out)
+    return {"wall": r.wall, "loop": last["time"], "steps": last["steps"], "atoms": last["atoms"],
+            "modify": last["sections"]["Modify"]["avg"],
             "broken": int(done.group(2)), "tensile": int(done.group(3))}
 
 
@@ -125,7 +110,7 @@ def main():
         for name, deck in (("wall/bondgran", DECK), ("wall/gran", stock)):
             out = os.path.join(work, f"{name.replace('/', '_')}-{r}")
             os.makedirs(out)
-            res[name].append(run(deck, out, a.scale, a.np))
+            res[name].append(run_deck(deck, out, a.scale, a.np))
             x = res[name][-1]
             print(f"{name:14s} repeat {r}: loop {x['loop']:.2f} s, modify {x['modify']:.2f} s, "
                   f"broken {x['broken']}", flush=True)
@@ -152,8 +137,9 @@ def main():
     steps = res[ours][0]["steps"]
     with open(os.path.join(RES, "walls.md"), "w") as f:
         f.write("# Sandbox walls: fix wall/bondgran against LAMMPS's wall fixes\n\n")
+        commit, dirty = bench.source_commit()
         f.write(f"`{cmd}`  \n{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, commit "
-                f"{benchinfo.source_commit(ROOT)}, {benchinfo.cpu_model()}, {a.np} MPI ranks, "
+                f"{commit}{' (src/ modified)' if dirty else ''}, {bench.cpu_model()}, {a.np} MPI ranks, "
                 f"load before start {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}\n\n")
         f.write(f"Shortening run of the {a.scale} sandbox ({atoms} spheres, {steps} steps), the "
                 "same deck with its walls as one `fix wall/bondgran` or as LAMMPS's four "

@@ -9,11 +9,19 @@
 #   /usr/bin/python3 bench/yade/bench_yade.py   (BENCH_N, BENCH_STEPS, BENCH_REPEATS)
 # See bench/yade/README.md.
 # SPDX-License-Identifier: GPL-2.0-only
+"""Cost per atom-step of pair bondgran (LAMMPS, 1 rank) against YADE's JCFpm (1
+thread) on the same bonded packing, at rest and under isotropic compression, and
+the same scene's pressure and intact bonds in both codes. Writes
+bench/results/yade.csv, yade.md and two rows of summary.csv; see bench/yade/README.md.
+
+Environment: BENCH_N (spheres, comma-separated list; 5000), BENCH_STEPS (2000),
+BENCH_REPEATS (3), BENCH_YADE_COLLIDER ("verletDist=0.1"), BENCH_RESULTS
+(bench/results), YADE (the executable); BONDGRAN_BUILD, BONDGRAN_LMP (bondgran.paths)."""
+import argparse
 import csv
 import json
 import math
 import os
-import platform
 import re
 import shutil
 import statistics
@@ -21,15 +29,13 @@ import subprocess
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(HERE, ".."))
-from benchinfo import cpu_model, source_commit  # noqa: E402
-# BONDGRAN_BUILD: the build directory whose lmp_bondgran runs (default build/)
-BUILD = os.path.abspath(os.environ.get("BONDGRAN_BUILD") or os.path.join(ROOT, "build"))
-LMP = os.path.join(BUILD, "lmp_bondgran")
-WORK = os.path.join(BUILD, "bench-yade")
-YADE = os.environ.get("YADE") or shutil.which("yade") or "yade-2023.02a"
+from bondgran import bench, paths, readers, run
+from bondgran.yade import executable as yade_executable
+
+BUILD = paths.build()
+LMP = paths.lmp()
+WORK = paths.build("bench-yade")
+YADE = yade_executable()
 NS = [int(v) for v in os.environ.get("BENCH_N", "5000").split(",") if v.strip()]
 STEPS = int(os.environ.get("BENCH_STEPS", "2000"))
 REPEATS = int(os.environ.get("BENCH_REPEATS", "3"))
@@ -41,19 +47,18 @@ WARMUP = 200        # cost.lmp: run 200, then run ${nsteps}
 DT = 2e-5
 ERATE = -0.5        # fix deform ... erate -0.5 (each axis)
 EVERY = 200         # physics check: record every EVERY steps
-COST = os.path.join(ROOT, "bench", "pair", "cost.lmp")
+HERE = os.path.dirname(os.path.abspath(__file__))
+COST = paths.source("bench", "pair", "cost.lmp")
 # BENCH_RESULTS: where yade.csv, yade.md and summary.csv are (default bench/results)
-RESULTS = os.path.abspath(os.environ.get("BENCH_RESULTS") or os.path.join(ROOT, "bench", "results"))
+RESULTS = os.path.abspath(os.environ.get("BENCH_RESULTS") or paths.source("bench", "results"))
 
 
-def lmp(args, cwd, log="log.lammps"):
-    p = subprocess.run([LMP, "-echo", "none", "-screen", "none", "-log", log] + args,
-                       cwd=cwd, capture_output=True, text=True)
-    path = os.path.join(cwd, log)
-    text = open(path).read() if os.path.exists(path) else ""
-    if p.returncode != 0:
-        sys.exit("lammps failed: " + " ".join(args) + "\n" + text[-3000:] + p.stderr[-2000:])
-    return text
+def lmp(deck, variables, cwd, log="log.lammps"):
+    """Run input file `deck` (screen off); the text of its log. Stops on failure."""
+    r = run.run(deck, cwd=cwd, variables=variables, log=log, screen=False)
+    if r.rc != 0:
+        sys.exit(f"lammps failed: {' '.join(r.cmd)}\n{r.log[-3000:]}{r.err[-2000:]}")
+    return r.log
 
 
 def yade(args, cwd):
@@ -71,31 +76,16 @@ def yade(args, cwd):
 
 def loop_times(log):
     """(loop time, steps, atoms, pair time, CPU share) of every run in a log."""
-    runs = []
-    for m in re.finditer(r"Loop time of ([0-9.e+-]+) on \d+ procs for (\d+) steps with (\d+) atoms",
-                         log):
-        pair = re.search(r"^Pair\s+\|\s+([0-9.e+-]+)\s+\|\s+([0-9.e+-]+)", log[m.end():], re.M)
-        cpu = re.search(r"^([0-9.]+)% CPU use", log[m.end():], re.M)
-        runs.append((float(m.group(1)), int(m.group(2)), int(m.group(3)), float(pair.group(2)),
-                     float(cpu.group(1)) / 100.0 if cpu else float("nan")))
-    return runs
+    return [(r["time"], r["steps"], r["atoms"], r["sections"]["Pair"]["avg"], r["cpu_use"])
+            for r in readers.loops(log)]
 
 
-def thermo_rows(log, first):
-    """Rows of numbers under every thermo header whose first column is `first`."""
-    rows, on = [], False
-    for ln in log.splitlines():
-        w = ln.split()
-        if w[:1] == [first]:
-            on, cols = True, w
-            continue
-        if on:
-            try:
-                rows.append(dict(zip(cols, [float(v) for v in w])))
-                if len(w) != len(cols):
-                    on = False
-            except ValueError:
-                on = False
+def thermo_rows(log):
+    """The rows of every thermo table of a log, as {column: value}."""
+    rows = []
+    for t in readers.thermo_tables(log):
+        cols = {c: v.tolist() for c, v in t.items()}
+        rows += [{c: v[k] for c, v in cols.items()} for k in range(t.nrows)]
     return rows
 
 
@@ -106,34 +96,19 @@ def bonds_created(log):
     return int(m.group(1))
 
 
-def read_sphere_data(path):
-    """Box, atoms (rows id, type, diameter, density, x, y, z, sorted by id) and the
-    timestep of a write_data file (the reader of bench/bpm)."""
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bpm"))
-    import bench_bpm
-    box, atoms = bench_bpm.read_sphere_data(path)
-    with open(path) as f:
-        step = int(re.search(r"timestep = (\d+)", f.readline()).group(1))
-    return box, atoms, step
-
-
 def prepare(n):
-    """Packing restart (shared with bench/pair), its data file and the YADE sphere
+    """Packing restart (bondgran.bench.packing_restart), its data file and the YADE sphere
     file (cell origin at 0, positions wrapped into the cell)."""
     os.makedirs(WORK, exist_ok=True)
-    restart = os.path.join(BUILD, "bench-pair", f"packing-{n}.restart")
-    if not os.path.exists(restart):
-        restart = os.path.join(WORK, f"packing-{n}.restart")
-    if not os.path.exists(restart):
-        lmp(["-in", os.path.join(ROOT, "bench", "pair", "packing.lmp"), "-var", "N", str(n)], WORK)
-        os.rename(os.path.join(WORK, "packing.restart"), restart)
+    restart = bench.packing_restart(n)
     data = os.path.join(WORK, f"packing-{n}.data")
     spheres = os.path.join(WORK, f"packing-{n}.spheres")
     if not os.path.exists(spheres) or os.path.getmtime(spheres) < os.path.getmtime(restart):
         with open(os.path.join(WORK, "in.todata"), "w") as f:
             f.write(f"read_restart {restart}\nwrite_data {data} nocoeff\n")
-        lmp(["-in", "in.todata"], WORK)
-        box, atoms, _ = read_sphere_data(data)
+        lmp("in.todata", {}, WORK)
+        d = readers.read_data(data)
+        box, atoms = d.box, d.atoms.tolist()
         lo = [box[c][0] for c in "xyz"]
         L = [box[c][1] - box[c][0] for c in "xyz"]
         with open(spheres + ".tmp", "w") as f:
@@ -142,7 +117,8 @@ def prepare(n):
                 x = [(a[4 + k] - lo[k]) % L[k] for k in range(3)]
                 f.write("%.17g %.17g %.17g %.17g %.17g\n" % (x[0], x[1], x[2], 0.5 * a[2], a[3]))
         os.rename(spheres + ".tmp", spheres)
-    box, atoms, step0 = read_sphere_data(data)
+    d = readers.read_data(data)
+    box, step0 = d.box, d.timestep
     vol0 = math.prod(box[c][1] - box[c][0] for c in "xyz")
     return restart, spheres, vol0, step0
 
@@ -164,22 +140,22 @@ def timed_lammps(restart, load, nsteps):
                 "fix frac all bondgran/fracture 100000000 end.txt\n"
                 "thermo_style custom step c_pv vol f_frac[4]\n"
                 "thermo_modify format float %.10g\nrun 0\n")
-    log = lmp(["-in", deck, "-var", "restart", restart, "-var", "STYLE", "bondgran",
-               "-var", "LOAD", load, "-var", "nsteps", str(nsteps)], WORK)
+    log = lmp(deck, {"restart": restart, "STYLE": "bondgran", "LOAD": load, "nsteps": nsteps},
+              WORK)
     runs = loop_times(log)
     loop, steps, natoms, pair, share = runs[-2]    # the timed run (the last is the run 0)
-    end = thermo_rows(log, "Step")[-1]
+    end = thermo_rows(log)[-1]
     return {"loop": loop, "pair": pair, "cpu": loop * share, "steps": steps, "atoms": natoms,
             "bonds": bonds_created(log), "intact_end": int(end["f_frac[4]"]),
             "press_end": end["c_pv"], "vol_end": end["Volume"]}
 
 
 def physics_lammps(restart, load, step0):
-    log = lmp(["-in", os.path.join(HERE, "breaks.lmp"), "-var", "restart", restart,
-               "-var", "LOAD", load, "-var", "nsteps", str(STEPS), "-var", "every", str(EVERY)],
-              WORK, "breaks.log")
+    log = lmp(os.path.join(HERE, "breaks.lmp"),
+              {"restart": restart, "LOAD": load, "nsteps": STEPS, "every": EVERY}, WORK,
+              "breaks.log")
     hist = {}
-    for r in thermo_rows(log, "Step"):
+    for r in thermo_rows(log):
         it = int(r["Step"]) - step0
         hist.setdefault(it, {"iter": it, "virial_press": r["c_pv"], "volume": r["Volume"],
                              "bonds_intact": int(r["f_frac[4]"]),
@@ -193,10 +169,6 @@ def median(xs):
 
 def spread(xs):
     return (max(xs) - min(xs)) / median(xs) if xs else 0.0
-
-
-def machine():
-    return f"{platform.system()} {platform.release()}, {cpu_model() or '?'}, {os.cpu_count()} cores"
 
 
 def run_n(n):
@@ -338,22 +310,13 @@ def write_results(sums, notes):
                                                   f"{s[load]['ratio']:.3f}", "bondgran/yade", "",
                                                   cmd + f" (N={s['n']})"]
             for load in ("rest", "load")}
-    path = os.path.join(RESULTS, "summary.csv")
-    rows = list(csv.reader(open(path))) if os.path.exists(path) else [
-        ["metric", "value", "unit", "target", "command"]]
-    done = set()
-    for i, r in enumerate(rows):
-        if r and r[0] in mine:
-            rows[i] = mine[r[0]]
-            done.add(r[0])
-    rows += [v for k, v in mine.items() if k not in done]
-    with open(path, "w", newline="") as f:
-        csv.writer(f).writerows(rows)
+    bench.update_metrics(os.path.join(RESULTS, "summary.csv"),
+                         [dict(zip(bench.METRIC_FIELDS, v)) for v in mine.values()])
     write_md(sums, notes, cmd)
 
 
 def write_md(sums, notes, cmd):
-    commit, dirty = source_commit(ROOT)
+    commit, dirty = bench.source_commit()
     lmp_time = time.strftime("%Y-%m-%d %H:%M", time.gmtime(os.path.getmtime(LMP)))
     yv = subprocess.run([YADE, "--version"], capture_output=True, text=True).stdout.strip()
     yv = yv.splitlines()[-1] if yv else "?"
@@ -364,7 +327,7 @@ def write_md(sums, notes, cmd):
     L.append(f"- date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; commit {commit}"
              + (" (src/ modified in the work tree)" if dirty else "")
              + f"; `{LMP}` built {lmp_time} UTC")
-    L.append(f"- machine: {machine()}; load average at the end "
+    L.append(f"- machine: {bench.machine()}; load average at the end "
              f"{load[0]:.2f} {load[1]:.2f} {load[2]:.2f} (shared with other jobs)")
     L.append(f"- YADE: `{YADE}` ({yv}), `-j1` (OMP_NUM_THREADS=1), InsertionSortCollider "
              f"`{COLLIDER or 'defaults'}`; LAMMPS: 1 MPI rank, `bench/pair/cost.lmp`")
@@ -438,6 +401,8 @@ def write_md(sums, notes, cmd):
 
 
 def main():
+    argparse.ArgumentParser(description=__doc__,
+                            formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
     if not os.path.exists(LMP):
         sys.exit(f"{LMP} not found (BONDGRAN_BUILD); run scripts/build.sh first")
     if not shutil.which(YADE):

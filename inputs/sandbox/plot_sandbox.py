@@ -16,13 +16,13 @@ import os
 
 import numpy as np
 
+from bondgran import readers
+
 
 def read_dump(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    step = int(lines[1]); n = int(lines[3]); cols = lines[8].split()[2:]
-    a = np.array([[float(v) for v in l.split()] for l in lines[9:9 + n]])
-    return step, {c: a[:, k] for k, c in enumerate(cols)}
+    """(step, frame) of the first frame of a dump file."""
+    frame = readers.read_dump(path)[0]
+    return frame.step, frame
 
 
 def main():
@@ -35,12 +35,13 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    rec = np.loadtxt(os.path.join(a.outdir, "sandbox.txt"), comments="#", ndmin=2)
-    step2short = lambda s: np.interp(s, rec[:, 0], rec[:, 3])
-    L = rec[0, 6] + 1.0    # right wall ~ xmax + radius
+    rec = readers.read_columns(os.path.join(a.outdir, "sandbox.txt"))
+    step2short = lambda s: np.interp(s, rec["step"], rec["shortening"])
+    L = rec["xmax"][0] + 1.0    # right wall ~ xmax + radius
     dumps = sorted(glob.glob(os.path.join(a.outdir, "dump.sandbox.*")), key=lambda p: int(p.split(".")[-1]))
-    ev = np.loadtxt(os.path.join(a.outdir, "fractures.txt"), comments="#", ndmin=2)
-    # columns: step time id1 id2 mode x y z ...
+    fr = readers.read_fracture_log(os.path.join(a.outdir, "fractures.txt"))
+    # columns step, mode, x, z of the events
+    ev = np.column_stack([fr[c] for c in ("step", "mode", "x", "z")]).astype(float)
     pick = np.unique(np.linspace(0, len(dumps) - 1, a.frames).round().astype(int))
     ztop0 = 1.3 * read_dump(dumps[-1])[1]["z"].max() + 2
     fig, axes = plt.subplots(len(pick), 1, figsize=(16, 0.8 + len(pick) * (0.5 + 14 * ztop0 / L)), sharex=True)
@@ -59,8 +60,8 @@ def main():
         s0 = int(dumps[kprev].split(".")[-1]) if k > 0 else -1
         sel = (ev[:, 0] > s0) & (ev[:, 0] <= step) if len(ev) else np.zeros(0, bool)
         for mode, c in ((1, "k"), (2, "r")):
-            m = sel & (ev[:, 4] == mode)
-            ax.plot(ev[m, 5], ev[m, 7], ".", ms=1.5, color=c)
+            m = sel & (ev[:, 1] == mode)
+            ax.plot(ev[m, 2], ev[m, 3], ".", ms=1.5, color=c)
         ax.set_aspect("equal"); ax.set_ylim(0, ztop)
         ax.set_title(f"step {step}, shortening {step2short(step) * 100:.1f}% "
                      f"(breaks since previous frame: black tensile, red shear)", fontsize=9)
@@ -71,11 +72,11 @@ def main():
     # fracture rate per interval of the fracture log
     lines = []
     if len(ev):
-        steps = rec[:, 0]
+        steps = rec["step"]
         edges = np.concatenate([[steps[0] - 1], steps])
-        nt, _ = np.histogram(ev[ev[:, 4] == 1, 0], bins=edges)
-        ns, _ = np.histogram(ev[ev[:, 4] == 2, 0], bins=edges)
-        sh = rec[:, 3] * 100
+        nt, _ = np.histogram(ev[ev[:, 1] == 1, 0], bins=edges)
+        ns, _ = np.histogram(ev[ev[:, 1] == 2, 0], bins=edges)
+        sh = rec["shortening"] * 100
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
         ax1.bar(sh, nt, width=np.diff(sh, prepend=0).clip(1e-3), color="k", label="tensile", align="edge")
         ax1.bar(sh, ns, bottom=nt, width=np.diff(sh, prepend=0).clip(1e-3), color="r", label="shear", align="edge")
@@ -85,7 +86,7 @@ def main():
         ax2.plot(sh, share, ".-", color="r"); ax2.set_ylabel("shear share of new breaks")
         ax2.set_xlabel("shortening (%)")
         fig.tight_layout(); fig.savefig(os.path.join(a.outdir, "fracture_rate.png"), dpi=110); plt.close(fig)
-        ntt, nss = int((ev[:, 4] == 1).sum()), int((ev[:, 4] == 2).sum())
+        ntt, nss = int((ev[:, 1] == 1).sum()), int((ev[:, 1] == 2).sum())
         lines.append(f"breaks: {len(ev)}, tensile {ntt}, shear {nss}, tensile/shear {ntt / max(nss, 1):.2f}")
         order = np.argsort(tot)[::-1][:8]
         lines.append("largest bursts (shortening %, new breaks, shear share):")
@@ -95,8 +96,8 @@ def main():
         third = np.array_split(np.arange(len(ev)), 3)
         for j, idx in enumerate(third):
             if len(idx):
-                lines.append(f"breaks {j + 1}/3 of the run (by order): median x {np.median(ev[idx, 5]):.1f} m, "
-                             f"10-90% x {np.percentile(ev[idx, 5], 10):.1f}-{np.percentile(ev[idx, 5], 90):.1f} m")
+                lines.append(f"breaks {j + 1}/3 of the run (by order): median x {np.median(ev[idx, 2]):.1f} m, "
+                             f"10-90% x {np.percentile(ev[idx, 2], 10):.1f}-{np.percentile(ev[idx, 2], 90):.1f} m")
     with open(os.path.join(a.outdir, "fracture_stats.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))

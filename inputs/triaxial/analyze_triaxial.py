@@ -8,12 +8,8 @@
   mohr.png            peak Mohr circles and the Mohr-Coulomb envelope (study Fig. 7)
   report.md           table beside the study's macro values
 
-Definitions
-  q = sigma1 - sigma3 (sigma3 = mean of the two servo-held lateral stresses)
-  E = slope d(sigma1)/d(eps1) (= dq/deps1 at constant sigma3) fitted by least
-      squares on the initial part of the curve, q between 5% and 40% of the peak
-  Mohr-Coulomb: sigma1_peak = A + B sigma3 fitted by least squares over the
-      pressures; sin(phi) = (B - 1)/(B + 1), c = A (1 - sin phi) / (2 cos phi)
+The analysis itself (E, peak, Mohr-Coulomb fit, the affine estimate of E) is
+bondgran.triaxial; its docstring gives the definitions.
 """
 import argparse
 import glob
@@ -24,79 +20,14 @@ import sys
 
 import numpy as np
 
-STUDY = {"E_GPa": 15.34, "phi_deg": 28.06, "c_MPa": 0.5}
-
-
-def read_run(path):
-    meta = {}
-    with open(path) as f:
-        first = f.readline()
-    m = re.search(r"pconf (\S+) MPa scale (\S+) N (\d+) seed (\d+) erate (\S+)", first)
-    if not m:
-        raise SystemExit(f"{path}: not a triax.txt file (header: {first.strip()})")
-    meta.update(pconf=float(m.group(1)), scale=m.group(2), N=int(m.group(3)),
-                seed=int(m.group(4)), erate=float(m.group(5)))
-    d = np.loadtxt(path, comments="#", ndmin=2)
-    if len(d) < 10:
-        raise SystemExit(f"{path}: only {len(d)} rows, run incomplete?")
-    cols = ["step", "eps1", "epsv", "s1", "sxx", "syy", "q", "ke", "nt", "ns", "ni"]
-    return meta, {c: d[:, k] for k, c in enumerate(cols)}
-
-
-def young(r, lo=0.05, hi=0.40):
-    """Slope of q(eps1) for q in [lo, hi] x peak, before the peak."""
-    ipk = int(np.argmax(r["q"]))
-    qpk = r["q"][ipk]
-    sel = np.arange(ipk + 1)
-    sel = sel[(r["q"][sel] >= lo * qpk) & (r["q"][sel] <= hi * qpk)]
-    # keep the initial contiguous stretch
-    if len(sel) < 3:
-        return float("nan"), 0
-    p = np.polyfit(r["eps1"][sel], r["q"][sel], 1)
-    return p[0], len(sel)
-
-
-# Affine (Voigt) estimate of the bonded sample's Young's modulus, an upper bound:
-# every bond strained by the macroscopic strain, K = (1/V) sum kn d^2 / 9,
-# G = (1/V) sum kn d^2 (2 + 3 ks/kn) / 30, E = 9 K G / (3 K + G). With
-# kn = 2 Eeq Ra Rb / (Ra + Rb) and d = Ra + Rb, kn d^2 = 2 Eeq Ra Rb (Ra + Rb),
-# whose mean over two radii drawn independently from [Rmin, 2 Rmin] is
-# 2 Eeq (2 <R^2> <R>) = 2 Eeq (2 (7/3) Rmin^2 (3/2) Rmin) = 14 Eeq Rmin^3 (1.75 Eeq m^3
-# for Rmin = 0.5 m, the deck's).
-EEQ = 5.0e9
-RATIO = 1.0 / 3.0
-RMIN = 0.5
-
-
-def affine_modulus(nbonds, volume):
-    if not (volume > 0):
-        return float("nan")
-    kd2 = 14.0 * EEQ * RMIN ** 3
-    K = nbonds * kd2 / (9.0 * volume)
-    G = nbonds * kd2 * (2.0 + 3.0 * RATIO) / (30.0 * volume)
-    return 9.0 * K * G / (3.0 * K + G) / 1e6    # MPa, as young()
-
-
-def cell_volume_after(logtext, pos):
-    """Lx Ly Lz of the first thermo line after position pos of the log (the
-    cell right after bondgran/create)."""
-    head = re.search(r"^\s*Step .*\bLx Ly Lz\s*$", logtext[pos:], re.M)
-    if not head:
-        return float("nan")
-    cols = head.group(0).split()
-    line = logtext[pos + head.end():].lstrip("\n").splitlines()[0].split()
-    try:
-        vals = dict(zip(cols, (float(v) for v in line)))
-        return vals["Lx"] * vals["Ly"] * vals["Lz"]
-    except (ValueError, KeyError):
-        return float("nan")
+from bondgran import paths
+from bondgran.triaxial import STUDY, mohr_coulomb, read_run, summary
 
 
 def yade_same_state():
     """E (secant 10-50 % of peak) of bondgran and YADE JCFpm on the same bonded
     sample (bench/results/yade_triaxial.csv), if that comparison has been run."""
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "results",
-                        "yade_triaxial.csv")
+    path = paths.source("bench", "results", "yade_triaxial.csv")
     if not os.path.exists(path):
         return None
     import csv
@@ -108,15 +39,6 @@ def yade_same_state():
     return out
 
 
-def mohr_coulomb(s3, s1):
-    B, A = np.polyfit(s3, s1, 1)
-    sphi = (B - 1.0) / (B + 1.0)
-    phi = math.asin(max(-1.0, min(1.0, sphi)))
-    c = A * (1.0 - sphi) / (2.0 * math.cos(phi))
-    res = s1 - (A + B * s3)
-    return A, B, math.degrees(phi), c, float(np.sqrt(np.mean(res ** 2)))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
@@ -126,9 +48,12 @@ def main():
                    key=lambda p: float(re.search(r"p([0-9.]+)", os.path.basename(os.path.dirname(p))).group(1)))
     if len(files) < 2:
         sys.exit(f"analyze_triaxial.py: need at least two runs under {a.outdir}/p*/triax.txt")
-    runs = [read_run(f) for f in files]
+    try:
+        runs = [read_run(f) for f in files]
+        rows = [summary(f) for f in files]
+    except ValueError as exc:
+        sys.exit(str(exc))
 
-    rows = []
     with open(os.path.join(a.outdir, "curves.csv"), "w") as f:
         f.write("pconf_MPa,step,eps1,epsv,sigma1_MPa,sigma3_MPa,q_MPa,broken_tensile,broken_shear,intact\n")
         for path, (meta, r) in zip(files, runs):
@@ -137,28 +62,6 @@ def main():
                 f.write(f"{meta['pconf']:g},{int(r['step'][k])},{r['eps1'][k]:.6e},{r['epsv'][k]:.6e},"
                         f"{r['s1'][k]:.6f},{s3[k]:.6f},{r['q'][k]:.6f},{int(r['nt'][k])},"
                         f"{int(r['ns'][k])},{int(r['ni'][k])}\n")
-            ipk = int(np.argmax(r["q"]))
-            E, nfit = young(r)
-            err = np.maximum(np.abs(r["sxx"] - meta["pconf"]), np.abs(r["syy"] - meta["pconf"])) / meta["pconf"]
-            # bonds per sphere at creation, from the run's log
-            Z = float("nan")
-            EV = float("nan")
-            logp = os.path.join(os.path.dirname(path), "log.lammps")
-            if os.path.exists(logp):
-                logtext = open(logp).read()
-                mb = re.search(r"bondgran/create: (\d+) bonds created", logtext)
-                if mb:
-                    Z = 2.0 * int(mb.group(1)) / meta["N"]
-                    EV = affine_modulus(int(mb.group(1)), cell_volume_after(logtext, mb.end()))
-            k70 = int(np.argmax(r["q"] >= 0.7 * r["q"][ipk]))
-            b70 = int(r["nt"][k70] + r["ns"][k70])
-            rows.append(dict(b70=b70, t70=(r["nt"][k70] / b70) if b70 else 0.0,
-                             p=meta["pconf"], N=meta["N"], Z=Z, seed=meta["seed"], erate=meta["erate"],
-                             E=E, nfit=nfit, EV=EV, qpk=r["q"][ipk], s1pk=r["s1"][ipk], s3pk=s3[ipk],
-                             epk=r["eps1"][ipk], nt=int(r["nt"][ipk]), ns=int(r["ns"][ipk]),
-                             ntf=int(r["nt"][-1]), nsf=int(r["ns"][-1]), efinal=r["eps1"][-1],
-                             bonds0=int(r["ni"][0]), servo=float(err.max()),
-                             pastpeak=r["q"][-1] / r["q"][ipk]))
     with open(os.path.join(a.outdir, "summary.csv"), "w") as f:
         f.write("pconf_MPa,N,seed,E_GPa,q_peak_MPa,sigma1_peak_MPa,eps1_peak,tensile_at_peak,"
                 "shear_at_peak,servo_max_rel_error,q_final_over_peak\n")

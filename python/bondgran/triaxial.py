@@ -104,6 +104,7 @@ def poisson(r, at=0.5):
 def mohr_coulomb(s3, s1):
     """Least-squares envelope sigma1 = A + B sigma3 of peak stresses: (A, B, friction
     angle in degrees, cohesion, rms residual), in the stresses' unit."""
+    s3, s1 = np.asarray(s3, dtype=float), np.asarray(s1, dtype=float)
     B, A = np.polyfit(s3, s1, 1)
     sphi = (B - 1.0) / (B + 1.0)
     phi = math.asin(max(-1.0, min(1.0, sphi)))

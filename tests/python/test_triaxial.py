@@ -107,7 +107,7 @@ class Triaxial(unittest.TestCase):
         B = (1 + sphi) / (1 - sphi)
         A = 2 * c * math.cos(math.radians(phi)) / (1 - sphi)
         s3 = np.array([5.0, 15.0, 30.0])
-        A2, B2, phi2, c2, rms = triaxial.mohr_coulomb(s3, A + B * s3)
+        A2, B2, phi2, c2, rms = triaxial.mohr_coulomb(list(s3), list(A + B * s3))
         self.assertAlmostEqual(A2, A, places=9)
         self.assertAlmostEqual(B2, B, places=12)
         self.assertAlmostEqual(phi2, phi, places=9)
