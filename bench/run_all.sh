@@ -7,6 +7,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+# this clone's bondgran package (python/bondgran) for the Python scripts below
+export PYTHONPATH="$PWD/python${PYTHONPATH:+:$PYTHONPATH}"
 run() { echo "== $*"; "$@"; }
 run /usr/bin/python3 bench/pair/bench_pair.py
 run /usr/bin/python3 bench/fracture/bench.py

@@ -30,6 +30,21 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+# the bondgran Python package (python/bondgran) for Debian's python: bondgran.pth in
+# its site directory puts this clone's python/ on the path, an editable install
+# (doc/python.md). The last clone to run setup is the one found; ctest and the
+# shell drivers set PYTHONPATH to their own. BONDGRAN_NO_PTH=1 leaves it alone.
+if [ "${BONDGRAN_NO_PTH:-0}" != 1 ]; then
+  SITE="$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')"
+  if [ "$(cat "$SITE/bondgran.pth" 2>/dev/null)" != "$ROOT/python" ]; then
+    if mkdir -p "$SITE" 2>/dev/null && { echo "$ROOT/python" > "$SITE/bondgran.pth"; } 2>/dev/null; then
+      log "bondgran.pth in $SITE: $ROOT/python"
+    else
+      log "cannot write $SITE/bondgran.pth: set PYTHONPATH=$ROOT/python to import bondgran"
+    fi
+  fi
+fi
+
 # Installed LAMMPS version, as Debian names it (strip a binNMU suffix "+bN" for the source).
 BINVER="$(dpkg-query -W -f='${Version}' liblammps-dev)"
 SRCVER="$(dpkg-query -W -f='${source:Version}' liblammps-dev)"

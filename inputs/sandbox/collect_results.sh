@@ -10,6 +10,8 @@
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: $0 OUTDIR DEST STEP [STEP ...]" >&2; exit 2; }
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# this clone's bondgran package (python/bondgran) for the Python scripts below
+export PYTHONPATH="$HERE/../../python${PYTHONPATH:+:$PYTHONPATH}"
 OUT="$1"; DEST="$2"; shift 2
 for f in sandbox.txt fractures.txt faults/faults_summary.csv faults/faults_activity.png \
          fractures/fractures_map_time.png fractures/fractures_per_interval.png \

@@ -12,6 +12,8 @@
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
+# this clone's bondgran package (python/bondgran) for the Python scripts below
+export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"
 SCALE="${1:-full}"
 OUT="${2:-$ROOT/out/triaxial-$SCALE}"
 JOBS="${3:-$(nproc)}"

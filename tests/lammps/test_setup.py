@@ -15,6 +15,7 @@ SETUP = paths.source("scripts", "setup.sh")
 def run_setup(src=None):
     env = dict(os.environ)
     env.pop("LAMMPS_SOURCE_DIR", None)
+    env["BONDGRAN_NO_PTH"] = "1"      # the test leaves the Python path (bondgran.pth) alone
     if src:
         env["LAMMPS_SOURCE_DIR"] = src
     return subprocess.run(["bash", SETUP], capture_output=True, text=True, env=env, timeout=900)

@@ -7,6 +7,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
+# this clone's bondgran package (python/bondgran) for the Python scripts below
+export PYTHONPATH="$PWD/../../../python${PYTHONPATH:+:$PYTHONPATH}"
 label="${1:-}"
 cmd='bench/yade/triaxial/run_all.sh'
 /usr/bin/python3 run_triax.py --scale full --seeds 1187 --pconf 5
