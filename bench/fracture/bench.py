@@ -24,7 +24,7 @@ def measure(cwd, t, fix, a):
                            "nsync": a.nsync})
     if r.rc != 0:
         raise RuntimeError(f"{r.cmd} failed")
-    loop = float(re.search(r"Loop time of ([0-9.eE+-]+)", r.out).group(1))
+    loop = r.loops()[0]["time"]     # in.bench has one run
     m = re.search(r"fix bondgran/fracture fr: (\d+) bond ruptures", r.out)
     return loop, r.cpu, int(m.group(1)) if m else None, " ".join(r.cmd[1:]).replace(ROOT + "/", "")
 

@@ -9,6 +9,9 @@ bench/yade/README.md.
     run_one(work, "test", seed, pconf, emax)   # state, LAMMPS run, YADE run
     rows = lammps_series(d), yade_series(d)    # the loading records
     m = macro(rows)                            # E, peak q, eps1 at peak, nu, breaks
+
+Environment: YADE (the executable; default yade on the PATH), BONDGRAN_NICE
+(niceness of the comparison's runs, default 5), and those of bondgran.paths.
 """
 import json
 import math
