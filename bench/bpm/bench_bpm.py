@@ -142,10 +142,11 @@ def main():
             for style, (deck, var) in decks.items():
                 log, cpu = lmp(deck, dict(var, LOAD=load), WORK)
                 if style == "bondgran":
-                    m = re.search(r"bondgran/create: (\d+) bonds created", log)
-                    if not m or int(m.group(1)) != nbonds:
+                    made = readers.bonds_created(log)
+                    if made != nbonds:
                         sys.exit(f"bond networks differ: bondgran/create made "
-                                 f"{m.group(1) if m else '?'}, the BPM data file has {nbonds}")
+                                 f"{made if made is not None else '?'}, the BPM data file has "
+                                 f"{nbonds}")
                 loop, steps, natoms, force, press = timings(log)
                 per = 1e9 / (steps * natoms)
                 res[style]["loop"].append(loop * per)

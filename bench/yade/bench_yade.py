@@ -22,7 +22,6 @@ import csv
 import json
 import math
 import os
-import re
 import shutil
 import statistics
 import subprocess
@@ -90,10 +89,10 @@ def thermo_rows(log):
 
 
 def bonds_created(log):
-    m = re.search(r"bondgran/create: (\d+) bonds created", log)
-    if not m:
+    n = readers.bonds_created(log)
+    if n is None:
         sys.exit("no 'bondgran/create: N bonds created' in the LAMMPS log")
-    return int(m.group(1))
+    return n
 
 
 def prepare(n):

@@ -6,6 +6,7 @@
     thermo(text, which=-1)   one of them: {column: array}
     loops(text)              every finished run: loop time, steps, atoms, CPU use,
                              the timing breakdown
+    bonds_created(text)      the bonds the first bondgran/create of a log made
     read_log(path)           the text of a log file
     read_dump(path)          the frames of a text dump (gzip-compressed if *.gz)
     dump_frames_text(path)   the frames as text lines (for bit-for-bit comparisons)
@@ -24,7 +25,8 @@ import re
 
 import numpy as np
 
-__all__ = ["Table", "Frame", "Data", "thermo_tables", "thermo", "loops", "read_log",
+__all__ = ["Table", "Frame", "Data", "thermo_tables", "thermo", "loops", "bonds_created",
+           "read_log",
            "read_dump", "dump_frames_text", "read_fracture_log", "FRACTURE_COLUMNS",
            "read_columns", "read_data", "read_vars"]
 
@@ -131,6 +133,16 @@ def loops(text):
             run["sections"][cells[0]] = vals
         out.append(run)
     return out
+
+
+RE_BONDS = re.compile(r"bondgran/create: (\d+) bonds created")
+
+
+def bonds_created(text):
+    """The number of bonds of the first "bondgran/create: N bonds created" line of a
+    log or screen output, None if there is none."""
+    m = RE_BONDS.search(text)
+    return int(m.group(1)) if m else None
 
 
 # -------------------------------------------------------------------- dumps

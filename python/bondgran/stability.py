@@ -206,7 +206,6 @@ def deck(dt, steps, **kw):
 RE_EST = re.compile(r"critical time step estimate min\(sqrt\(m_eff/kn\), sqrt\(m_t/ks\)\) = "
                     r"([0-9.eE+-]+); "
                     r"timestep = ([0-9.eE+-]+) \(([0-9.eE+-]+) of it\)")
-RE_BONDS = re.compile(r"bondgran/create: (\d+) bonds created")
 
 
 def estimate(name="est", **kw):
@@ -215,11 +214,11 @@ def estimate(name="est", **kw):
     if r.rc != 0:
         raise RuntimeError(f"setup pass failed:\n{r.out[-3000:]}{r.err[-2000:]}")
     m = RE_EST.findall(r.out)
-    b = RE_BONDS.search(r.out)
-    if not m or not b:
+    b = readers.bonds_created(r.out)
+    if not m or b is None:
         raise RuntimeError("no critical time step estimate / bond count in:\n" + r.out[-3000:])
     cleanup(r.cwd)
-    return float(m[-1][0]), int(b.group(1))
+    return float(m[-1][0]), b
 
 
 class Result:

@@ -30,6 +30,8 @@ import re
 
 import numpy as np
 
+from . import readers
+
 __all__ = ["STUDY", "COLUMNS", "read_run", "peak", "young", "poisson", "crossing",
            "mohr_coulomb", "affine_modulus", "cell_volume_after", "summary"]
 
@@ -177,7 +179,7 @@ def summary(path, log=None):
     if os.path.exists(logp):
         with open(logp) as f:
             logtext = f.read()
-        mb = re.search(r"bondgran/create: (\d+) bonds created", logtext)
+        mb = readers.RE_BONDS.search(logtext)
         if mb:
             Z = 2.0 * int(mb.group(1)) / meta["N"]
             EV = affine_modulus(int(mb.group(1)), cell_volume_after(logtext, mb.end()))

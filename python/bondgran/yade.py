@@ -16,7 +16,6 @@ Environment: YADE (the executable; default yade on the PATH), BONDGRAN_NICE
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -132,9 +131,8 @@ def run_lammps(work, emax):
             var[k] = v     # the deck's own text of each value
     r = _check(run.run(SAME_STATE, cwd=work, log="lammps.log", screen=False, nice=NICE,
                        variables=var), "LAMMPS same-state run")
-    m = re.search(r"bondgran/create: (\d+) bonds created", r.log)
     iso = read_vars(os.path.join(work, "lammps.iso.txt"))
-    return {"wall": r.wall, "bonds_created": int(m.group(1)), "niso": int(iso["niso"]),
+    return {"wall": r.wall, "bonds_created": readers.bonds_created(r.log), "niso": int(iso["niso"]),
             "iso": iso}
 
 

@@ -19,6 +19,8 @@ from bondgran import readers
 # (the second run with `timer full`: a %CPU column), then a third run that ends
 # in an ERROR before its loop line.
 LOG = """LAMMPS (29 Sep 2021 - Update 2)
+bondgran/create: 81 bonds created in group all (gamma 1.1), 6 new bonds per group atom; 81 intact bonds in all, 6 per atom
+bondgran/create: 0 bonds created in group all (gamma 1.1), 0 new bonds per group atom; 81 intact bonds in all, 6 per atom
 Per MPI rank memory allocation (min/avg/max) = 22.26 | 22.26 | 22.26 Mbytes
 Step PotEng KinEng f_fr[1] 
        0 0 5.25e-25 0 
@@ -147,6 +149,10 @@ class Thermo(Work):
         self.assertEqual(b["sections"]["Modify"]["avg"], 0.00011)
         self.assertEqual(b["sections"]["Other"]["total"], 26.03)
         self.assertEqual(b["cpu_use"], 0.99)
+
+    def test_bonds_created(self):
+        self.assertEqual(readers.bonds_created(LOG), 81)       # the first bondgran/create
+        self.assertIsNone(readers.bonds_created("Step Temp\n"))
 
     def test_log_file(self):
         self.assertEqual(readers.read_log(self.write("log.lammps", LOG)), LOG)
