@@ -4,19 +4,18 @@
 # SPDX-License-Identifier: GPL-2.0-only
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bgtest  # noqa: E402
+from bondgran import paths
 
-SETUP = os.path.join(bgtest.SOURCE, "scripts", "setup.sh")
+SETUP = paths.source("scripts", "setup.sh")
 
 
 def run_setup(src=None):
     env = dict(os.environ)
     env.pop("LAMMPS_SOURCE_DIR", None)
+    env["BONDGRAN_NO_PTH"] = "1"      # the test leaves the Python path (bondgran.pth) alone
     if src:
         env["LAMMPS_SOURCE_DIR"] = src
     return subprocess.run(["bash", SETUP], capture_output=True, text=True, env=env, timeout=900)
