@@ -111,6 +111,7 @@ endif()
 # -------------------------------------------------------------- analysis tool
 if(BONDGRAN_BUILD_ANALYSIS AND EXISTS ${CMAKE_SOURCE_DIR}/analysis/CMakeLists.txt)
   add_subdirectory(analysis)
+  add_subdirectory(bench/analysis)  # bga_bench_gen, the benchmark's dump generator
 endif()
 
 # ---------------------------------------------------------------------- tests

@@ -1,15 +1,24 @@
 # SPDX-License-Identifier: GPL-2.0-only
-# bondgran-analyze: library `bga` (analysis/lib/*.cpp, globbed so that every
-# engineer's sources there are picked up) and the thin front end analysis/cli/main.cpp.
+# bondgran-analyze: one static library `bga` built from the areas of analysis/src/
+# (core io strain fractures faults output cli, each globbed: a new file in an area is
+# picked up) and the front end src/cli/main.cpp. Headers are included by their path
+# from src/ ("io/dump_reader.h"); which area may include which is checked by the test
+# analysis.layering (cmake/check_layering.cmake, order in analysis/README.md).
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.0 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
-file(GLOB BGA_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
+set(BGA_AREAS core io strain fractures faults output cli)
+set(BGA_LIB_SOURCES)
+foreach(area ${BGA_AREAS})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
+  list(APPEND BGA_LIB_SOURCES ${_sources})
+endforeach()
+list(REMOVE_ITEM BGA_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 add_library(bga STATIC ${BGA_LIB_SOURCES})
-target_include_directories(bga PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+target_include_directories(bga PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(bga PUBLIC cxx_std_17)
 target_compile_definitions(bga PUBLIC
   BGA_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
@@ -26,7 +35,7 @@ else()
   message(STATUS "bondgran-analyze: TBB not found (libtbb-dev), serial Delaunay")
 endif()
 
-add_executable(bondgran-analyze ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_executable(bondgran-analyze ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 target_link_libraries(bondgran-analyze PRIVATE bga)
 set_target_properties(bondgran-analyze PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -42,10 +51,6 @@ option(BGA_BUILD_FUZZ "Build the libFuzzer harness for the dump reader (needs cl
 if(BGA_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
-
-# Benchmark helper (not a test): generator of large synthetic dumps.
-add_executable(bga_bench_gen ${CMAKE_SOURCE_DIR}/bench/analysis/gen_dump.cpp)
-target_link_libraries(bga_bench_gen PRIVATE bga)
 
 if(BONDGRAN_BUILD_TESTS AND TARGET GTest::gtest_main)
   include(GoogleTest)
@@ -69,6 +74,12 @@ if(BONDGRAN_BUILD_TESTS AND TARGET GTest::gtest_main)
   add_test(NAME analysis.fuzz_replay_seed_corpus
            COMMAND bga_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
   set_tests_properties(analysis.fuzz_replay_seed_corpus PROPERTIES LABELS analysis)
+
+  # Layering of analysis/src: an area includes only itself and the areas below it.
+  add_test(NAME analysis.layering
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/src
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+  set_tests_properties(analysis.layering PROPERTIES LABELS analysis)
 
   # Mutation fuzz of the real binary (dump reader, fracture-log reader, the three
   # commands): fixed seeds, bounded time; see fuzz/reliability_fuzz.cpp.

@@ -2,7 +2,7 @@
 # ctest analysis.odr_check: builds bondgran-analyze (every object of the bga library is
 # linked into it) in a separate tree with link-time optimisation, where GCC compares the
 # definitions of each type across translation units: -Werror=odr turns a One Definition
-# Rule violation (two different types with one name, e.g. two bga::StrainField) into a
+# Rule violation (two different types with one name, as once two bga::StrainField) into a
 # build failure. -O0 keeps it cheap; the tree is reused, so later runs only rebuild what
 # changed.  cmake -DSRC=<source root> -DBIN=<build dir> [-DJOBS=2] -P odr_check.cmake
 if(NOT SRC OR NOT BIN)

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "dump_reader.h"
-#include "errors.h"
+#include "io/dump_reader.h"
+#include "core/errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const char* kSuffix[3] = {".txt", ".gz", ".bin"};

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "dump_reader.h"
+#include "io/dump_reader.h"
 #include "test_util.h"
 
 using namespace bga_test;

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "dump_reader.h"
-#include "errors.h"
+#include "io/dump_reader.h"
+#include "core/errors.h"
 #include "test_util.h"
 
 using namespace bga;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // Tests of fault detection, fitting, tracking and fracture density
-// (analysis/lib/faults.{h,cpp}) on synthetic inputs with known answers.
-#include "errors.h"
-#include "faults.h"
+// (analysis/src/faults/faults.{h,cpp}) on synthetic inputs with known answers.
+#include "core/errors.h"
+#include "faults/faults.h"
 #include "test_faults_synth.h"
 
 #include <gtest/gtest.h>
@@ -91,7 +91,7 @@ TEST(FaultDetect, PlantedBandsRecovered)
     ASSERT_LT(diam, 1.5);
     const double h = 2 * diam;
     FaultParams prm = resolve_params(FaultParams{}, h);
-    Grid g = rasterise(f, h);
+    StrainGrid g = rasterise(f, h);
     FrameFaults r = detect_faults(g, p.zmin, prm);
     ASSERT_EQ(r.segments.size(), 3u) << "hot cells " << r.hot_cells << " components " << r.components;
     double zmax = *std::max_element(p.z.begin(), p.z.end());
@@ -196,7 +196,7 @@ TEST(FaultDensity, StripAreaExact)
             box.x.push_back(ix * 0.5);
             box.z.push_back(iz * 0.5);
         }
-    Material m = material_columns(box, 3.0);
+    MaterialColumns m = material_columns(box, 3.0);
     FaultLine L = make_line(200, 0, 30, -1, 20, 50);
     for (int k = 0; k < 6; ++k) {
         EXPECT_NEAR(strip_area(L, 1.5 * k, 1.5 * (k + 1), m), 45.0, 1e-9);
@@ -221,7 +221,7 @@ TEST(FaultDensity, PlantedProfileRecovered)
             box.x.push_back(ix * 0.5);
             box.z.push_back(iz * 0.5);
         }
-    Material m = material_columns(box, 3.0);
+    MaterialColumns m = material_columns(box, 3.0);
     FaultLine L = make_line(200, 0, 30, -1, 20, 50);
     const double bin = 1.5;
     std::vector<FractureEvent> ev;

@@ -3,8 +3,10 @@
 // with planted shear bands, fracture files and strain dumps.
 #pragma once
 
-#include "faults.h"
-#include "fractures.h"
+#include "faults/faults.h"
+#include "core/format.h"
+#include "core/statistics.h"
+#include "fractures/fractures.h"
 
 #include <algorithm>
 #include <cmath>

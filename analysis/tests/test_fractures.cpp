@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-only
-// Tests of the fracture statistics (analysis/lib/fractures.{h,cpp}).
-#include "errors.h"
-#include "fractures.h"
+// Tests of the fracture statistics (analysis/src/fractures/fractures.{h,cpp}).
+#include "core/errors.h"
+#include "core/format.h"
+#include "core/statistics.h"
+#include "fractures/fractures.h"
 #include "test_faults_synth.h"
 
 #include <gtest/gtest.h>

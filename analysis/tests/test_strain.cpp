@@ -11,8 +11,8 @@
 #include <cmath>
 #include <random>
 
-#include "strain.h"
-#include "tessellation.h"
+#include "strain/strain.h"
+#include "strain/tessellation.h"
 #include "test_util.h"
 
 using namespace bga;
@@ -67,13 +67,13 @@ bool interior(const double* X, const int32_t* v, int nv, double margin) {
 
 // Checks every valid cell and every valid particle against the imposed F; returns the
 // strain field for further checks.
-StrainField check_affine(const Eigen::Matrix3d& F, const char* what) {
+DelaunayStrain check_affine(const Eigen::Matrix3d& F, const char* what) {
   const Packing& p = packing();
   Tessellation t = delaunay_3d(p.X.data(), p.n);
   EXPECT_GT(t.ncells(), 4 * p.n);
   std::vector<double> x = deform(F, p.X);
-  StrainOptions opt;
-  StrainField sf = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), nullptr, opt);
+  StrainParams opt;
+  DelaunayStrain sf = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), nullptr, opt);
   Eigen::Matrix3d H = F - Eigen::Matrix3d::Identity();
   Eigen::Matrix3d E = 0.5 * (H + H.transpose());
   Eigen::Matrix3d G = 0.5 * (F.transpose() * F - Eigen::Matrix3d::Identity());
@@ -142,7 +142,7 @@ TEST(StrainAffine, SimpleShear) {
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   const double g = 0.02;
   F(0, 2) = g;  // x += g z
-  StrainField sf = check_affine(F, "simple shear");
+  DelaunayStrain sf = check_affine(F, "simple shear");
   // explicit values: eps_xz = g/2, E_zz = g^2/2, evol = 0, J2 = (g/2)^2
   for (size_t c = 0; c < sf.ncells(); ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
@@ -158,7 +158,7 @@ TEST(StrainAffine, PureShearHasZeroVolumetricStrain) {
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   F(0, 0) = 1.03;
   F(2, 2) = 0.97;
-  StrainField sf = check_affine(F, "pure shear");
+  DelaunayStrain sf = check_affine(F, "pure shear");
   size_t checked = 0;
   for (size_t c = 0; c < sf.ncells(); ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
@@ -172,7 +172,7 @@ TEST(StrainAffine, PureShearHasZeroVolumetricStrain) {
 
 TEST(StrainAffine, RigidRotationHasZeroGreenLagrange) {
   Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  StrainField sf = check_affine(R, "rotation");
+  DelaunayStrain sf = check_affine(R, "rotation");
   // Green-Lagrange vanishes; the small strain of a finite rotation does not:
   // sym(R - I) = (cos(t) - 1)(I - n n^T), non-zero for t = 0.5.
   Eigen::Vector3d n = Eigen::Vector3d(1, 2, 3).normalized();
@@ -190,7 +190,7 @@ TEST(StrainAffine, RigidRotationHasZeroGreenLagrange) {
 
 TEST(StrainAffine, IsotropicCompaction) {
   Eigen::Matrix3d F = 0.99 * Eigen::Matrix3d::Identity();
-  StrainField sf = check_affine(F, "compaction");
+  DelaunayStrain sf = check_affine(F, "compaction");
   for (size_t c = 0; c < sf.ncells(); ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
     EXPECT_NEAR(sym_trace(&sf.eps[6 * c]), -0.03, kTol);  // tr, not tr/3 (OVITO)
@@ -226,8 +226,8 @@ TEST(StrainAlpha, FreeSurfaceNotchCellsExcluded) {
   F(0, 2) = 0.01;
   std::vector<double> x = deform(F, X);
   for (int with_radius = 0; with_radius < 2; ++with_radius) {
-    StrainField sf = compute_strain(t, X.data(), x.data(), n, with_radius ? r.data() : nullptr, nullptr,
-                                    StrainOptions());
+    DelaunayStrain sf = compute_strain(t, X.data(), x.data(), n, with_radius ? r.data() : nullptr, nullptr,
+                                    StrainParams());
     size_t notch_cells = 0, bulk = 0, bulk_valid = 0;
     for (size_t c = 0; c < sf.ncells(); ++c) {
       const int32_t* v = &t.cells[4 * c];
@@ -274,7 +274,7 @@ TEST(StrainDegenerate, FlatCellsFlaggedNeverNaN) {
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   F(1, 1) = 1.02;
   std::vector<double> x = deform(F, X);
-  StrainField sf = compute_strain(t, X.data(), x.data(), n, nullptr, nullptr, StrainOptions());
+  DelaunayStrain sf = compute_strain(t, X.data(), x.data(), n, nullptr, nullptr, StrainParams());
   size_t flat = 0;
   for (size_t c = 0; c < sf.ncells(); ++c) {
     for (int k = 0; k < 6; ++k) ASSERT_TRUE(std::isfinite(sf.eps[6 * c + k]));
@@ -311,10 +311,10 @@ TEST(StrainTypes, CellsTouchingExcludedTypesAreExcluded) {
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   F(0, 0) = 0.99;
   std::vector<double> x = deform(F, p.X);
-  StrainOptions opt;
+  StrainParams opt;
   opt.exclude_types = {2, 3};
-  StrainField sf = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), opt);
-  StrainField ref = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), StrainOptions());
+  DelaunayStrain sf = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), opt);
+  DelaunayStrain ref = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), StrainParams());
   size_t touching_valid_before = 0;
   for (size_t c = 0; c < sf.ncells(); ++c) {
     bool touches = false;
@@ -351,9 +351,9 @@ TEST(Strain2D, PlaneStrainInXZ) {
   Tessellation t = delaunay_2d_xz(X.data(), n);
   ASSERT_EQ(t.dim, 2);
   ASSERT_GT(t.ncells(), n);
-  StrainOptions opt;
+  StrainParams opt;
   opt.alpha = 0;  // projected slab: the 2D tessellation is fine-grained; test exactness only
-  StrainField sf = compute_strain(t, X.data(), x.data(), n, nullptr, nullptr, opt);
+  DelaunayStrain sf = compute_strain(t, X.data(), x.data(), n, nullptr, nullptr, opt);
   Eigen::Matrix3d H = F - Eigen::Matrix3d::Identity();
   Eigen::Matrix3d E = 0.5 * (H + H.transpose());
   size_t valid = 0;

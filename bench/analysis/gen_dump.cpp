@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "dump_reader.h"
-#include "dump_writer.h"
-#include "errors.h"
-#include "tessellation.h"
+#include "io/dump_reader.h"
+#include "io/dump_writer.h"
+#include "core/errors.h"
+#include "strain/tessellation.h"
 
 static double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -11,7 +11,7 @@ TMP="${BGA_BENCH_TMP:-/tmp/bga_bench}"
 N="${BGA_BENCH_N:-1000000}"
 mkdir -p "$TMP" "$ROOT/bench/results"
 cmake --build "$BUILD" --target bondgran-analyze bga_bench_gen -j2 >/dev/null
-GEN="$BUILD/analysis/bga_bench_gen"
+GEN="$BUILD/bench/analysis/bga_bench_gen"
 EXE="$BUILD/bondgran-analyze"
 DUMP="$TMP/pair_$N.dump"
 STREAM="$TMP/stream_$N.dump"

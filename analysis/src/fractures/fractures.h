@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// Fracture (bond-break) event statistics for bondgran-analyze fractures: new
+// fractures per step interval, the peaks of the count series, and per-cell fracture
+// counts correlated with strain increments on an x-z grid. The events come from
+// io/fracture_log.h, the strain from io/strain_dumps.h. Methods:
+// doc/analysis_fractures_faults.md.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/limits.h"
+#include "io/fracture_log.h"
+#include "io/strain_dumps.h"
+
+namespace bga {
+
+// One step interval (step_begin, step_end]. The very first interval of a
+// series also contains step_begin itself (so that events at the origin step
+// are counted).
+struct IntervalCount {
+    int64_t step_begin = 0, step_end = 0;
+    int64_t total = 0, tensile = 0, shear = 0;
+    double shear_share = 0.0; // shear / total, NaN when total == 0
+    double energy = 0.0;      // sum of released energy
+};
+
+// A regular series of intervals: origin, origin+interval, ...
+struct IntervalGrid {
+    int64_t origin = 0;
+    int64_t interval = 1;
+    int64_t count = 0; // number of intervals
+    // Index of the interval containing `step`, or -1 if outside.
+    int64_t index(int64_t step) const;
+};
+
+// Round a positive value to the nearest number of the form {1,2,2.5,5} x 10^k
+// (at least 1).
+int64_t nice_interval(double raw);
+
+// Regular grid of intervals covering [first, last]: origin = floor(first /
+// interval) * interval (floor division), enough intervals to contain `last`.
+// Overflow-safe: InputError if the grid would begin before INT64_MIN or end after
+// INT64_MAX, or hold more than max_count intervals (the message names --max-intervals).
+IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval,
+                                int64_t max_count = INT64_MAX);
+// Checks a grid (origin, interval, count) fits: InputError as above.
+void check_interval_grid(const IntervalGrid& g, int64_t max_count);
+
+// Count events per interval of `grid` (events outside the grid are ignored).
+std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent>& ev,
+                                              const IntervalGrid& grid);
+// Count events per explicit interval list (each (begin, end]; the first one
+// also includes its begin step). Intervals must be sorted and disjoint.
+std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent>& ev,
+                                              const std::vector<std::pair<int64_t, int64_t>>& iv);
+
+// Peak detection on a count series (see doc): a peak is an interval whose
+// value is a local maximum (>= left neighbour, > right neighbour; plateaus
+// are represented by their first interval) and exceeds threshold
+// = median + k * sigma, sigma = 1.4826 MAD, or, when MAD is 0, 1.2533 x the
+// mean absolute deviation from the median. Among peaks closer than
+// `min_separation` intervals only the highest is kept (earlier wins ties).
+// Each peak's extent is the maximal run of intervals above the threshold
+// around it.
+struct Peak {
+    int64_t index = 0;       // interval index of the maximum
+    double value = 0.0;
+    int64_t first = 0, last = 0; // extent (interval indices, inclusive)
+};
+struct PeakResult {
+    double median = 0, sigma = 0, threshold = 0;
+    std::vector<Peak> peaks;
+};
+PeakResult find_peaks(const std::vector<double>& series, double k, int64_t min_separation);
+
+
+// Per-cell comparison of fracture counts and mean strain on an x-z grid.
+struct CellCorrelation {
+    int64_t n_cells = 0;      // cells with at least one valid particle
+    int64_t n_fractures = 0;  // fractures falling into those cells
+    double pearson = 0, spearman = 0;
+    std::vector<double> counts, mean_strain; // per used cell (for pooling)
+};
+// Grid cells of size `cell` anchored at (x0, z0); cells without a valid
+// particle are excluded; fractures outside used cells are not counted.
+// At most max_cells grid cells may span the particles (InputError naming --max-cells).
+CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<FractureEvent>& ev,
+                                double cell, double x0, double z0, int64_t max_cells = kDefaultMaxCells);
+
+}  // namespace bga
