@@ -4,22 +4,18 @@
 // Methods and outputs: doc/analysis_fractures_faults.md.
 #include "cli/faults_command.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <limits>
 #include <string>
 #include <vector>
 
 #include "cli/args.h"
 #include "core/errors.h"
-#include "core/format.h"
-#include "core/statistics.h"
-#include "core/steps.h"
+#include "faults/fault_series.h"
+#include "faults/faults.h"
 #include "io/fracture_log.h"
 #include "io/strain_dumps.h"
+#include "output/faults_files.h"
 #include "output/files.h"
 #include "output/plot.h"
 
@@ -113,205 +109,38 @@ FaultsCommandOptions parse_faults_options(int argc, char** argv)
 
 int run_faults(const FaultsCommandOptions& opt)
 {
-    const std::string &out = opt.out, &strain = opt.strain, &fracfile = opt.fractures, &column = opt.column;
-    const FaultParams& prm = opt.params;
-    double dist_bin = opt.dist_bin, dist_max = opt.dist_max;
-    const int64_t max_cells = opt.max_cells, max_line = opt.max_line;
-
     std::vector<FractureEvent> ev;
-    if (!fracfile.empty()) ev = read_fractures(fracfile, nullptr, static_cast<size_t>(max_line));
-    std::vector<ParticleStrainXZ> fields = read_strain_dumps(strain, column, static_cast<size_t>(max_line));
+    if (!opt.fractures.empty()) ev = read_fractures(opt.fractures, nullptr, static_cast<size_t>(opt.max_line));
+    std::vector<ParticleStrainXZ> frames =
+        read_strain_dumps(opt.strain, opt.column, static_cast<size_t>(opt.max_line));
 
-    double h = prm.cell;
-    if (!(h > 0)) {
-        double d = median_diameter(fields.front());
-        if (std::isfinite(d) && d > 0) h = 2.0 * d;
-        else {
-            auto mm = std::minmax_element(fields.front().x.begin(), fields.front().x.end());
-            h = (*mm.second - *mm.first) / 200.0;
-        }
-        if (!(h > 0)) throw InputError("cannot choose a grid cell size (give --cell)");
-    }
-    const FaultParams p = resolve_params(prm, h);
-    if (!(dist_bin > 0)) dist_bin = h;
-    if (!(dist_max > 0)) dist_max = 15.0 * h;
+    const double h = opt.params.cell > 0 ? opt.params.cell : default_fault_cell(frames.front());
+    const FaultParams p = resolve_params(opt.params, h);
+    const double dist_bin = opt.dist_bin > 0 ? opt.dist_bin : h;
+    const double dist_max = opt.dist_max > 0 ? opt.dist_max : 15.0 * h;
     if (!(dist_max / dist_bin <= 1e6)) throw UsageError("--dist-max / --dist-bin must be at most 1e6 bins");
 
-    make_output_dir(out);
-
-    // increments: (begin, end]
-    std::vector<int64_t> begin(fields.size());
-    {
-        std::vector<double> d;
-        for (size_t k = 1; k < fields.size(); ++k) d.push_back(step_diff(fields[k].step, fields[k - 1].step));
-        double md = d.empty() ? 0.0 : median(d);
-        int64_t spacing = md < 9.2e18 ? static_cast<int64_t>(std::llround(md)) : INT64_MAX;
-        for (size_t k = 0; k < fields.size(); ++k)
-            begin[k] = k > 0 ? fields[k - 1].step
-                             : (spacing > 0 ? sat_sub(fields[0].step, spacing) : std::numeric_limits<int64_t>::min());
-    }
-
-    // ---- pass 1: detection and tracking
-    std::vector<TrackState> tracks;
-    std::vector<FrameFaults> ff(fields.size());
-    std::vector<std::vector<int>> ids(fields.size());
-    std::vector<double> zfloor(fields.size());
-    for (size_t k = 0; k < fields.size(); ++k) {
-        const ParticleStrainXZ& f = fields[k];
-        zfloor[k] = *std::min_element(f.z.begin(), f.z.end());
-        StrainGrid g = rasterise(f, h, max_cells);
-        ff[k] = detect_faults(g, zfloor[k], p);
-        ids[k] = match_tracks(tracks, ff[k].segments, f.step, p);
-        std::ofstream o = open_output(out + "/shear_grid." + std::to_string(f.step) + ".csv");
-        o << "# x0 z0 h nx nz threshold median step\n# " << csv_num(g.x0) << ' ' << csv_num(g.z0) << ' '
-          << csv_num(g.h) << ' ' << g.nx << ' ' << g.nz << ' ' << csv_num(ff[k].threshold) << ' '
-          << csv_num(ff[k].median) << ' ' << f.step << '\n';
-        for (int iz = 0; iz < g.nz; ++iz) {
-            for (int ix = 0; ix < g.nx; ++ix)
-                o << (ix ? "," : "") << csv_num(g.value[static_cast<size_t>(iz) * g.nx + ix]);
-            o << '\n';
-        }
-    }
-
-    // geometry of track t in frame k: detected there, else the nearest frame
-    // in which it was detected (earlier preferred on ties)
-    const size_t nt = tracks.size();
-    std::vector<std::vector<int>> seg_of(fields.size(), std::vector<int>(nt, -1));
-    for (size_t k = 0; k < fields.size(); ++k)
-        for (size_t s = 0; s < ids[k].size(); ++s) seg_of[k][static_cast<size_t>(ids[k][s] - 1)] = static_cast<int>(s);
-    auto geometry = [&](size_t k, size_t t, bool& detected) -> FaultLine {
-        detected = seg_of[k][t] >= 0;
-        for (size_t dk = 0; dk < fields.size(); ++dk) {
-            if (k >= dk && seg_of[k - dk][t] >= 0) return ff[k - dk].segments[static_cast<size_t>(seg_of[k - dk][t])].line;
-            if (k + dk < fields.size() && seg_of[k + dk][t] >= 0)
-                return ff[k + dk].segments[static_cast<size_t>(seg_of[k + dk][t])].line;
-        }
-        return tracks[t].line;
-    };
-
-    // ---- pass 2: activity of every fault in every frame
-    struct Row {
-        FaultLine L;
-        bool detected = false;
-        StripShare sh;
-        double conc = 0;
-        bool active = false, dominant = false;
-        int64_t nfrac = 0;
-    };
-    std::vector<std::vector<Row>> rows(fields.size(), std::vector<Row>(nt));
-    for (size_t k = 0; k < fields.size(); ++k) {
-        double best = -1;
-        size_t bt = 0;
-        // events of the increment (begin, end]; ev is sorted by step
-        auto by_step = [](const FractureEvent& e, int64_t s) { return e.step <= s; };
-        const size_t ev_lo = static_cast<size_t>(
-            std::lower_bound(ev.begin(), ev.end(), begin[k], by_step) - ev.begin());
-        const size_t ev_hi = static_cast<size_t>(
-            std::lower_bound(ev.begin(), ev.end(), fields[k].step, by_step) - ev.begin());
-        for (size_t t = 0; t < nt; ++t) {
-            Row& r = rows[k][t];
-            r.L = geometry(k, t, r.detected);
-            r.sh = strip_share(fields[k], r.L, p.halfwidth, 0.5 * h);
-            r.conc = r.sh.vol_share > 0 ? r.sh.share / r.sh.vol_share : std::nan("");
-            r.active = r.conc >= p.active_ratio;
-            if (r.sh.share > best) { best = r.sh.share; bt = t; }
-            for (size_t j = ev_lo; j < ev_hi; ++j) {
-                const FractureEvent& e = ev[j];
-                double d = r.L.distance(e.x, e.z), a = r.L.along(e.x, e.z);
-                if (std::abs(d) <= p.halfwidth && a >= r.L.tmin - 0.5 * h && a <= r.L.tmax + 0.5 * h) ++r.nfrac;
-            }
-        }
-        if (nt > 0 && best > 0) rows[k][bt].dominant = true;
-    }
-
-    {
-        std::ofstream o = open_output(out + "/faults.csv");
-        o << "step,fault,detected,x_floor,dip_deg,dip_dir,length,x0,z0,x1,z1,shear_share,vol_share,"
-             "concentration,active,dominant";
-        if (!fracfile.empty()) o << ",fractures";
-        o << '\n';
-        for (size_t k = 0; k < fields.size(); ++k)
-            for (size_t t = 0; t < nt; ++t) {
-                const Row& r = rows[k][t];
-                const FaultLine& L = r.L;
-                o << fields[k].step << ',' << t + 1 << ',' << (r.detected ? 1 : 0) << ','
-                  << csv_num(L.x_floor) << ',' << csv_num(L.dip_deg()) << ',' << L.dip_dir() << ','
-                  << csv_num(L.length()) << ',' << csv_num(L.x_floor + L.tmin * L.ux) << ','
-                  << csv_num(L.z_floor + L.tmin * L.uz) << ',' << csv_num(L.x_floor + L.tmax * L.ux) << ','
-                  << csv_num(L.z_floor + L.tmax * L.uz) << ',' << csv_num(r.sh.share) << ','
-                  << csv_num(r.sh.vol_share) << ',' << csv_num(r.conc) << ',' << (r.active ? 1 : 0) << ','
-                  << (r.dominant ? 1 : 0);
-                if (!fracfile.empty()) o << ',' << r.nfrac;
-                o << '\n';
-            }
-    }
-
-    // per-fault summary; reference frame = largest shear share
-    std::vector<size_t> ref(nt, 0);
-    {
-        std::ofstream o = open_output(out + "/faults_summary.csv");
-        o << "fault,first_detected,last_detected,n_detected,first_active,last_active,n_active,"
-             "peak_step,peak_share,x_floor,dip_deg,dip_dir,length";
-        if (!fracfile.empty()) o << ",fractures_in_strip";
-        o << '\n';
-        for (size_t t = 0; t < nt; ++t) {
-            int64_t fd = -1, ld = -1, fa = -1, la = -1, nd = 0, na = 0, nfr = 0;
-            double bs = -1;
-            for (size_t k = 0; k < fields.size(); ++k) {
-                const Row& r = rows[k][t];
-                if (r.detected) { if (fd < 0) fd = fields[k].step; ld = fields[k].step; ++nd; }
-                if (r.active) { if (fa < 0) fa = fields[k].step; la = fields[k].step; ++na; }
-                if (r.sh.share > bs) { bs = r.sh.share; ref[t] = k; }
-                nfr += r.nfrac;
-            }
-            const Row& r = rows[ref[t]][t];
-            o << t + 1 << ',' << fd << ',' << ld << ',' << nd << ',' << fa << ',' << la << ',' << na << ','
-              << fields[ref[t]].step << ',' << csv_num(r.sh.share) << ',' << csv_num(r.L.x_floor) << ','
-              << csv_num(r.L.dip_deg()) << ',' << r.L.dip_dir() << ',' << csv_num(r.L.length());
-            if (!fracfile.empty()) o << ',' << nfr;
-            o << '\n';
-        }
-    }
-
-    if (!fracfile.empty()) {
-        std::ofstream o = open_output(out + "/fault_fracture_density.csv");
-        o << "fault,ref_step,d_lo,d_hi,count,area,density,count_hw,area_hw,density_hw,count_fw,area_fw,"
-             "density_fw\n";
-        for (size_t t = 0; t < nt; ++t) {
-            const size_t k = ref[t];
-            MaterialColumns m = material_columns(fields[k], h, max_cells);
-            auto bins = density_profile(rows[k][t].L, ev, dist_bin, dist_max, m);
-            for (const auto& b : bins)
-                o << t + 1 << ',' << fields[k].step << ',' << csv_num(b.d_lo) << ',' << csv_num(b.d_hi) << ','
-                  << b.count << ',' << csv_num(b.area) << ',' << csv_num(b.density()) << ',' << b.count_hw
-                  << ',' << csv_num(b.area_hw) << ',' << csv_num(b.density_hw()) << ',' << b.count_fw << ','
-                  << csv_num(b.area_fw) << ',' << csv_num(b.density_fw()) << '\n';
-        }
-    }
-
-    {
-        std::ofstream o = open_output(out + "/summary.txt");
-        o << "strain: " << strain << " (" << fields.size() << " frames, column " << column << ")\n"
-          << "cell " << csv_num(h) << ", k " << p.k << ", halfwidth " << csv_num(p.halfwidth) << ", min_cells "
-          << p.min_cells << ", min_length " << csv_num(p.min_length) << ", min_dip " << p.min_dip
-          << ", active_ratio " << p.active_ratio << "\n";
-        for (size_t k = 0; k < fields.size(); ++k) {
-            o << "step " << fields[k].step << ": threshold " << csv_num(ff[k].threshold) << ", hot cells "
-              << ff[k].hot_cells << ", components " << ff[k].components << ", flat/rejected "
-              << ff[k].rejected_flat << ", faults";
-            for (size_t s = 0; s < ff[k].segments.size(); ++s) {
-                const FaultLine& L = ff[k].segments[s].line;
-                o << " [" << ids[k][s] << ": x_floor " << csv_num(L.x_floor) << ", dip " << csv_num(L.dip_deg())
-                  << (L.dip_dir() < 0 ? " toward -x" : " toward +x") << ", length " << csv_num(L.length()) << "]";
-            }
-            o << ", active:";
-            for (size_t t = 0; t < nt; ++t)
-                if (rows[k][t].active) o << ' ' << t + 1;
-            o << '\n';
-        }
-    }
-    std::cout << "faults: " << fields.size() << " frames, " << nt << " faults tracked -> " << out << "\n";
-    run_plot("faults.py", {out});
+    make_output_dir(opt.out);
+    const std::vector<int64_t> begin = increment_begins(frames);
+    // pass 1: detection and tracking (each frame's grid written as it is made)
+    const FaultSeries series = detect_fault_series(
+        frames, p, opt.max_cells, [&](const ParticleStrainXZ& f, const StrainGrid& g, const FrameFaults& ff) {
+            write_shear_grid(opt.out, f, g, ff);
+        });
+    // pass 2: activity of every fault in every frame
+    const auto activity = fault_activity(series, frames, ev, begin, p);
+    const bool with_fractures = !opt.fractures.empty();
+    write_faults_csv(opt.out, frames, activity, with_fractures);
+    const std::vector<size_t> ref = reference_frames(activity, series.tracks.size());
+    write_faults_summary_csv(opt.out, frames, activity, ref, with_fractures);
+    if (with_fractures)
+        write_fault_density_csv(opt.out, frames, ref,
+                                fault_density_profiles(frames, activity, ref, ev, dist_bin, dist_max, p,
+                                                       opt.max_cells));
+    write_faults_summary_txt(opt.out, opt.strain, opt.column, p, frames, series, activity);
+    std::cout << "faults: " << frames.size() << " frames, " << series.tracks.size() << " faults tracked -> "
+              << opt.out << "\n";
+    run_plot("faults.py", {opt.out});
     return 0;
 }
 

@@ -2,6 +2,7 @@
 // Overflow-safe arithmetic on timesteps (int64 steps of any value, as files may hold).
 #pragma once
 #include <cstdint>
+#include <vector>
 
 namespace bga {
 
@@ -25,5 +26,9 @@ inline double step_diff(int64_t a, int64_t b)
 {
   return static_cast<double>(static_cast<__int128>(a) - b);
 }
+
+// Median of the differences of consecutive steps, rounded (INT64_MAX if it does not fit);
+// 0 for fewer than two steps. The spacing of a series of dumps.
+int64_t median_step_spacing(const std::vector<int64_t>& steps);
 
 }  // namespace bga

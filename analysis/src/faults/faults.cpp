@@ -55,12 +55,6 @@ FaultParams resolve_params(const FaultParams& p, double h)
     return r;
 }
 
-double median_diameter(const ParticleStrainXZ& f)
-{
-    if (f.r.empty()) return NaN;
-    return 2.0 * median(f.r);
-}
-
 StrainGrid rasterise(const ParticleStrainXZ& f, double h, int64_t max_cells)
 {
     if (!(h > 0)) throw UsageError("grid cell size must be positive");

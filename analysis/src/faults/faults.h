@@ -82,9 +82,6 @@ struct FrameFaults {
 // Effective parameters (defaults resolved) for cell size h.
 FaultParams resolve_params(const FaultParams& p, double h);
 
-// Median particle diameter (2 x median radius), or NaN without radii.
-double median_diameter(const ParticleStrainXZ& f);
-
 // Detect the faults of one frame on grid `g` (see the doc for the method).
 // z_floor: the minimum z of the particle centres (x_floor is measured there).
 FrameFaults detect_faults(const StrainGrid& g, double z_floor, const FaultParams& p);

@@ -14,6 +14,7 @@
 #include "core/errors.h"
 #include "core/format.h"
 #include "core/statistics.h"
+#include "core/steps.h"
 
 namespace bga {
 
@@ -243,6 +244,89 @@ CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<Fra
     c.pearson = pearson(c.counts, c.mean_strain);
     c.spearman = spearman(c.counts, c.mean_strain);
     return c;
+}
+
+IntervalChoice choose_intervals(const std::vector<FractureEvent>& ev, const std::vector<int64_t>& dsteps,
+                                int64_t interval, int64_t max_intervals)
+{
+    const int64_t spacing = median_step_spacing(dsteps);
+    IntervalGrid grid;
+    std::string interval_source;
+    int64_t first = ev.empty() ? 0 : ev.front().step, last = ev.empty() ? 0 : ev.back().step;
+    if (interval > 0) {
+        interval_source = "given";
+    } else if (spacing > 0) {
+        interval = spacing;
+        interval_source = "strain dump spacing";
+    } else {
+        int64_t lo = first, hi = last;
+        if (!dsteps.empty()) { lo = std::min(lo, dsteps.front()); hi = std::max(hi, dsteps.back()); }
+        interval = nice_interval(step_diff(hi, lo) / 50.0);
+        interval_source = "1/50 of the step range";
+    }
+    if (interval_source == "strain dump spacing") {
+        // intervals end at the dump steps (128-bit arithmetic: no overflow)
+        using i128 = __int128;
+        grid.interval = interval;
+        i128 origin = static_cast<i128>(dsteps.front()) - interval;
+        if (!ev.empty() && first < origin) origin -= interval * ((origin - first + interval - 1) / interval);
+        if (origin < INT64_MIN)
+            throw InputError("the intervals of " + std::to_string(interval) + " steps ending at the strain dump "
+                             "steps would begin before step " + std::to_string(INT64_MIN));
+        grid.origin = static_cast<int64_t>(origin);
+        int64_t hi = std::max(last, dsteps.back());
+        i128 count = std::max<i128>(1, (static_cast<i128>(hi) - origin + interval - 1) / interval);
+        if (count > INT64_MAX)
+            throw InputError("more than 2^63 intervals of " + std::to_string(interval) +
+                             " steps: more than --max-intervals " + std::to_string(max_intervals));
+        grid.count = static_cast<int64_t>(count);
+        check_interval_grid(grid, max_intervals);
+    } else {
+        int64_t lo = first, hi = last;
+        if (!dsteps.empty()) { lo = std::min(lo, sat_sub(dsteps.front(), interval)); hi = std::max(hi, dsteps.back()); }
+        grid = make_interval_grid(lo, hi, interval, max_intervals);
+    }
+    return {grid, interval_source};
+}
+
+StrainCorrelation correlate_increments(const std::vector<ParticleStrainXZ>& fields,
+                                       const std::vector<FractureEvent>& ev, int64_t interval, double cell,
+                                       int64_t max_cells)
+{
+    StrainCorrelation r;
+    r.pearson = r.spearman = NaN;
+    if (fields.empty()) return r;
+    double x0 = std::numeric_limits<double>::max(), z0 = x0, xmax = -x0;
+    for (const auto& f : fields)
+        for (size_t i = 0; i < f.x.size(); ++i) {
+            x0 = std::min(x0, f.x[i]);
+            xmax = std::max(xmax, f.x[i]);
+            z0 = std::min(z0, f.z[i]);
+        }
+    if (!(cell > 0)) {
+        double d = median_diameter(fields.front());
+        cell = std::isfinite(d) && d > 0 ? 4.0 * d : (xmax - x0) / 100.0;
+        if (!(cell > 0)) cell = 1.0;
+    }
+    r.cell = cell;
+    std::vector<double> all_c, all_s;
+    for (size_t k = 0; k < fields.size(); ++k) {
+        int64_t end = fields[k].step;
+        int64_t begin = k > 0 ? fields[k - 1].step : sat_sub(end, interval);
+        std::vector<FractureEvent> sel;
+        for (const auto& e : ev)
+            if (e.step > begin && e.step <= end) sel.push_back(e);
+        IncrementCorrelation inc;
+        inc.begin = begin;
+        inc.end = end;
+        inc.cells = correlate_cells(fields[k], sel, cell, x0, z0, max_cells);
+        all_c.insert(all_c.end(), inc.cells.counts.begin(), inc.cells.counts.end());
+        all_s.insert(all_s.end(), inc.cells.mean_strain.begin(), inc.cells.mean_strain.end());
+        r.increments.push_back(std::move(inc));
+    }
+    r.pearson = pearson(all_c, all_s);
+    r.spearman = spearman(all_c, all_s);
+    return r;
 }
 
 }  // namespace bga

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -48,6 +49,20 @@ IntervalGrid make_interval_grid(int64_t first, int64_t last, int64_t interval,
 // Checks a grid (origin, interval, count) fits: InputError as above.
 void check_interval_grid(const IntervalGrid& g, int64_t max_count);
 
+// The intervals of the count series, and how their length was chosen:
+//   interval > 0                given: a grid from make_interval_grid over the events and
+//                               the strain dumps (from the first dump step - interval)
+//   else, >= 2 dump steps       "strain dump spacing": their median spacing, the
+//                               intervals ending at the dump steps
+//   else                        "1/50 of the step range", rounded by nice_interval
+// InputError (naming --max-intervals) beyond max_intervals or the int64 step range.
+struct IntervalChoice {
+    IntervalGrid grid;
+    std::string source;  // "given", "strain dump spacing" or "1/50 of the step range"
+};
+IntervalChoice choose_intervals(const std::vector<FractureEvent>& ev, const std::vector<int64_t>& dump_steps,
+                                int64_t interval, int64_t max_intervals);
+
 // Count events per interval of `grid` (events outside the grid are ignored).
 std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent>& ev,
                                               const IntervalGrid& grid);
@@ -88,5 +103,22 @@ struct CellCorrelation {
 // At most max_cells grid cells may span the particles (InputError naming --max-cells).
 CellCorrelation correlate_cells(const ParticleStrainXZ& f, const std::vector<FractureEvent>& ev,
                                 double cell, double x0, double z0, int64_t max_cells = kDefaultMaxCells);
+
+// The correlation for every strain increment (begin, end]: begin is the previous
+// dump's step, for the first dump end - interval. The grid is anchored at the minimum x
+// and z over all dumps; cell <= 0 takes 4 x the median particle diameter of the first
+// dump (or its x extent / 100 without radii, or 1).
+struct IncrementCorrelation {
+    int64_t begin = 0, end = 0;
+    CellCorrelation cells;
+};
+struct StrainCorrelation {
+    double cell = 0;                              // the cell size used
+    std::vector<IncrementCorrelation> increments;
+    double pearson = 0, spearman = 0;             // pooled over all increments' cells
+};
+StrainCorrelation correlate_increments(const std::vector<ParticleStrainXZ>& dumps,
+                                       const std::vector<FractureEvent>& ev, int64_t interval, double cell,
+                                       int64_t max_cells = kDefaultMaxCells);
 
 }  // namespace bga

@@ -3,11 +3,13 @@
 #include "io/strain_dumps.h"
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <system_error>
 
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/statistics.h"
 #include "io/dump_reader.h"
 
 namespace bga {
@@ -59,6 +61,12 @@ std::vector<ParticleStrainXZ> read_strain_dumps(const std::string& dir_or_patter
     }
     if (out.empty()) throw InputError("no strain frames in " + dir_or_pattern);
     return out;
+}
+
+double median_diameter(const ParticleStrainXZ& f)
+{
+    if (f.r.empty()) return std::numeric_limits<double>::quiet_NaN();
+    return 2.0 * median(f.r);
 }
 
 }  // namespace bga

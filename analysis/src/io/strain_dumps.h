@@ -21,6 +21,9 @@ struct ParticleStrainXZ {
     std::string where;       // "file F, frame K (step S)" (empty if not read from a file)
 };
 
+// Median particle diameter (2 x median radius), or NaN without radii.
+double median_diameter(const ParticleStrainXZ& f);
+
 // Reads the per-particle strain dumps of `strain DIR`: DIR/particles.*.dump if
 // `dir_or_pattern` is a directory, else a file name or '*' pattern. Keeps x, z
 // (unwrapped positions), radius (if present; finite and >= 0), `column` (InputError
