@@ -11,13 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "io/dump_reader.h"
 #include "core/errors.h"
+#include "io/dump_reader.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const char* kSuffix[3] = {".txt", ".gz", ".bin"};
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+  static const char *kSuffix[3] = {".txt", ".gz", ".bin"};
   int kind = size > 0 ? data[0] % 3 : 0;
-  const uint8_t* body = size > 0 ? data + 1 : data;
+  const uint8_t *body = size > 0 ? data + 1 : data;
   size_t nbody = size > 0 ? size - 1 : 0;
   char tmpl[] = "/tmp/bga_fuzz_XXXXXX";
   int fd = mkstemp(tmpl);
@@ -40,12 +41,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (f.col("x") >= 0 || f.col("xs") >= 0 || f.col("xu") >= 0 || f.col("xsu") >= 0) {
         try {
           auto p = f.positions();
-          (void)p;
-        } catch (const bga::InputError&) {
+          (void) p;
+        } catch (const bga::InputError &) {
         }
       }
     }
-  } catch (const bga::InputError&) {
+  } catch (const bga::InputError &) {
   }
   std::remove(path.c_str());
   return 0;

@@ -45,29 +45,32 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr long kMaxRssKb = 256 * 1024;             // resident memory cap of one run
-constexpr rlim_t kAddressSpace = rlim_t(3) << 30;  // RLIMIT_AS safety net (threads reserve some)
-constexpr unsigned kTimeLimit = 20;                // seconds per run
+constexpr long kMaxRssKb = 256 * 1024;               // resident memory cap of one run
+constexpr rlim_t kAddressSpace = rlim_t(3) << 30;    // RLIMIT_AS safety net (threads reserve some)
+constexpr unsigned kTimeLimit = 20;                  // seconds per run
 
-std::string read_all(const fs::path& p) {
+std::string read_all(const fs::path &p)
+{
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
-void write_all(const fs::path& p, const std::string& s) {
+void write_all(const fs::path &p, const std::string &s)
+{
   std::ofstream o(p, std::ios::binary);
   o.write(s.data(), static_cast<std::streamsize>(s.size()));
 }
 
-std::string gunzip(const std::string& in) {
+std::string gunzip(const std::string &in)
+{
   std::string out;
   z_stream z{};
   if (inflateInit2(&z, 15 + 16) != Z_OK) return out;
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  z.next_in = reinterpret_cast<Bytef *>(const_cast<char *>(in.data()));
   z.avail_in = static_cast<uInt>(in.size());
   char buf[65536];
   int r = Z_OK;
   while (r == Z_OK) {
-    z.next_out = reinterpret_cast<Bytef*>(buf);
+    z.next_out = reinterpret_cast<Bytef *>(buf);
     z.avail_out = sizeof buf;
     r = inflate(&z, Z_NO_FLUSH);
     out.append(buf, sizeof buf - z.avail_out);
@@ -76,16 +79,17 @@ std::string gunzip(const std::string& in) {
   return out;
 }
 
-std::string gzip(const std::string& in, int level = 6) {
+std::string gzip(const std::string &in, int level = 6)
+{
   z_stream z{};
   deflateInit2(&z, level, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
   std::string out;
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  z.next_in = reinterpret_cast<Bytef *>(const_cast<char *>(in.data()));
   z.avail_in = static_cast<uInt>(in.size());
   char buf[65536];
   int r = Z_OK;
   while (r != Z_STREAM_END) {
-    z.next_out = reinterpret_cast<Bytef*>(buf);
+    z.next_out = reinterpret_cast<Bytef *>(buf);
     z.avail_out = sizeof buf;
     r = deflate(&z, Z_FINISH);
     out.append(buf, sizeof buf - z.avail_out);
@@ -96,18 +100,44 @@ std::string gzip(const std::string& in, int level = 6) {
 
 // ------------------------------------------------------------------ mutations
 
-const char* kSpecial[] = {"nan", "-nan", "NaN", "inf", "-inf", "Infinity", "1e308", "-1e308", "1e309",
-                          "1e200", "4.9e-324", "1e-320", "9223372036854775807", "-9223372036854775808",
-                          "9223372036854775808", "18446744073709551616", "2147483648", "4294967296",
-                          "-2147483649", "0", "-0", "0.5", "1.5", "-1", "1e19", "3e7", "0x10", "1e+", ""};
+const char *kSpecial[] = {"nan",
+                          "-nan",
+                          "NaN",
+                          "inf",
+                          "-inf",
+                          "Infinity",
+                          "1e308",
+                          "-1e308",
+                          "1e309",
+                          "1e200",
+                          "4.9e-324",
+                          "1e-320",
+                          "9223372036854775807",
+                          "-9223372036854775808",
+                          "9223372036854775808",
+                          "18446744073709551616",
+                          "2147483648",
+                          "4294967296",
+                          "-2147483649",
+                          "0",
+                          "-0",
+                          "0.5",
+                          "1.5",
+                          "-1",
+                          "1e19",
+                          "3e7",
+                          "0x10",
+                          "1e+",
+                          ""};
 
 struct Mutator {
   std::mt19937_64 rng;
   explicit Mutator(uint64_t seed) : rng(seed) {}
   size_t pick(size_t n) { return n ? static_cast<size_t>(rng() % n) : 0; }
 
-  static std::vector<std::pair<size_t, size_t>> lines(const std::string& s) {
-    std::vector<std::pair<size_t, size_t>> v;  // [begin, end) including '\n'
+  static std::vector<std::pair<size_t, size_t>> lines(const std::string &s)
+  {
+    std::vector<std::pair<size_t, size_t>> v;    // [begin, end) including '\n'
     size_t b = 0;
     while (b < s.size()) {
       size_t e = s.find('\n', b);
@@ -118,7 +148,8 @@ struct Mutator {
     return v;
   }
   // numeric tokens (start, length)
-  static std::vector<std::pair<size_t, size_t>> numbers(const std::string& s) {
+  static std::vector<std::pair<size_t, size_t>> numbers(const std::string &s)
+  {
     std::vector<std::pair<size_t, size_t>> v;
     size_t i = 0;
     while (i < s.size()) {
@@ -132,25 +163,26 @@ struct Mutator {
     return v;
   }
 
-  std::string text(std::string s, bool frac_log) {
+  std::string text(std::string s, bool frac_log)
+  {
     // mostly one operation, so that many mutants still reach the computations
     int n_ops = pick(4) == 0 ? 2 : 1;
     for (int op = 0; op < n_ops; ++op) {
       auto ls = lines(s);
       size_t which = pick(14);
-      if (which >= 10) which = 2;  // special numbers: 5 in 14
+      if (which >= 10) which = 2;    // special numbers: 5 in 14
       switch (which) {
-        case 0: {  // bit flips
+        case 0: {    // bit flips
           for (int k = 0, m = 1 + static_cast<int>(pick(4)); k < m && !s.empty(); ++k)
             s[pick(s.size())] ^= static_cast<char>(1u << pick(8));
           break;
         }
-        case 1:  // truncation
+        case 1:    // truncation
           s.resize(pick(s.size() + 1));
           break;
         case 2:
         case 3:
-        case 4: {  // special numbers (the most productive operator)
+        case 4: {    // special numbers (the most productive operator)
           auto nums = numbers(s);
           for (int k = 0, m = pick(3) == 0 ? 2 : 1; k < m && !nums.empty(); ++k) {
             auto t = nums[pick(nums.size())];
@@ -159,28 +191,34 @@ struct Mutator {
           }
           break;
         }
-        case 5: {  // duplicate a line (header lines preferred)
+        case 5: {    // duplicate a line (header lines preferred)
           if (ls.empty()) break;
           auto l = ls[pick(ls.size())];
           for (int tries = 0; tries < 8; ++tries) {
             auto c = ls[pick(ls.size())];
             char c0 = s[c.first];
-            if ((!frac_log && c0 == 'I') || (frac_log && c0 == '#')) { l = c; break; }
+            if ((!frac_log && c0 == 'I') || (frac_log && c0 == '#')) {
+              l = c;
+              break;
+            }
           }
           s.insert(l.first, s.substr(l.first, l.second - l.first));
           break;
         }
-        case 6: {  // remove a line (header lines preferred)
+        case 6: {    // remove a line (header lines preferred)
           if (ls.empty()) break;
           auto l = ls[pick(ls.size())];
           for (int tries = 0; tries < 8; ++tries) {
             auto c = ls[pick(ls.size())];
-            if (s[c.first] == 'I' || s[c.first] == '#') { l = c; break; }
+            if (s[c.first] == 'I' || s[c.first] == '#') {
+              l = c;
+              break;
+            }
           }
           s.erase(l.first, l.second - l.first);
           break;
         }
-        case 7: {  // swap two lines
+        case 7: {    // swap two lines
           if (ls.size() < 2) break;
           size_t a = pick(ls.size()), b = pick(ls.size());
           if (a > b) std::swap(a, b);
@@ -191,14 +229,14 @@ struct Mutator {
           s.replace(ls[a].first, la.size(), lb);
           break;
         }
-        case 8: {  // garbage bytes
+        case 8: {    // garbage bytes
           size_t at = pick(s.size() + 1);
           std::string g;
           for (size_t k = 0, m = 1 + pick(12); k < m; ++k) g += static_cast<char>(rng() & 0xff);
           s.insert(at, g);
           break;
         }
-        case 9: {  // a long line (above the default 1 MiB line cap) at a line start
+        case 9: {    // a long line (above the default 1 MiB line cap) at a line start
           size_t at = ls.empty() ? 0 : ls[pick(ls.size())].first;
           s.insert(at, std::string((size_t(3) << 19) + pick(1 << 20), pick(2) ? '7' : ' ') + "\n");
           break;
@@ -208,7 +246,8 @@ struct Mutator {
     return s;
   }
 
-  std::string binary(std::string s) {
+  std::string binary(std::string s)
+  {
     int n_ops = 1 + static_cast<int>(pick(3));
     for (int op = 0; op < n_ops && !s.empty(); ++op) {
       switch (pick(4)) {
@@ -219,14 +258,16 @@ struct Mutator {
         case 1:
           s.resize(pick(s.size() + 1));
           break;
-        case 2: {  // a special double at an 8-byte aligned offset
-          const double d[] = {NAN, INFINITY, -INFINITY, 1e308, -1e308, 1e200, 1.5, 9.3e18, 4.9e-324};
+        case 2: {    // a special double at an 8-byte aligned offset
+          const double d[] = {NAN,   INFINITY, -INFINITY, 1e308,   -1e308,
+                              1e200, 1.5,      9.3e18,    4.9e-324};
           size_t at = (pick(s.size()) / 8) * 8;
           if (at + 8 <= s.size()) std::memcpy(&s[at], &d[pick(sizeof d / sizeof *d)], 8);
           break;
         }
-        case 3: {  // a special int32 at a 4-byte aligned offset
-          const int32_t v[] = {-1, 0, 0x7fffffff, static_cast<int32_t>(0x80000000u), 1 << 30, 65536};
+        case 3: {    // a special int32 at a 4-byte aligned offset
+          const int32_t v[] = {-1,      0,    0x7fffffff, static_cast<int32_t>(0x80000000u),
+                               1 << 30, 65536};
           size_t at = (pick(s.size()) / 4) * 4;
           if (at + 4 <= s.size()) std::memcpy(&s[at], &v[pick(sizeof v / sizeof *v)], 4);
           break;
@@ -240,28 +281,33 @@ struct Mutator {
 // ------------------------------------------------------------------ running
 
 struct Outcome {
-  int status = -1;  // exit status, -1 if killed by a signal
+  int status = -1;    // exit status, -1 if killed by a signal
   int signal = 0;
   long maxrss_kb = 0;
   std::string err;
 };
 
-Outcome run(const std::vector<std::string>& args, const fs::path& errfile) {
+Outcome run(const std::vector<std::string> &args, const fs::path &errfile)
+{
   Outcome o;
-  std::fflush(stdout);  // (the child's freopen would write our buffer a second time)
+  std::fflush(stdout);    // (the child's freopen would write our buffer a second time)
   pid_t pid = fork();
   if (pid == 0) {
-    FILE* e = std::freopen(errfile.c_str(), "w", stderr);
-    FILE* n = std::freopen("/dev/null", "w", stdout);
-    (void)e;
-    (void)n;
-    struct rlimit as {kAddressSpace, kAddressSpace};
+    FILE *e = std::freopen(errfile.c_str(), "w", stderr);
+    FILE *n = std::freopen("/dev/null", "w", stdout);
+    (void) e;
+    (void) n;
+    struct rlimit as {
+      kAddressSpace, kAddressSpace
+    };
     setrlimit(RLIMIT_AS, &as);
-    struct rlimit core {0, 0};
+    struct rlimit core {
+      0, 0
+    };
     setrlimit(RLIMIT_CORE, &core);
-    alarm(kTimeLimit);  // pending alarms survive execv: SIGALRM on a hang
-    std::vector<char*> av;
-    for (const auto& a : args) av.push_back(const_cast<char*>(a.c_str()));
+    alarm(kTimeLimit);    // pending alarms survive execv: SIGALRM on a hang
+    std::vector<char *> av;
+    for (const auto &a : args) av.push_back(const_cast<char *>(a.c_str()));
     av.push_back(nullptr);
     execv(av[0], av.data());
     _exit(127);
@@ -269,8 +315,10 @@ Outcome run(const std::vector<std::string>& args, const fs::path& errfile) {
   int st = 0;
   struct rusage ru {};
   wait4(pid, &st, 0, &ru);
-  if (WIFEXITED(st)) o.status = WEXITSTATUS(st);
-  else if (WIFSIGNALED(st)) o.signal = WTERMSIG(st);
+  if (WIFEXITED(st))
+    o.status = WEXITSTATUS(st);
+  else if (WIFSIGNALED(st))
+    o.signal = WTERMSIG(st);
   o.maxrss_kb = ru.ru_maxrss;
   o.err = read_all(errfile);
   return o;
@@ -288,18 +336,20 @@ const std::map<std::string, std::set<std::string>> kNanAllowed = {
     {"faults.csv", {"shear_share", "vol_share", "concentration"}},
     {"faults_summary.csv", {"peak_share"}},
     {"fault_fracture_density.csv", {"density", "density_hw", "density_fw"}},
-    {"summary.txt", {"*"}},  // free text repeating the documented nan values above
+    {"summary.txt", {"*"}},    // free text repeating the documented nan values above
 };
 
 // nan, -nan, nan(...), inf, -inf, infinity (any case): what printf and iostreams write
-bool nonfinite_token(std::string t, bool& is_nan) {
-  for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+bool nonfinite_token(std::string t, bool &is_nan)
+{
+  for (auto &c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (!t.empty() && (t[0] == '-' || t[0] == '+')) t.erase(0, 1);
   is_nan = t == "nan" || t.rfind("nan(", 0) == 0;
   return is_nan || t == "inf" || t == "infinity";
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
+std::vector<std::string> split(const std::string &s, char sep)
+{
   std::vector<std::string> v;
   std::string t;
   std::istringstream in(s);
@@ -308,10 +358,11 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 // Returns "" or what is wrong.
-std::string check_text(const fs::path& p) {
+std::string check_text(const fs::path &p)
+{
   const std::string name = p.filename().string();
-  const std::set<std::string>* allowed = nullptr;
-  for (const auto& kv : kNanAllowed)
+  const std::set<std::string> *allowed = nullptr;
+  for (const auto &kv : kNanAllowed)
     if (name.rfind(kv.first, 0) == 0) allowed = &kv.second;
   std::istringstream in(read_all(p));
   std::string line;
@@ -325,7 +376,8 @@ std::string check_text(const fs::path& p) {
       continue;
     }
     std::vector<std::string> tok;
-    if (csv) tok = split(line, ',');
+    if (csv)
+      tok = split(line, ',');
     else {
       std::istringstream ls(line);
       std::string t;
@@ -340,24 +392,25 @@ std::string check_text(const fs::path& p) {
       if (!nonfinite_token(tok[k], is_nan)) continue;
       const std::string col = k < header.size() ? header[k] : "";
       bool ok = is_nan && tok[k] == "nan" && allowed &&
-                (allowed->count("*") || (csv && allowed->count(col)));
+          (allowed->count("*") || (csv && allowed->count(col)));
       if (!ok)
         return p.string() + ":" + std::to_string(lineno) + ": non-finite value '" + tok[k] + "'" +
-               (col.empty() ? "" : " in column " + col);
+            (col.empty() ? "" : " in column " + col);
     }
   }
   return "";
 }
 
 // Float32/Float64 arrays of a raw-appended .vtu: all finite.
-std::string check_vtu(const fs::path& p) {
+std::string check_vtu(const fs::path &p)
+{
   std::string s = read_all(p);
   size_t app = s.find("<AppendedData encoding=\"raw\">");
   if (app == std::string::npos) return p.string() + ": no appended data";
   size_t base = s.find('_', app);
   if (base == std::string::npos) return p.string() + ": bad appended data";
   ++base;
-  auto attr = [&](size_t pos, const std::string& n) -> std::string {
+  auto attr = [&](size_t pos, const std::string &n) -> std::string {
     size_t end = s.find('>', pos);
     size_t a = s.find(" " + n + "=\"", pos);
     if (a == std::string::npos || a > end) return "";
@@ -373,7 +426,7 @@ std::string check_vtu(const fs::path& p) {
     uint64_t nb;
     std::memcpy(&nb, s.data() + o, 8);
     if (o + 8 + nb > s.size()) return p.string() + ": array " + name + " truncated";
-    const char* d = s.data() + o + 8;
+    const char *d = s.data() + o + 8;
     if (type == "Float32") {
       for (uint64_t i = 0; i + 4 <= nb; i += 4) {
         float v;
@@ -384,7 +437,8 @@ std::string check_vtu(const fs::path& p) {
       for (uint64_t i = 0; i + 8 <= nb; i += 8) {
         double v;
         std::memcpy(&v, d + i, 8);
-        if (!std::isfinite(v)) return p.string() + ": non-finite Float64 in array " + (name.empty() ? "Points" : name);
+        if (!std::isfinite(v))
+          return p.string() + ": non-finite Float64 in array " + (name.empty() ? "Points" : name);
       }
     }
   }
@@ -392,7 +446,8 @@ std::string check_vtu(const fs::path& p) {
 }
 
 // fractures_per_interval.csv against fracture_events.csv.
-std::string check_intervals(const fs::path& dir) {
+std::string check_intervals(const fs::path &dir)
+{
   std::ifstream in(dir / "fractures_per_interval.csv");
   std::ifstream ev(dir / "fracture_events.csv");
   if (!in || !ev) return "";
@@ -403,13 +458,17 @@ std::string check_intervals(const fs::path& dir) {
   while (std::getline(in, line)) {
     auto f = split(line, ',');
     if (f.size() < 9) return "fractures_per_interval.csv: short row '" + line + "'";
-    long long b = std::stoll(f[0]), e = std::stoll(f[1]), t = std::stoll(f[2]), te = std::stoll(f[3]),
-              sh = std::stoll(f[4]), cum = std::stoll(f[7]);
-    if (!(b < e)) return "fractures_per_interval.csv: interval (" + f[0] + ", " + f[1] + "] is empty";
-    if (!iv.empty() && b != iv.back().second) return "fractures_per_interval.csv: intervals not contiguous at " + f[0];
-    if (t < 0 || te < 0 || sh < 0 || te + sh != t) return "fractures_per_interval.csv: bad counts '" + line + "'";
+    long long b = std::stoll(f[0]), e = std::stoll(f[1]), t = std::stoll(f[2]),
+              te = std::stoll(f[3]), sh = std::stoll(f[4]), cum = std::stoll(f[7]);
+    if (!(b < e))
+      return "fractures_per_interval.csv: interval (" + f[0] + ", " + f[1] + "] is empty";
+    if (!iv.empty() && b != iv.back().second)
+      return "fractures_per_interval.csv: intervals not contiguous at " + f[0];
+    if (t < 0 || te < 0 || sh < 0 || te + sh != t)
+      return "fractures_per_interval.csv: bad counts '" + line + "'";
     sum += t;
-    if (cum != sum) return "fractures_per_interval.csv: cumulative " + f[7] + " != " + std::to_string(sum);
+    if (cum != sum)
+      return "fractures_per_interval.csv: cumulative " + f[7] + " != " + std::to_string(sum);
     iv.emplace_back(b, e);
   }
   std::getline(ev, line);
@@ -422,35 +481,41 @@ std::string check_intervals(const fs::path& dir) {
     if (k < 0) return "fracture_events.csv: event at step " + f[0] + " is outside every interval";
     if (k >= static_cast<long long>(iv.size()))
       return "fracture_events.csv: event at step " + f[0] + " in interval " + f[1] + " of " +
-             std::to_string(iv.size());
+          std::to_string(iv.size());
     bool in_k = (step > iv[k].first && step <= iv[k].second) || (k == 0 && step == iv[0].first);
     if (!in_k) return "fracture_events.csv: event at step " + f[0] + " not in its interval " + f[1];
     ++inside;
   }
   if (inside != sum)
-    return "fracture counts " + std::to_string(sum) + " != " + std::to_string(inside) + " events in intervals";
+    return "fracture counts " + std::to_string(sum) + " != " + std::to_string(inside) +
+        " events in intervals";
   return "";
 }
 
-std::string check_outputs(const fs::path& out) {
+std::string check_outputs(const fs::path &out)
+{
   std::error_code ec;
   if (!fs::is_directory(out, ec)) return "";
-  for (const auto& e : fs::recursive_directory_iterator(out)) {
+  for (const auto &e : fs::recursive_directory_iterator(out)) {
     if (!e.is_regular_file()) continue;
     std::string ext = e.path().extension().string();
     std::string r;
-    if (ext == ".vtu") r = check_vtu(e.path());
-    else if (ext == ".csv" || ext == ".dump" || ext == ".txt" || ext == ".pvd") r = check_text(e.path());
+    if (ext == ".vtu")
+      r = check_vtu(e.path());
+    else if (ext == ".csv" || ext == ".dump" || ext == ".txt" || ext == ".pvd")
+      r = check_text(e.path());
     if (!r.empty()) return r;
   }
   return check_intervals(out);
 }
 
-}  // namespace
+}    // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv)
+{
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s EXE CORPUS_DIR WORK_DIR [MUTANTS_PER_SEED] [SECONDS]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s EXE CORPUS_DIR WORK_DIR [MUTANTS_PER_SEED] [SECONDS]\n",
+                 argv[0]);
     return 2;
   }
   const std::string exe = argv[1];
@@ -460,65 +525,76 @@ int main(int argc, char** argv) {
   fs::remove_all(work);
   fs::create_directories(work);
   const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
 
   std::vector<fs::path> seeds;
-  for (const auto& e : fs::directory_iterator(corpus))
+  for (const auto &e : fs::directory_iterator(corpus))
     if (e.is_regular_file()) seeds.push_back(e.path());
   std::sort(seeds.begin(), seeds.end());
 
   // a valid fracture log (for fractures --strain) and a strain dump made from a seed
   const fs::path good_log = work / "good_fractures.txt";
   std::string frac_seed;
-  for (const auto& p : seeds)
+  for (const auto &p : seeds)
     if (p.filename().string().rfind("frac_", 0) == 0) frac_seed = read_all(p);
   write_all(good_log, frac_seed);
   std::string strain_seed;
   {
     fs::path raw = work / "seed_raw.dump";
     write_all(raw, read_all(corpus / "text_strain_image").substr(1));
-    Outcome o = run({exe, "strain", "--quiet", "--no-plots", "--no-vtu", "--out", (work / "seed_strain").string(),
-                     raw.string()},
+    Outcome o = run({exe, "strain", "--quiet", "--no-plots", "--no-vtu", "--out",
+                     (work / "seed_strain").string(), raw.string()},
                     work / "seed.err");
     if (o.status != 0) {
       std::fprintf(stderr, "cannot make the strain-dump seed: %s\n", o.err.c_str());
       return 1;
     }
-    std::vector<std::pair<long, fs::path>> dumps;  // particles.<step>.dump, in step order
-    for (const auto& e : fs::directory_iterator(work / "seed_strain"))
-      if (e.path().extension() == ".dump") dumps.emplace_back(std::stol(e.path().stem().extension().string().substr(1)), e.path());
+    std::vector<std::pair<long, fs::path>> dumps;    // particles.<step>.dump, in step order
+    for (const auto &e : fs::directory_iterator(work / "seed_strain"))
+      if (e.path().extension() == ".dump")
+        dumps.emplace_back(std::stol(e.path().stem().extension().string().substr(1)), e.path());
     std::sort(dumps.begin(), dumps.end());
-    for (const auto& d : dumps) strain_seed += read_all(d.second);  // frames of both increments
+    for (const auto &d : dumps) strain_seed += read_all(d.second);    // frames of both increments
   }
   struct Seed {
     std::string name, body;
-    int kind;  // 0 text dump, 1 gzip dump, 2 binary dump, 3 fracture log, 4 strain dump
+    int kind;    // 0 text dump, 1 gzip dump, 2 binary dump, 3 fracture log, 4 strain dump
   };
   std::vector<Seed> all;
-  for (const auto& p : seeds) {
+  for (const auto &p : seeds) {
     std::string s = read_all(p), n = p.filename().string();
-    if (n.rfind("frac_", 0) == 0) all.push_back({n, s, 3});
-    else if (!s.empty()) all.push_back({n, s.substr(1), static_cast<unsigned char>(s[0]) % 3});
+    if (n.rfind("frac_", 0) == 0)
+      all.push_back({n, s, 3});
+    else if (!s.empty())
+      all.push_back({n, s.substr(1), static_cast<unsigned char>(s[0]) % 3});
   }
   all.push_back({"particles_strain_dump", strain_seed, 4});
 
   size_t runs = 0, failures = 0, exit0 = 0, exit1 = 0;
   long peak_rss = 0;
   bool stopped = false;
-  auto check = [&](const std::string& what, const std::vector<std::string>& args, const fs::path& input,
-                   const fs::path& out, const fs::path& errf) {
+  auto check = [&](const std::string &what, const std::vector<std::string> &args,
+                   const fs::path &input, const fs::path &out, const fs::path &errf) {
     Outcome o = run(args, errf);
     ++runs;
     peak_rss = std::max(peak_rss, o.maxrss_kb);
     std::string bad;
-    if (o.signal == SIGALRM) bad = "timeout (> " + std::to_string(kTimeLimit) + " s)";
-    else if (o.signal) bad = std::string("killed by signal ") + strsignal(o.signal);
-    else if (o.maxrss_kb > kMaxRssKb) bad = "peak resident memory " + std::to_string(o.maxrss_kb / 1024) + " MB";
-    else if (o.err.find("out of memory") != std::string::npos) bad = "out of memory";
-    else if (o.status != 0 && o.status != 1) bad = "exit status " + std::to_string(o.status);
+    if (o.signal == SIGALRM)
+      bad = "timeout (> " + std::to_string(kTimeLimit) + " s)";
+    else if (o.signal)
+      bad = std::string("killed by signal ") + strsignal(o.signal);
+    else if (o.maxrss_kb > kMaxRssKb)
+      bad = "peak resident memory " + std::to_string(o.maxrss_kb / 1024) + " MB";
+    else if (o.err.find("out of memory") != std::string::npos)
+      bad = "out of memory";
+    else if (o.status != 0 && o.status != 1)
+      bad = "exit status " + std::to_string(o.status);
     else if (o.status == 1 && o.err.find(input.filename().string()) == std::string::npos)
       bad = "error message does not name the input file";
-    else if (o.status == 0) bad = check_outputs(out);
+    else if (o.status == 0)
+      bad = check_outputs(out);
     if (o.status == 0) ++exit0;
     if (o.status == 1) ++exit1;
     if (std::getenv("BGA_FUZZ_VERBOSE"))
@@ -526,20 +602,21 @@ int main(int argc, char** argv) {
                   o.status == 1 ? o.err.c_str() : "");
     if (!bad.empty()) {
       ++failures;
-      fs::path keep = work / ("failure-" + std::to_string(failures) + "-" + input.filename().string());
+      fs::path keep =
+          work / ("failure-" + std::to_string(failures) + "-" + input.filename().string());
       fs::copy_file(input, keep, fs::copy_options::overwrite_existing);
       std::string cmd;
-      for (const auto& a : args) cmd += a + " ";
-      std::printf("FAIL %s: %s\n  command: %s\n  input kept as %s\n  stderr: %.400s\n", what.c_str(), bad.c_str(),
-                  cmd.c_str(), keep.c_str(), o.err.c_str());
+      for (const auto &a : args) cmd += a + " ";
+      std::printf("FAIL %s: %s\n  command: %s\n  input kept as %s\n  stderr: %.400s\n",
+                  what.c_str(), bad.c_str(), cmd.c_str(), keep.c_str(), o.err.c_str());
     }
     std::error_code ec;
     fs::remove_all(out, ec);
   };
 
-  const char* intervals[] = {nullptr, "1", "1000", "9223372036854775807"};
+  const char *intervals[] = {nullptr, "1", "1000", "9223372036854775807"};
   for (size_t si = 0; si < all.size() && !stopped; ++si) {
-    const Seed& sd = all[si];
+    const Seed &sd = all[si];
     Mutator mu(0xB0D6 + 7919 * si);
     const std::string text = sd.kind == 1 ? gunzip(sd.body) : sd.body;
     for (int m = 0; m < per_seed; ++m) {
@@ -548,38 +625,46 @@ int main(int argc, char** argv) {
         break;
       }
       std::string data;
-      if (sd.kind == 2) data = mu.binary(sd.body);
-      else if (sd.kind == 1 && mu.pick(4) == 0) data = mu.binary(sd.body);  // corrupt the compressed bytes
-      else if (sd.kind == 1) data = gzip(mu.text(text, false));
-      else data = mu.text(sd.body, sd.kind == 3);
-      const char* suffix[] = {".dump", ".dump.gz", ".bin", ".txt", ".dump"};
+      if (sd.kind == 2)
+        data = mu.binary(sd.body);
+      else if (sd.kind == 1 && mu.pick(4) == 0)
+        data = mu.binary(sd.body);    // corrupt the compressed bytes
+      else if (sd.kind == 1)
+        data = gzip(mu.text(text, false));
+      else
+        data = mu.text(sd.body, sd.kind == 3);
+      const char *suffix[] = {".dump", ".dump.gz", ".bin", ".txt", ".dump"};
       fs::path in = work / (sd.name + "-" + std::to_string(m) + suffix[sd.kind]);
       write_all(in, data);
       fs::path out = work / "out", errf = work / "err.txt";
       const std::string tag = sd.name + " mutant " + std::to_string(m);
       if (sd.kind <= 2) {
-        std::vector<std::string> a = {exe, "strain", "--quiet", "--no-plots", "--out", out.string()};
+        std::vector<std::string> a = {exe,          "strain", "--quiet",
+                                      "--no-plots", "--out",  out.string()};
         if (m % 3 == 1) a.push_back("--2d");
         if (m % 4 == 2) a.push_back("--cumulative");
         a.push_back(in.string());
         check(tag + " (strain)", a, in, out, errf);
         if (m % 2 == 0)
           check(tag + " (faults --strain)",
-                {exe, "faults", "--no-plots", "--strain", in.string(), "--out", out.string()}, in, out, errf);
+                {exe, "faults", "--no-plots", "--strain", in.string(), "--out", out.string()}, in,
+                out, errf);
       } else if (sd.kind == 3) {
         std::vector<std::string> a = {exe, "fractures", "--no-plots", "--out", out.string()};
-        if (const char* iv = intervals[m % 4]) {
+        if (const char *iv = intervals[m % 4]) {
           a.push_back("--interval");
           a.push_back(iv);
         }
         a.push_back(in.string());
         check(tag + " (fractures)", a, in, out, errf);
       } else {
-        check(tag + " (faults)", {exe, "faults", "--no-plots", "--strain", in.string(), "--fractures",
-                                  good_log.string(), "--out", out.string()},
+        check(tag + " (faults)",
+              {exe, "faults", "--no-plots", "--strain", in.string(), "--fractures",
+               good_log.string(), "--out", out.string()},
               in, out, errf);
-        check(tag + " (fractures --strain)", {exe, "fractures", "--no-plots", "--strain", in.string(), "--out",
-                                              out.string(), good_log.string()},
+        check(tag + " (fractures --strain)",
+              {exe, "fractures", "--no-plots", "--strain", in.string(), "--out", out.string(),
+               good_log.string()},
               in, out, errf);
       }
       std::error_code ec;
@@ -594,22 +679,27 @@ int main(int argc, char** argv) {
     row = t.find('\n', row) + 1;
     fs::path gz = work / "long_line.dump.gz";
     {
-      std::string big;  // built in place: one 256 MiB buffer, freed before the run
+      std::string big;    // built in place: one 256 MiB buffer, freed before the run
       big.reserve((size_t(256) << 20) + t.size() + 1);
-      big.append(t, 0, row).append(size_t(256) << 20, '1').append("\n").append(t, row, std::string::npos);
+      big.append(t, 0, row)
+          .append(size_t(256) << 20, '1')
+          .append("\n")
+          .append(t, row, std::string::npos);
       write_all(gz, gzip(big, 1));
     }
-    check("256 MiB line (strain)", {exe, "strain", "--quiet", "--no-plots", "--out", (work / "out").string(),
-                                    gz.string()},
+    check("256 MiB line (strain)",
+          {exe, "strain", "--quiet", "--no-plots", "--out", (work / "out").string(), gz.string()},
           gz, work / "out", work / "err.txt");
     fs::remove(gz);
     fs::path lg = work / "long_line_fractures.txt";
     write_all(lg, frac_seed + std::string(size_t(64) << 20, '2') + "\n");
-    check("64 MiB line (fractures)", {exe, "fractures", "--no-plots", "--out", (work / "out").string(), lg.string()},
-          lg, work / "out", work / "err.txt");
+    check("64 MiB line (fractures)",
+          {exe, "fractures", "--no-plots", "--out", (work / "out").string(), lg.string()}, lg,
+          work / "out", work / "err.txt");
     fs::remove(lg);
   }
-  std::printf("reliability fuzz: %zu runs (%zu exit 0, %zu exit 1) on %zu seeds in %.1f s, peak resident %ld MB, "
+  std::printf("reliability fuzz: %zu runs (%zu exit 0, %zu exit 1) on %zu seeds in %.1f s, peak "
+              "resident %ld MB, "
               "%zu failures%s\n",
               runs, exit0, exit1, all.size(), elapsed(), peak_rss / 1024, failures,
               stopped ? " (time budget reached, stopped early)" : "");

@@ -20,10 +20,11 @@ const std::string kExe = BGA_EXE;
 
 struct Data {
   std::string dir, dump, dump2d;
-  Eigen::Matrix3d A, B;  // frame1 = A frame0, frame2 = B frame1
+  Eigen::Matrix3d A, B;    // frame1 = A frame0, frame2 = B frame1
 };
 
-std::vector<double> deform(const Eigen::Matrix3d& F, const std::vector<double>& X) {
+std::vector<double> deform(const Eigen::Matrix3d &F, const std::vector<double> &X)
+{
   std::vector<double> x(X.size());
   for (size_t i = 0; i < X.size() / 3; ++i) {
     Eigen::Vector3d v = F * Eigen::Vector3d(X[3 * i], X[3 * i + 1], X[3 * i + 2]);
@@ -32,7 +33,8 @@ std::vector<double> deform(const Eigen::Matrix3d& F, const std::vector<double>& 
   return x;
 }
 
-const Data& data() {
+const Data &data()
+{
   static Data d = [] {
     Data r;
     r.dir = workdir("cli");
@@ -43,7 +45,7 @@ const Data& data() {
     std::vector<int> types(n);
     std::vector<double> rad(n, 0.45);
     for (size_t i = 0; i < n; ++i) {
-      ids[i] = static_cast<long>(3 * i + 7);  // non-contiguous, rows in reverse order below
+      ids[i] = static_cast<long>(3 * i + 7);    // non-contiguous, rows in reverse order below
       types[i] = X[3 * i + 2] < 1.0 ? 2 : 1;
     }
     r.A = Eigen::Matrix3d::Identity();
@@ -55,8 +57,10 @@ const Data& data() {
     std::vector<double> x1 = deform(r.A, X), x2 = deform(r.B, x1);
     const double bhi[3] = {9, 9, 9};
     r.dump = r.dir + "/affine.dump";
-    write_file(r.dump, text_frame(0, X, ids, types, rad, lo, bhi) + text_frame(100, x1, ids, types, rad, lo, bhi) +
-                           text_frame(200, x2, ids, types, rad, lo, bhi));
+    write_file(r.dump,
+               text_frame(0, X, ids, types, rad, lo, bhi) +
+                   text_frame(100, x1, ids, types, rad, lo, bhi) +
+                   text_frame(200, x2, ids, types, rad, lo, bhi));
     // quasi-2D slab
     const double lo2[3] = {0, 0, 0}, hi2[3] = {16, 1.0, 8};
     std::vector<double> Y = random_packing(3000, lo2, hi2, 0.5, 6);
@@ -69,24 +73,31 @@ const Data& data() {
     C(0, 0) = 0.98;
     C(0, 2) = 0.02;
     r.dump2d = r.dir + "/slab.dump";
-    write_file(r.dump2d, text_frame(0, Y, id2, t2, r2, lo2, hi2) + text_frame(50, deform(C, Y), id2, t2, r2, lo2, hi2));
+    write_file(r.dump2d,
+               text_frame(0, Y, id2, t2, r2, lo2, hi2) +
+                   text_frame(50, deform(C, Y), id2, t2, r2, lo2, hi2));
     return r;
   }();
   return d;
 }
 
-RunResult cli(const std::string& args, const std::string& tag) {
+RunResult cli(const std::string &args, const std::string &tag)
+{
   return run(kExe + " " + args, data().dir + "/" + tag + ".err");
 }
 
-bool has_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0; }
+bool has_matplotlib()
+{
+  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
 
 // Walks the appended blocks of a .vtu: declared arrays and block sizes must match the file.
-void check_vtu(const std::string& path, size_t npoints, int nodes) {
+void check_vtu(const std::string &path, size_t npoints, int nodes)
+{
   std::string s = read_file(path);
   ASSERT_FALSE(s.empty()) << path;
   EXPECT_NE(s.find("tr(E)/3"), std::string::npos) << "OVITO note missing in " << path;
-  auto attr = [&](size_t pos, const std::string& name) -> std::string {
+  auto attr = [&](size_t pos, const std::string &name) -> std::string {
     size_t a = s.find(" " + name + "=\"", pos);
     if (a == std::string::npos || a > s.find('>', pos)) return "";
     ++a;
@@ -108,11 +119,14 @@ void check_vtu(const std::string& path, size_t npoints, int nodes) {
     EXPECT_EQ(o, off);
     uint64_t nb;
     std::memcpy(&nb, s.data() + base + o, 8);
-    size_t ncomp = std::stoul(attr(pos, "NumberOfComponents").empty() ? "1" : attr(pos, "NumberOfComponents"));
+    size_t ncomp =
+        std::stoul(attr(pos, "NumberOfComponents").empty() ? "1" : attr(pos, "NumberOfComponents"));
     std::string type = attr(pos, "type");
     size_t es = type == "Float64" || type == "Int64" ? 8 : type == "UInt8" ? 1 : 4;
     std::string name = attr(pos, "Name").empty() ? "Points" : attr(pos, "Name");
-    size_t tuples = name == "connectivity" ? ncells * nodes : (name == "offsets" || name == "types") ? ncells : 0;
+    size_t tuples = name == "connectivity"       ? ncells * nodes
+        : (name == "offsets" || name == "types") ? ncells
+                                                 : 0;
     if (name == "Points") {
       tuples = npoints;
       ncomp = 3;
@@ -126,21 +140,24 @@ void check_vtu(const std::string& path, size_t npoints, int nodes) {
     ++count;
   }
   EXPECT_GT(count, 10u);
-  EXPECT_EQ(s.compare(base + off, 18, "\n  </AppendedData>"), 0) << "appended data size mismatch in " << path;
+  EXPECT_EQ(s.compare(base + off, 18, "\n  </AppendedData>"), 0)
+      << "appended data size mismatch in " << path;
 }
 
 // Checks the particle dump: required columns and the imposed small-strain tensor.
-void check_particles(const std::string& path, const Eigen::Matrix3d& F, bool two_d, size_t* nvalid = nullptr) {
+void check_particles(const std::string &path, const Eigen::Matrix3d &F, bool two_d,
+                     size_t *nvalid = nullptr)
+{
   bga::DumpReader r({path});
   bga::Frame f;
   ASSERT_TRUE(r.next(f)) << path;
-  for (const char* c : {"id", "x", "y", "z", "exx", "eyy", "ezz", "exy", "exz", "eyz", "evol", "j2", "shear",
-                        "valid", "radius", "type"})
+  for (const char *c : {"id", "x", "y", "z", "exx", "eyy", "ezz", "exy", "exz", "eyz", "evol", "j2",
+                        "shear", "valid", "radius", "type"})
     ASSERT_GE(f.col(c), 0) << "column " << c << " missing in " << path;
   Eigen::Matrix3d H = F - Eigen::Matrix3d::Identity();
   Eigen::Matrix3d E = 0.5 * (H + H.transpose());
   double e6[6] = {E(0, 0), E(1, 1), E(2, 2), E(0, 1), E(0, 2), E(1, 2)};
-  const char* names[6] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
+  const char *names[6] = {"exx", "eyy", "ezz", "exy", "exz", "eyz"};
   // 10 significant digits in the text dump: absolute error < 1e-11 for |e| < 0.05
   const double tol = 1e-9;
   size_t valid = 0;
@@ -151,9 +168,7 @@ void check_particles(const std::string& path, const Eigen::Matrix3d& F, bool two
     for (int k = 0; k < 6; ++k) {
       double v = f.get(i, f.col(names[k]));
       ASSERT_NEAR(v, e6[k], tol) << names[k] << " row " << i << " of " << path;
-      if (two_d && (k == 1 || k == 3 || k == 5)) {
-        ASSERT_EQ(v, 0.0);
-      }
+      if (two_d && (k == 1 || k == 3 || k == 5)) { ASSERT_EQ(v, 0.0); }
       if (k < 3) tr += v;
     }
     ASSERT_NEAR(f.get(i, f.col("evol")), tr, tol);
@@ -163,9 +178,10 @@ void check_particles(const std::string& path, const Eigen::Matrix3d& F, bool two
   if (nvalid) *nvalid = valid;
 }
 
-}  // namespace
+}    // namespace
 
-TEST(Cli, UsageErrorsExit2) {
+TEST(Cli, UsageErrorsExit2)
+{
   EXPECT_EQ(cli("", "u0").status, 2);
   EXPECT_EQ(cli("frobnicate", "u1").status, 2);
   auto r = cli("strain " + data().dump, "u2");
@@ -182,7 +198,8 @@ TEST(Cli, UsageErrorsExit2) {
   EXPECT_EQ(cli("--version >/dev/null", "h2").status, 0);
 }
 
-TEST(Cli, BadInputExit1) {
+TEST(Cli, BadInputExit1)
+{
   const std::string d = data().dir;
   auto r = cli("strain --no-plots --out " + d + "/o1 " + d + "/nonexistent.dump", "i1");
   EXPECT_EQ(r.status, 1);
@@ -212,24 +229,28 @@ TEST(Cli, BadInputExit1) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
   // --exclude-types without a type column
-  write_file(d + "/notype.dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
-                                 "ITEM: ATOMS id x y z\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n"
-                                 "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
-                                 "ITEM: ATOMS id x y z\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n");
+  write_file(
+      d + "/notype.dump",
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id x y z\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n"
+      "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+      "ITEM: ATOMS id x y z\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n");
   r = cli("strain --no-plots --exclude-types 2 --out " + d + "/o5 " + d + "/notype.dump", "i5");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("type"), std::string::npos) << r.err;
   // the same file without the option works (a single tetrahedron)
-  EXPECT_EQ(cli("strain --no-plots --quiet --out " + d + "/o6 " + d + "/notype.dump", "i6").status, 0);
+  EXPECT_EQ(cli("strain --no-plots --quiet --out " + d + "/o6 " + d + "/notype.dump", "i6").status,
+            0);
 }
 
-TEST(Cli, IncrementOutputs) {
-  const Data& D = data();
+TEST(Cli, IncrementOutputs)
+{
+  const Data &D = data();
   const std::string out = D.dir + "/inc";
   auto r = cli("strain --no-plots --out " + out + " " + D.dump, "inc");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"strain.pvd", "strain.100.vtu", "strain.200.vtu", "particles.100.dump", "particles.200.dump",
-                        "strain_summary.csv"})
+  for (const char *f : {"strain.pvd", "strain.100.vtu", "strain.200.vtu", "particles.100.dump",
+                        "particles.200.dump", "strain_summary.csv"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   EXPECT_FALSE(fs::exists(out + "/particles.0.dump"));
   std::string pvd = read_file(out + "/strain.pvd");
@@ -240,7 +261,7 @@ TEST(Cli, IncrementOutputs) {
   rd.next(f);
   check_vtu(out + "/strain.200.vtu", f.natoms(), 4);
   check_particles(out + "/particles.100.dump", D.A, false);
-  check_particles(out + "/particles.200.dump", D.B, false);  // increment: frame 100 -> 200
+  check_particles(out + "/particles.200.dump", D.B, false);    // increment: frame 100 -> 200
   // counts of excluded cells are reported
   EXPECT_NE(r.err.find("excluded"), std::string::npos) << r.err;
   std::string csv = read_file(out + "/strain_summary.csv");
@@ -248,10 +269,13 @@ TEST(Cli, IncrementOutputs) {
   EXPECT_NE(csv.find("\n200,100,"), std::string::npos) << csv;
 }
 
-TEST(Cli, CumulativeAndTypes) {
-  const Data& D = data();
+TEST(Cli, CumulativeAndTypes)
+{
+  const Data &D = data();
   const std::string out = D.dir + "/cum";
-  auto r = cli("strain --no-plots --quiet --cumulative --exclude-types 2 --out " + out + " " + D.dump, "cum");
+  auto r =
+      cli("strain --no-plots --quiet --cumulative --exclude-types 2 --out " + out + " " + D.dump,
+          "cum");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.find("strain: step") == std::string::npos) << "--quiet printed: " << r.err;
   Eigen::Matrix3d BA = D.B * D.A;
@@ -268,14 +292,17 @@ TEST(Cli, CumulativeAndTypes) {
     }
   EXPECT_GT(walls, 10u);
   // --reference picks a later frame
-  r = cli("strain --no-plots --quiet --cumulative --reference 100 --out " + D.dir + "/ref100 " + D.dump, "ref");
+  r = cli("strain --no-plots --quiet --cumulative --reference 100 --out " + D.dir + "/ref100 " +
+              D.dump,
+          "ref");
   ASSERT_EQ(r.status, 0) << r.err;
   check_particles(D.dir + "/ref100/particles.200.dump", D.B, false);
   EXPECT_FALSE(fs::exists(D.dir + "/ref100/particles.100.dump"));
 }
 
-TEST(Cli, TwoDimensional) {
-  const Data& D = data();
+TEST(Cli, TwoDimensional)
+{
+  const Data &D = data();
   const std::string out = D.dir + "/2d";
   auto r = cli("strain --no-plots --2d --alpha 0 --out " + out + " " + D.dump2d, "2d");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -289,13 +316,14 @@ TEST(Cli, TwoDimensional) {
   check_vtu(out + "/strain.50.vtu", f.natoms(), 3);
 }
 
-TEST(Cli, PngMaps) {
+TEST(Cli, PngMaps)
+{
   if (!has_matplotlib()) GTEST_SKIP() << "matplotlib not available to /usr/bin/python3";
-  const Data& D = data();
+  const Data &D = data();
   const std::string out = D.dir + "/png";
   auto r = cli("strain --quiet --out " + out + " " + D.dump, "png");
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"strain_map.100.png", "strain_map.200.png"}) {
+  for (const char *f : {"strain_map.100.png", "strain_map.200.png"}) {
     std::string png = read_file(out + "/" + f);
     ASSERT_GT(png.size(), 1000u) << f;
     EXPECT_EQ(png.compare(1, 3, "PNG"), 0) << f;

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "io/dump_reader.h"
 #include "core/errors.h"
+#include "io/dump_reader.h"
 #include "test_util.h"
 
 using namespace bga;
@@ -18,7 +18,8 @@ using bga_test::write_file;
 
 namespace {
 
-std::vector<Frame> read_all(const std::vector<std::string>& paths) {
+std::vector<Frame> read_all(const std::vector<std::string> &paths)
+{
   DumpReader r(paths);
   std::vector<Frame> out;
   Frame f;
@@ -26,7 +27,8 @@ std::vector<Frame> read_all(const std::vector<std::string>& paths) {
   return out;
 }
 
-void expect_same(const Frame& a, const Frame& b, const std::string& what) {
+void expect_same(const Frame &a, const Frame &b, const std::string &what)
+{
   EXPECT_EQ(a.step, b.step) << what;
   EXPECT_EQ(a.columns, b.columns) << what;
   EXPECT_EQ(a.id, b.id) << what;
@@ -46,16 +48,17 @@ void expect_same(const Frame& a, const Frame& b, const std::string& what) {
 }
 
 // Frame restricted to some columns (to exercise each coordinate form of positions()).
-Frame subset(const Frame& f, const std::vector<std::string>& cols) {
+Frame subset(const Frame &f, const std::vector<std::string> &cols)
+{
   Frame g = f;
   g.columns = cols;
   g.data.clear();
   for (size_t r = 0; r < f.natoms(); ++r)
-    for (const auto& c : cols) g.data.push_back(f.get(r, f.col(c)));
+    for (const auto &c : cols) g.data.push_back(f.get(r, f.col(c)));
   return g;
 }
 
-const char* kDeck = R"(units lj
+const char *kDeck = R"(units lj
 atom_style sphere
 boundary p p s
 lattice fcc 0.8
@@ -81,7 +84,8 @@ dump_modify d6 format float %.17g
 run 60
 )";
 
-std::string lammps_dir() {
+std::string lammps_dir()
+{
   static std::string dir;
   static bool done = false;
   if (done) return dir;
@@ -90,7 +94,8 @@ std::string lammps_dir() {
   if (lmp.empty() || !std::filesystem::exists(lmp)) return dir;
   std::string d = workdir("lammps");
   write_file(d + "/in.deck", kDeck);
-  int rc = std::system(("cd " + d + " && " + lmp + " -in in.deck -log none -screen none > lmp.out 2>&1").c_str());
+  int rc = std::system(
+      ("cd " + d + " && " + lmp + " -in in.deck -log none -screen none > lmp.out 2>&1").c_str());
   if (rc == 0) dir = d;
   return dir;
 }
@@ -98,15 +103,14 @@ std::string lammps_dir() {
 // ---- minimal binary dump writer (independent of LAMMPS) for malformed variants
 struct Bin {
   std::string s;
-  template <class T>
-  void put(T v) {
-    s.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void str(const std::string& t) { s += t; }
+  template <class T> void put(T v) { s.append(reinterpret_cast<const char *>(&v), sizeof v); }
+  void str(const std::string &t) { s += t; }
 };
 
-std::string bin_frame(int64_t step, const std::vector<std::vector<double>>& rows, const std::string& cols,
-                      int revision = 2, const std::string& magic = "DUMPCUSTOM") {
+std::string bin_frame(int64_t step, const std::vector<std::vector<double>> &rows,
+                      const std::string &cols, int revision = 2,
+                      const std::string &magic = "DUMPCUSTOM")
+{
   Bin b;
   int ncol = rows.empty() ? 1 : static_cast<int>(rows[0].size());
   if (revision > 0) {
@@ -131,17 +135,18 @@ std::string bin_frame(int64_t step, const std::vector<std::vector<double>>& rows
   }
   b.put<int>(1);
   b.put<int>(static_cast<int>(rows.size()) * ncol);
-  for (const auto& r : rows)
+  for (const auto &r : rows)
     for (double v : r) b.put<double>(v);
   return b.s;
 }
 
-std::string text_frame(int64_t step, const std::vector<std::string>& rows, const char* cols = "id type x y z",
-                       long natoms = -1) {
+std::string text_frame(int64_t step, const std::vector<std::string> &rows,
+                       const char *cols = "id type x y z", long natoms = -1)
+{
   std::string s = "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ATOMS\n" +
-                  std::to_string(natoms >= 0 ? natoms : static_cast<long>(rows.size())) +
-                  "\nITEM: BOX BOUNDS pp pp ff\n0 10\n0 10\n0 10\nITEM: ATOMS " + cols + "\n";
-  for (const auto& r : rows) s += r + "\n";
+      std::to_string(natoms >= 0 ? natoms : static_cast<long>(rows.size())) +
+      "\nITEM: BOX BOUNDS pp pp ff\n0 10\n0 10\n0 10\nITEM: ATOMS " + cols + "\n";
+  for (const auto &r : rows) s += r + "\n";
   return s;
 }
 
@@ -149,21 +154,24 @@ const std::vector<std::string> kRows = {"1 1 1.0 2.0 3.0", "2 1 1.5 2.5 3.5", "3
                                         "4 2 7.0 8.0 9.0"};
 
 // Expects an InputError whose message contains every fragment.
-void expect_error(const std::vector<std::string>& paths, const std::vector<std::string>& fragments) {
+void expect_error(const std::vector<std::string> &paths, const std::vector<std::string> &fragments)
+{
   try {
     read_all(paths);
     ADD_FAILURE() << "no error for " << paths[0];
-  } catch (const InputError& e) {
+  } catch (const InputError &e) {
     std::string m = e.what();
-    for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
-  } catch (const std::exception& e) {
+    for (const auto &f : fragments)
+      EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
+  } catch (const std::exception &e) {
     ADD_FAILURE() << "wrong exception type: " << e.what();
   }
 }
 
-}  // namespace
+}    // namespace
 
-TEST(DumpLammps, TextGzBinaryIdentical) {
+TEST(DumpLammps, TextGzBinaryIdentical)
+{
   std::string d = lammps_dir();
   if (d.empty()) GTEST_SKIP() << "Debian LAMMPS (lmp) not available";
   auto txt = read_all({d + "/c.txt"});
@@ -185,7 +193,8 @@ TEST(DumpLammps, TextGzBinaryIdentical) {
   auto ab = read_all({d + "/a.bin"});
   ASSERT_EQ(at.size(), 4u);
   ASSERT_EQ(ab.size(), 4u);
-  for (size_t i = 0; i < at.size(); ++i) expect_same(at[i], ab[i], "dump atom frame " + std::to_string(i));
+  for (size_t i = 0; i < at.size(); ++i)
+    expect_same(at[i], ab[i], "dump atom frame " + std::to_string(i));
   // multi-file series, ordered by step, several patterns/files concatenated
   auto ser = read_all({d + "/s.*.txt"});
   ASSERT_EQ(ser.size(), 4u);
@@ -194,31 +203,33 @@ TEST(DumpLammps, TextGzBinaryIdentical) {
   EXPECT_EQ(two.size(), 8u);
 }
 
-TEST(DumpLammps, PositionsAgreeAcrossCoordinateForms) {
+TEST(DumpLammps, PositionsAgreeAcrossCoordinateForms)
+{
   std::string d = lammps_dir();
   if (d.empty()) GTEST_SKIP() << "Debian LAMMPS (lmp) not available";
   auto txt = read_all({d + "/c.txt"});
   auto at = read_all({d + "/a.txt"});
   auto ser = read_all({d + "/s.*.txt"});
-  const Frame& f = txt.back();
+  const Frame &f = txt.back();
   // the run must have moved atoms across the periodic x/y boundaries
   int moved = 0;
-  for (size_t r = 0; r < f.natoms(); ++r) moved += f.get(r, f.col("ix")) != 0 || f.get(r, f.col("iy")) != 0;
+  for (size_t r = 0; r < f.natoms(); ++r)
+    moved += f.get(r, f.col("ix")) != 0 || f.get(r, f.col("iy")) != 0;
   ASSERT_GT(moved, 0);
-  std::vector<double> ref = f.positions();  // from xu yu zu
+  std::vector<double> ref = f.positions();    // from xu yu zu
   const double L = f.box.hi[0] - f.box.lo[0];
-  const double tol = 1e-12 * L * 8;  // a few ulps of the box size through the tilt products
+  const double tol = 1e-12 * L * 8;    // a few ulps of the box size through the tilt products
   std::vector<std::vector<std::string>> forms = {{"id", "x", "y", "z", "ix", "iy", "iz"},
                                                  {"id", "xs", "ys", "zs", "ix", "iy", "iz"},
                                                  {"id", "xsu", "ysu", "zsu"}};
-  for (const auto& cols : forms) {
+  for (const auto &cols : forms) {
     std::vector<double> p = subset(f, cols).positions();
     double err = 0;
     for (size_t i = 0; i < p.size(); ++i) err = std::max(err, std::fabs(p[i] - ref[i]));
     EXPECT_LT(err, tol) << cols[1];
   }
   // dump atom (scaled + image) and the series (x + image) give the same positions
-  for (const Frame* g : {&at.back(), &ser.back()}) {
+  for (const Frame *g : {&at.back(), &ser.back()}) {
     std::vector<double> p = g->positions();
     ASSERT_EQ(p.size(), ref.size());
     double err = 0;
@@ -232,31 +243,38 @@ TEST(DumpLammps, PositionsAgreeAcrossCoordinateForms) {
   EXPECT_GT(maxd, 0.5 * (f.box.hi[1] - f.box.lo[1]));
 }
 
-TEST(DumpText, ShuffledRowsAndColumnOrderReadIdentically) {
+TEST(DumpText, ShuffledRowsAndColumnOrderReadIdentically)
+{
   std::string d = workdir("shuffled");
   write_file(d + "/a.txt", text_frame(5, kRows));
   write_file(d + "/b.txt", text_frame(5, {kRows[2], kRows[0], kRows[3], kRows[1]}));
-  write_file(d + "/c.txt",
-             text_frame(5, {"2.0 1.0 3.0 1 1", "8.0 7.0 9.0 4 2", "2.5 1.5 3.5 2 1", "5.0 4.0 6.0 3 2"},
-                        "y x z id type"));
-  auto a = read_all({d + "/a.txt"})[0], b = read_all({d + "/b.txt"})[0], c = read_all({d + "/c.txt"})[0];
+  write_file(
+      d + "/c.txt",
+      text_frame(5, {"2.0 1.0 3.0 1 1", "8.0 7.0 9.0 4 2", "2.5 1.5 3.5 2 1", "5.0 4.0 6.0 3 2"},
+                 "y x z id type"));
+  auto a = read_all({d + "/a.txt"})[0], b = read_all({d + "/b.txt"})[0],
+       c = read_all({d + "/c.txt"})[0];
   expect_same(a, b, "shuffled rows");
   EXPECT_EQ(c.id, a.id);
   EXPECT_EQ(c.positions(), a.positions());
   EXPECT_EQ(a.positions(), (std::vector<double>{1, 2, 3, 1.5, 2.5, 3.5, 4, 5, 6, 7, 8, 9}));
   // sparse ids (sort path) with extra sections (UNITS/TIME) and CRLF line ends
   std::string s = "ITEM: UNITS\nlj\nITEM: TIME\n0.5\r\n" +
-                  text_frame(7, {"1000000 1 1 1 1", "5 1 2 2 2", "99999999999 1 3 3 3"});
+      text_frame(7, {"1000000 1 1 1 1", "5 1 2 2 2", "99999999999 1 3 3 3"});
   write_file(d + "/sparse.txt", s);
   auto e = read_all({d + "/sparse.txt"})[0];
   EXPECT_EQ(e.id, (std::vector<int64_t>{5, 1000000, 99999999999}));
   EXPECT_EQ(e.positions()[0], 2.0);
 }
 
-TEST(DumpErrors, TruncatedFrame) {
+TEST(DumpErrors, TruncatedFrame)
+{
   std::string d = workdir("trunc");
-  write_file(d + "/t.txt", text_frame(0, kRows) + text_frame(10, {kRows[0], kRows[1]}, "id type x y z", 4));
-  expect_error({d + "/t.txt"}, {"t.txt", "frame 1", "step 10", "line", "truncated frame", "expected 4 atoms, got 2"});
+  write_file(d + "/t.txt",
+             text_frame(0, kRows) + text_frame(10, {kRows[0], kRows[1]}, "id type x y z", 4));
+  expect_error(
+      {d + "/t.txt"},
+      {"t.txt", "frame 1", "step 10", "line", "truncated frame", "expected 4 atoms, got 2"});
   // a frame cut inside the header
   write_file(d + "/h.txt", text_frame(0, kRows) + "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n");
   expect_error({d + "/h.txt"}, {"h.txt", "frame 1", "line"});
@@ -278,7 +296,8 @@ TEST(DumpErrors, TruncatedFrame) {
   expect_error({gzpath}, {"g.txt.gz"});
 }
 
-TEST(DumpErrors, MissingColumns) {
+TEST(DumpErrors, MissingColumns)
+{
   std::string d = workdir("cols");
   write_file(d + "/noid.txt", text_frame(0, {"1 1.0 2.0 3.0"}, "type x y z"));
   expect_error({d + "/noid.txt"}, {"noid.txt", "frame 0", "missing column 'id'"});
@@ -287,22 +306,26 @@ TEST(DumpErrors, MissingColumns) {
   try {
     f[0].positions();
     ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
+  } catch (const InputError &e) {
     EXPECT_NE(std::string(e.what()).find("missing coordinate columns"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("nox.txt, frame 0 (step 3)"), std::string::npos);
   }
 }
 
-TEST(DumpErrors, DuplicateIds) {
+TEST(DumpErrors, DuplicateIds)
+{
   std::string d = workdir("dup");
-  write_file(d + "/d.txt", text_frame(0, kRows) + text_frame(1, {kRows[0], kRows[1], kRows[2], kRows[1]}));
+  write_file(d + "/d.txt",
+             text_frame(0, kRows) + text_frame(1, {kRows[0], kRows[1], kRows[2], kRows[1]}));
   expect_error({d + "/d.txt"}, {"d.txt", "frame 1", "duplicate atom id 2", "lines 24 and 26"});
   // sparse ids take the sort path
-  write_file(d + "/s.txt", text_frame(0, {"7000000000 1 1 1 1", "3 1 2 2 2", "7000000000 1 3 3 3"}));
+  write_file(d + "/s.txt",
+             text_frame(0, {"7000000000 1 1 1 1", "3 1 2 2 2", "7000000000 1 3 3 3"}));
   expect_error({d + "/s.txt"}, {"s.txt", "frame 0", "duplicate atom id 7000000000"});
 }
 
-TEST(DumpErrors, MissingIdsBetweenFrames) {
+TEST(DumpErrors, MissingIdsBetweenFrames)
+{
   std::string d = workdir("ids");
   write_file(d + "/m.txt", text_frame(0, kRows) + text_frame(10, {kRows[0], kRows[1], kRows[3]}));
   auto fr = read_all({d + "/m.txt"});
@@ -310,7 +333,7 @@ TEST(DumpErrors, MissingIdsBetweenFrames) {
   try {
     check_same_ids(fr[0], fr[1]);
     ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
+  } catch (const InputError &e) {
     std::string m = e.what();
     EXPECT_NE(m.find("atom id 3"), std::string::npos) << m;
     EXPECT_NE(m.find("missing"), std::string::npos) << m;
@@ -319,16 +342,20 @@ TEST(DumpErrors, MissingIdsBetweenFrames) {
   try {
     check_same_ids(fr[1], fr[0]);
     ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("atom id 3 is not in the reference frame"), std::string::npos) << e.what();
+  } catch (const InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("atom id 3 is not in the reference frame"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_NO_THROW(check_same_ids(fr[0], fr[0]));
 }
 
-TEST(DumpErrors, NonFiniteAndBadNumbers) {
+TEST(DumpErrors, NonFiniteAndBadNumbers)
+{
   std::string d = workdir("nan");
   write_file(d + "/n.txt", text_frame(0, {kRows[0], "2 1 nan 2.5 3.5"}));
-  expect_error({d + "/n.txt"}, {"n.txt", "frame 0", "line 11", "non-finite coordinate 'nan' in column x"});
+  expect_error({d + "/n.txt"},
+               {"n.txt", "frame 0", "line 11", "non-finite coordinate 'nan' in column x"});
   write_file(d + "/i.txt", text_frame(0, {kRows[0], "2 1 1.0 -inf 3.5"}));
   expect_error({d + "/i.txt"}, {"non-finite coordinate", "column y"});
   write_file(d + "/b.txt", text_frame(0, {kRows[0], "2 1 1.0 2.x 3.5"}));
@@ -344,15 +371,17 @@ TEST(DumpErrors, NonFiniteAndBadNumbers) {
   expect_error({d + "/n.bin"}, {"n.bin", "frame 0", "non-finite coordinate in column y"});
 }
 
-TEST(DumpBinary, RevisionsMagicAndTruncation) {
+TEST(DumpBinary, RevisionsMagicAndTruncation)
+{
   std::string d = workdir("bin");
   const std::vector<std::vector<double>> rows = {{2, 1, 0.1, 0.2, 0.3}, {1, 2, 0.4, 0.5, 0.6}};
-  write_file(d + "/ok.bin", bin_frame(4, rows, "id type xs ys zs") + bin_frame(8, rows, "id type xs ys zs"));
+  write_file(d + "/ok.bin",
+             bin_frame(4, rows, "id type xs ys zs") + bin_frame(8, rows, "id type xs ys zs"));
   auto f = read_all({d + "/ok.bin"});
   ASSERT_EQ(f.size(), 2u);
   EXPECT_EQ(f[1].step, 8);
   EXPECT_EQ(f[0].id, (std::vector<int64_t>{1, 2}));
-  EXPECT_EQ(f[0].positions()[0], 4.0);  // xs 0.4 in a box of length 10
+  EXPECT_EQ(f[0].positions()[0], 4.0);    // xs 0.4 in a box of length 10
   EXPECT_EQ(f[0].box.bflags[0], "pp");
   // old format (no magic, no column names): dump atom layout of 5 columns
   write_file(d + "/old.bin", bin_frame(3, rows, "", 0));
@@ -373,7 +402,8 @@ TEST(DumpBinary, RevisionsMagicAndTruncation) {
   expect_error({d + "/cut.bin"}, {"cut.bin", "frame 1", "truncated"});
   write_file(d + "/odd.bin", bin_frame(0, {{1, 1, 0.1, 0.2, 0.3, 0.0}}, "", 0));
   expect_error({d + "/odd.bin"}, {"odd.bin", "column names must be given"});
-  write_file(d + "/dup.bin", bin_frame(0, {{1, 1, 0.1, 0.2, 0.3}, {1, 1, 0.1, 0.2, 0.3}}, "id type xs ys zs"));
+  write_file(d + "/dup.bin",
+             bin_frame(0, {{1, 1, 0.1, 0.2, 0.3}, {1, 1, 0.1, 0.2, 0.3}}, "id type xs ys zs"));
   expect_error({d + "/dup.bin"}, {"dup.bin", "duplicate atom id 1"});
   // binary gzip'ed: .bin.gz
   std::string gzpath = d + "/ok.bin.gz";
@@ -386,7 +416,8 @@ TEST(DumpBinary, RevisionsMagicAndTruncation) {
   EXPECT_EQ(z[1].data, f[1].data);
 }
 
-TEST(DumpStreaming, ManyFramesOneAtATime) {
+TEST(DumpStreaming, ManyFramesOneAtATime)
+{
   std::string d = workdir("stream");
   std::string s;
   for (int i = 0; i < 500; ++i) s += text_frame(i * 10, kRows);

@@ -26,12 +26,14 @@ namespace {
 
 const std::string kExe = BGA_EXE;
 
-const std::string& dir() {
+const std::string &dir()
+{
   static const std::string d = workdir("reliability");
   return d;
 }
 
-RunResult cli(const std::string& args, const std::string& tag) {
+RunResult cli(const std::string &args, const std::string &tag)
+{
   return run(kExe + " " + args + " --no-plots", dir() + "/" + tag + ".err");
 }
 
@@ -42,12 +44,13 @@ struct Measured {
   long maxrss_kb = 0;
   std::string err;
 };
-Measured run_measured(const std::string& cmd, const std::string& errfile) {
+Measured run_measured(const std::string &cmd, const std::string &errfile)
+{
   Measured m;
   pid_t pid = fork();
   if (pid == 0) {
     std::string c = "exec " + cmd + " 2>" + errfile;
-    execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+    execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char *>(nullptr));
     _exit(127);
   }
   int st = 0;
@@ -59,23 +62,29 @@ Measured run_measured(const std::string& cmd, const std::string& errfile) {
   return m;
 }
 
-bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
+bool contains(const std::string &s, const std::string &what)
+{
+  return s.find(what) != std::string::npos;
+}
 
 // A 3x3x3 lattice (spacing 1, ids 1..27), one dump frame with the given columns.
 // `row(i, id, x, y, z)` returns the text of the ATOMS row of atom i (0-based).
 template <class Row>
-std::string lattice_frame(long step, const std::string& columns, const Row& row, double box = 4.0) {
+std::string lattice_frame(long step, const std::string &columns, const Row &row, double box = 4.0)
+{
   std::ostringstream s;
   s.precision(17);
   s << "ITEM: TIMESTEP\n" << step << "\nITEM: NUMBER OF ATOMS\n27\nITEM: BOX BOUNDS pp pp pp\n";
   for (int k = 0; k < 3; ++k) s << "0 " << box << "\n";
   s << "ITEM: ATOMS " << columns << "\n";
-  for (int i = 0; i < 27; ++i) s << row(i, i + 1, i % 3 + 0.5, (i / 3) % 3 + 0.5, i / 9 + 0.5) << "\n";
+  for (int i = 0; i < 27; ++i)
+    s << row(i, i + 1, i % 3 + 0.5, (i / 3) % 3 + 0.5, i / 9 + 0.5) << "\n";
   return s.str();
 }
 
 // Uniform dilation x = X (1 + a t) of the lattice, columns id type x y z.
-std::string dilated_frame(long step, double a) {
+std::string dilated_frame(long step, double a)
+{
   return lattice_frame(step, "id type x y z", [&](int, int id, double x, double y, double z) {
     std::ostringstream r;
     r.precision(17);
@@ -87,45 +96,51 @@ std::string dilated_frame(long step, double a) {
 
 // Frame lines: 9 header lines (TIMESTEP..ATOMS), then the rows: row i of frame k
 // (frames of 27 atoms) is on line 36 k + 10 + i.
-size_t row_line(int frame, int row) { return static_cast<size_t>(36 * frame + 10 + row); }
+size_t row_line(int frame, int row)
+{
+  return static_cast<size_t>(36 * frame + 10 + row);
+}
 
 // Lattice frame with columns id type xs ys zs ix iy iz, image flags 0 except `bad`
 // (text) in column `col` of row `brow`.
-std::string scaled_frame(long step, int brow, const std::string& col, const std::string& bad) {
-  return lattice_frame(step, "id type xs ys zs ix iy iz", [&](int i, int id, double x, double y, double z) {
-    std::ostringstream r;
-    r.precision(17);
-    std::string v[8] = {std::to_string(id), "1", "", "", "", "0", "0", "0"};
-    std::ostringstream a, b, c;
-    a.precision(17);
-    b.precision(17);
-    c.precision(17);
-    a << x / 4.0;
-    b << y / 4.0;
-    c << z / 4.0;
-    v[2] = a.str();
-    v[3] = b.str();
-    v[4] = c.str();
-    const char* names[8] = {"id", "type", "xs", "ys", "zs", "ix", "iy", "iz"};
-    if (i == brow)
-      for (int k = 0; k < 8; ++k)
-        if (col == names[k]) v[k] = bad;
-    for (int k = 0; k < 8; ++k) r << (k ? " " : "") << v[k];
-    return r.str();
-  });
+std::string scaled_frame(long step, int brow, const std::string &col, const std::string &bad)
+{
+  return lattice_frame(step, "id type xs ys zs ix iy iz",
+                       [&](int i, int id, double x, double y, double z) {
+                         std::ostringstream r;
+                         r.precision(17);
+                         std::string v[8] = {std::to_string(id), "1", "", "", "", "0", "0", "0"};
+                         std::ostringstream a, b, c;
+                         a.precision(17);
+                         b.precision(17);
+                         c.precision(17);
+                         a << x / 4.0;
+                         b << y / 4.0;
+                         c << z / 4.0;
+                         v[2] = a.str();
+                         v[3] = b.str();
+                         v[4] = c.str();
+                         const char *names[8] = {"id", "type", "xs", "ys", "zs", "ix", "iy", "iz"};
+                         if (i == brow)
+                           for (int k = 0; k < 8; ++k)
+                             if (col == names[k]) v[k] = bad;
+                         for (int k = 0; k < 8; ++k) r << (k ? " " : "") << v[k];
+                         return r.str();
+                       });
 }
 
-const char* kFracHeader =
-    "# bondgran/fracture events, fix frac group all, units si\n"
-    "# columns: step time id1 id2 mode x y z nx ny nz fn fs d0 energy\n";
+const char *kFracHeader = "# bondgran/fracture events, fix frac group all, units si\n"
+                          "# columns: step time id1 id2 mode x y z nx ny nz fn fs d0 energy\n";
 
-std::string frac_line(long long step, int id, int mode = 1) {
+std::string frac_line(long long step, int id, int mode = 1)
+{
   return std::to_string(step) + " 0.5 " + std::to_string(id) + " " + std::to_string(id + 1) + " " +
-         std::to_string(mode) + " 1 0 1 1 0 0 1 1 1 0.25\n";
+      std::to_string(mode) + " 1 0 1 1 0 0 1 1 1 0.25\n";
 }
 
 // CSV rows (header dropped) split on commas.
-std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+std::vector<std::vector<std::string>> csv_rows(const std::string &path)
+{
   std::vector<std::vector<std::string>> out;
   std::istringstream in(read_file(path));
   std::string line;
@@ -144,19 +159,21 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
   return out;
 }
 
-void write_gz(const std::string& path, const std::vector<std::string>& members, const std::string& trailer = "") {
+void write_gz(const std::string &path, const std::vector<std::string> &members,
+              const std::string &trailer = "")
+{
   std::string all;
-  for (const auto& m : members) {
+  for (const auto &m : members) {
     uLongf cap = compressBound(m.size()) + 64;
     std::vector<unsigned char> buf(cap);
     z_stream z{};
     ASSERT_EQ(deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(m.data()));
+    z.next_in = reinterpret_cast<Bytef *>(const_cast<char *>(m.data()));
     z.avail_in = static_cast<uInt>(m.size());
     z.next_out = buf.data();
     z.avail_out = static_cast<uInt>(cap);
     ASSERT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-    all.append(reinterpret_cast<char*>(buf.data()), z.total_out);
+    all.append(reinterpret_cast<char *>(buf.data()), z.total_out);
     deflateEnd(&z);
   }
   write_file(path, all + trailer);
@@ -164,13 +181,15 @@ void write_gz(const std::string& path, const std::vector<std::string>& members, 
 
 // ------------------------------------------------------------- 1: strain column
 
-TEST(Reliability, MissingStrainColumnIsAnErrorNotACrash) {
+TEST(Reliability, MissingStrainColumnIsAnErrorNotACrash)
+{
   const std::string d = dir();
   // a raw LAMMPS dump (no strain columns) given as --strain
   write_file(d + "/raw.dump", dilated_frame(0, 0.0) + dilated_frame(100, 1e-3));
   write_file(d + "/f1.txt", std::string(kFracHeader) + frac_line(50, 1));
-  for (const std::string& cmd : {"faults --strain " + d + "/raw.dump --out " + d + "/c1",
-                                "fractures --strain " + d + "/raw.dump --out " + d + "/c2 " + d + "/f1.txt"}) {
+  for (const std::string &cmd :
+       {"faults --strain " + d + "/raw.dump --out " + d + "/c1",
+        "fractures --strain " + d + "/raw.dump --out " + d + "/c2 " + d + "/f1.txt"}) {
     auto r = cli(cmd, "col");
     EXPECT_EQ(r.status, 1) << cmd << "\n" << r.err;
     EXPECT_TRUE(contains(r.err, "no column 'shear'")) << r.err;
@@ -182,7 +201,9 @@ TEST(Reliability, MissingStrainColumnIsAnErrorNotACrash) {
   auto r = cli("faults --strain " + d + "/c3 --strain-column nosuch --out " + d + "/c4", "col4");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "no column 'nosuch'")) << r.err;
-  r = cli("fractures --strain " + d + "/c3 --strain-column nosuch --out " + d + "/c5 " + d + "/f1.txt", "col5");
+  r = cli("fractures --strain " + d + "/c3 --strain-column nosuch --out " + d + "/c5 " + d +
+              "/f1.txt",
+          "col5");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "no column 'nosuch'")) << r.err;
 }
@@ -190,8 +211,9 @@ TEST(Reliability, MissingStrainColumnIsAnErrorNotACrash) {
 // ------------------------------------------------------------- 2: finite values
 
 // Frame 0 is clean; frame 1 (step 100) has `bad` in column `col` of row 13.
-void expect_bad_value(const std::string& tag, const std::string& col, const std::string& bad,
-                      const std::string& what, int bad_frame = 1) {
+void expect_bad_value(const std::string &tag, const std::string &col, const std::string &bad,
+                      const std::string &what, int bad_frame = 1)
+{
   const std::string d = dir();
   std::string f0 = scaled_frame(0, bad_frame == 0 ? 13 : -1, col, bad);
   std::string f1 = scaled_frame(100, bad_frame == 1 ? 13 : -1, col, bad);
@@ -200,13 +222,14 @@ void expect_bad_value(const std::string& tag, const std::string& col, const std:
   auto r = cli("strain --quiet --out " + d + "/o_" + tag + " " + path, tag);
   EXPECT_EQ(r.status, 1) << tag << ": " << r.err;
   std::string where = tag + ".dump, frame " + std::to_string(bad_frame) + " (step " +
-                      std::to_string(bad_frame * 100) + "), line " + std::to_string(row_line(bad_frame, 13));
+      std::to_string(bad_frame * 100) + "), line " + std::to_string(row_line(bad_frame, 13));
   EXPECT_TRUE(contains(r.err, where)) << "expected '" << where << "' in: " << r.err;
   EXPECT_TRUE(contains(r.err, "column " + col)) << r.err;
   EXPECT_TRUE(contains(r.err, what)) << r.err;
 }
 
-TEST(Reliability, NonFiniteOrBadIntegerInputsAreNamed) {
+TEST(Reliability, NonFiniteOrBadIntegerInputsAreNamed)
+{
   expect_bad_value("nan_image", "ix", "nan", "integer");
   expect_bad_value("nan_image_ref", "iy", "nan", "integer", 0);
   expect_bad_value("huge_image_ref", "iz", "1e300", "integer", 0);
@@ -218,7 +241,8 @@ TEST(Reliability, NonFiniteOrBadIntegerInputsAreNamed) {
   expect_bad_value("huge_xs_ref", "zs", "-1e308", "non-finite coordinate", 0);
 }
 
-TEST(Reliability, HugeFiniteCoordinatesGiveAnErrorNotNaN) {
+TEST(Reliability, HugeFiniteCoordinatesGiveAnErrorNotNaN)
+{
   // coordinates ~1e200: finite doubles, but a cell volume (~ length^3) is not; the run
   // must fail, naming the atom's line and column, instead of writing inf/NaN.
   const std::string d = dir();
@@ -265,10 +289,12 @@ TEST(Reliability, HugeFiniteCoordinatesGiveAnErrorNotNaN) {
 
 // ------------------------------------------------------------- 3: integer overflow
 
-TEST(Reliability, IntervalArithmeticDoesNotOverflow) {
+TEST(Reliability, IntervalArithmeticDoesNotOverflow)
+{
   const std::string d = dir();
   write_file(d + "/f3.txt", std::string(kFracHeader) + frac_line(10, 1) + frac_line(20, 3, 2));
-  auto r = cli("fractures --interval 9223372036854775807 --out " + d + "/i1 " + d + "/f3.txt", "i1");
+  auto r =
+      cli("fractures --interval 9223372036854775807 --out " + d + "/i1 " + d + "/f3.txt", "i1");
   ASSERT_EQ(r.status, 0) << r.err;
   // origin floor(10 / I) I = 0: a single interval (0, INT64_MAX] holding both events
   auto rows = csv_rows(d + "/i1/fractures_per_interval.csv");
@@ -279,8 +305,9 @@ TEST(Reliability, IntervalArithmeticDoesNotOverflow) {
 
   // steps -9e18 and 9e18: range 1.8e19 (> INT64_MAX) / 50 = 3.6e17, rounded to 5e17;
   // origin floor(-9e18 / 5e17) 5e17 = -9e18; 36 intervals up to 9e18
-  write_file(d + "/f4.txt", std::string(kFracHeader) + frac_line(-9000000000000000000LL, 1) +
-                                frac_line(9000000000000000000LL, 3));
+  write_file(d + "/f4.txt",
+             std::string(kFracHeader) + frac_line(-9000000000000000000LL, 1) +
+                 frac_line(9000000000000000000LL, 3));
   r = cli("fractures --out " + d + "/i2 " + d + "/f4.txt", "i2");
   ASSERT_EQ(r.status, 0) << r.err;
   rows = csv_rows(d + "/i2/fractures_per_interval.csv");
@@ -288,26 +315,30 @@ TEST(Reliability, IntervalArithmeticDoesNotOverflow) {
   EXPECT_EQ(rows.front()[0], "-9000000000000000000");
   EXPECT_EQ(rows.back()[1], "9000000000000000000");
   long total = 0;
-  for (const auto& row : rows) {
+  for (const auto &row : rows) {
     EXPECT_EQ(std::stoll(row[1]) - std::stoll(row[0]), 500000000000000000LL);
     total += std::stol(row[2]);
   }
   EXPECT_EQ(total, 2);
 
   // an interval grid that would end beyond INT64_MAX: a clear error, not negative counts
-  write_file(d + "/f5.txt", std::string(kFracHeader) + frac_line(9223372036854775000LL, 1) +
-                                frac_line(9223372036854775800LL, 3));
+  write_file(d + "/f5.txt",
+             std::string(kFracHeader) + frac_line(9223372036854775000LL, 1) +
+                 frac_line(9223372036854775800LL, 3));
   r = cli("fractures --interval 1000 --out " + d + "/i3 " + d + "/f5.txt", "i3");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "9223372036854775807")) << r.err;
 }
 
-TEST(Reliability, ReferenceStepIsAnExactInt64) {
+TEST(Reliability, ReferenceStepIsAnExactInt64)
+{
   const std::string d = dir();
   // 2^53 + 1 is not a double: parsed as one it became 2^53 and matched no frame
   const long long big = 9007199254740993LL;
-  write_file(d + "/ref.dump", dilated_frame(0, 0.0) + dilated_frame(big, 0.0) + dilated_frame(big + 2, 0.0));
-  auto r = cli("strain --cumulative --reference 9007199254740993 --quiet --out " + d + "/o_ref " + d + "/ref.dump",
+  write_file(d + "/ref.dump",
+             dilated_frame(0, 0.0) + dilated_frame(big, 0.0) + dilated_frame(big + 2, 0.0));
+  auto r = cli("strain --cumulative --reference 9007199254740993 --quiet --out " + d + "/o_ref " +
+                   d + "/ref.dump",
                "ref1");
   ASSERT_EQ(r.status, 0) << r.err;
   auto rows = csv_rows(d + "/o_ref/strain_summary.csv");
@@ -315,14 +346,16 @@ TEST(Reliability, ReferenceStepIsAnExactInt64) {
   EXPECT_EQ(rows[0][1], "9007199254740993");
   EXPECT_EQ(rows[0][0], "9007199254740995");
   // not an int64: a usage error (the cast of 1e300 was undefined behaviour)
-  r = cli("strain --cumulative --reference 1e300 --out " + d + "/o_ref2 " + d + "/ref.dump", "ref2");
+  r = cli("strain --cumulative --reference 1e300 --out " + d + "/o_ref2 " + d + "/ref.dump",
+          "ref2");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "--reference needs an integer step")) << r.err;
 }
 
 // ------------------------------------------------------------- 4: memory bounds
 
-TEST(Reliability, LongLineInGzipIsRefusedWithBoundedMemory) {
+TEST(Reliability, LongLineInGzipIsRefusedWithBoundedMemory)
+{
   const std::string d = dir();
   // a valid frame header, then one 64 MiB "line" of digits (compresses to ~64 KB)
   {
@@ -330,9 +363,10 @@ TEST(Reliability, LongLineInGzipIsRefusedWithBoundedMemory) {
     std::string head = f.substr(0, f.find("1 1 "));
     std::string line(size_t(64) << 20, '7');
     write_gz(d + "/longline.dump.gz", {head + line + "\n"});
-  }  // (freed: the measured child is forked from this process, and maxrss counts it)
+  }    // (freed: the measured child is forked from this process, and maxrss counts it)
   ASSERT_LT(fs::file_size(d + "/longline.dump.gz"), size_t(1) << 20);
-  auto m = run_measured(kExe + " strain --quiet --no-plots --out " + d + "/o_long " + d + "/longline.dump.gz",
+  auto m = run_measured(kExe + " strain --quiet --no-plots --out " + d + "/o_long " + d +
+                            "/longline.dump.gz",
                         d + "/long.err");
   EXPECT_EQ(m.status, 1) << m.err;
   EXPECT_TRUE(contains(m.err, "--max-line-bytes")) << m.err;
@@ -340,28 +374,34 @@ TEST(Reliability, LongLineInGzipIsRefusedWithBoundedMemory) {
   // the line is never held whole: well below its 64 MiB
   EXPECT_LT(m.maxrss_kb, 48 * 1024) << "peak resident " << m.maxrss_kb << " kB";
   // the same line in a fracture log
-  write_file(d + "/flong.txt", std::string(kFracHeader) + frac_line(10, 1) + std::string(size_t(8) << 20, '7') + "\n");
+  write_file(d + "/flong.txt",
+             std::string(kFracHeader) + frac_line(10, 1) + std::string(size_t(8) << 20, '7') +
+                 "\n");
   auto r = cli("fractures --out " + d + "/o_flong " + d + "/flong.txt", "flong");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "flong.txt:4")) << r.err;
   EXPECT_TRUE(contains(r.err, "--max-line-bytes")) << r.err;
-  r = cli("fractures --max-line-bytes 16777216 --out " + d + "/o_flong2 " + d + "/flong.txt", "flong2");
+  r = cli("fractures --max-line-bytes 16777216 --out " + d + "/o_flong2 " + d + "/flong.txt",
+          "flong2");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "flong.txt:4: expected 15 fields")) << r.err;
 }
 
-TEST(Reliability, IntervalCountIsCapped) {
+TEST(Reliability, IntervalCountIsCapped)
+{
   const std::string d = dir();
   // --interval 1 over steps 0..3e6 would be 3e6 intervals (default cap 1e6)
   write_file(d + "/f6.txt", std::string(kFracHeader) + frac_line(0, 1) + frac_line(3000000, 3));
-  auto m = run_measured(kExe + " fractures --no-plots --interval 1 --out " + d + "/m1 " + d + "/f6.txt",
-                        d + "/m1.err");
+  auto m =
+      run_measured(kExe + " fractures --no-plots --interval 1 --out " + d + "/m1 " + d + "/f6.txt",
+                   d + "/m1.err");
   EXPECT_EQ(m.status, 1) << m.err;
   EXPECT_TRUE(contains(m.err, "--max-intervals")) << m.err;
   EXPECT_LT(m.maxrss_kb, 64 * 1024);
   // steps 0..1000 with --interval 1: exactly 1000 intervals (0, 1], ..., (999, 1000]
   write_file(d + "/f7.txt", std::string(kFracHeader) + frac_line(0, 1) + frac_line(1000, 3));
-  auto r = cli("fractures --interval 1 --max-intervals 999 --out " + d + "/m2 " + d + "/f7.txt", "m2");
+  auto r =
+      cli("fractures --interval 1 --max-intervals 999 --out " + d + "/m2 " + d + "/f7.txt", "m2");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "1000 intervals")) << r.err;
   r = cli("fractures --interval 1 --max-intervals 1000 --out " + d + "/m3 " + d + "/f7.txt", "m3");
@@ -369,7 +409,8 @@ TEST(Reliability, IntervalCountIsCapped) {
   EXPECT_EQ(csv_rows(d + "/m3/fractures_per_interval.csv").size(), 1000u);
 }
 
-TEST(Reliability, FaultGridIsCapped) {
+TEST(Reliability, FaultGridIsCapped)
+{
   const std::string d = dir();
   write_file(d + "/g.dump", dilated_frame(0, 0.0) + dilated_frame(100, 1e-3));
   auto s = cli("strain --quiet --out " + d + "/g_strain " + d + "/g.dump", "g0");
@@ -378,14 +419,16 @@ TEST(Reliability, FaultGridIsCapped) {
   auto r = cli("faults --strain " + d + "/g_strain --cell 1e-4 --out " + d + "/g1", "g1");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "--max-cells")) << r.err;
-  r = cli("fractures --strain " + d + "/g_strain --cell 1e-300 --out " + d + "/g2 " + d + "/g.dump", "g2");
+  r = cli("fractures --strain " + d + "/g_strain --cell 1e-300 --out " + d + "/g2 " + d + "/g.dump",
+          "g2");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.status, -1) << r.err;
 }
 
 // ------------------------------------------------------------- 5: frame order
 
-TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath) {
+TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath)
+{
   // dots in the directory names (the old `sort -t. -k3 -n` of run-main.sh broke on
   // them) and files given in text order 0, 1000, 10000, 500
   const std::string d = dir() + "/out.v1.2/run.3";
@@ -394,7 +437,7 @@ TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath) {
   const long steps[4] = {0, 500, 1000, 10000};
   for (long s : steps) write_file(d + "/dump.sandbox." + std::to_string(s), dilated_frame(s, a));
   std::string files;
-  for (const char* s : {"0", "1000", "10000", "500"}) files += " " + d + "/dump.sandbox." + s;
+  for (const char *s : {"0", "1000", "10000", "500"}) files += " " + d + "/dump.sandbox." + s;
   auto r = cli("strain --increment --quiet --out " + d + "/strain" + files, "ord");
   ASSERT_EQ(r.status, 0) << r.err;
   auto rows = csv_rows(d + "/strain/strain_summary.csv");
@@ -409,9 +452,11 @@ TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath) {
   // the same through a '*' pattern in the dotted directory
   r = cli("strain --increment --quiet --out " + d + "/strain2 '" + d + "/dump.sandbox.*'", "ord2");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(read_file(d + "/strain2/strain_summary.csv"), read_file(d + "/strain/strain_summary.csv"));
+  EXPECT_EQ(read_file(d + "/strain2/strain_summary.csv"),
+            read_file(d + "/strain/strain_summary.csv"));
   // frames going back in time inside one file: refused unless --any-order
-  write_file(d + "/back.dump", dilated_frame(0, a) + dilated_frame(1000, a) + dilated_frame(500, a));
+  write_file(d + "/back.dump",
+             dilated_frame(0, a) + dilated_frame(1000, a) + dilated_frame(500, a));
   r = cli("strain --quiet --out " + d + "/strain3 " + d + "/back.dump", "ord3");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "back.dump, frame 2 (step 500)")) << r.err;
@@ -424,7 +469,8 @@ TEST(Reliability, FramesAreOrderedByTimestepWhateverThePath) {
   EXPECT_EQ(rows[1][1], "1000");
 }
 
-TEST(Reliability, RunMainOrdersDumpsIndependentlyOfThePath) {
+TEST(Reliability, RunMainOrdersDumpsIndependentlyOfThePath)
+{
   // run-main.sh must not sort the dumps with a field split on '.' of the whole path
   std::string s = read_file(std::string(BGA_TEST_SRC_DIR) + "/../../scripts/run-main.sh");
   ASSERT_FALSE(s.empty());
@@ -433,7 +479,8 @@ TEST(Reliability, RunMainOrdersDumpsIndependentlyOfThePath) {
 
 // ------------------------------------------------------------- 6: directories, gzip
 
-TEST(Reliability, DirectoryAsInputSaysSo) {
+TEST(Reliability, DirectoryAsInputSaysSo)
+{
   const std::string d = dir();
   fs::create_directories(d + "/adir");
   auto r = cli("strain --quiet --out " + d + "/o_dir " + d + "/adir", "dir1");
@@ -444,7 +491,8 @@ TEST(Reliability, DirectoryAsInputSaysSo) {
   EXPECT_TRUE(contains(r.err, "adir: is a directory")) << r.err;
 }
 
-TEST(Reliability, GzipMembersAndTrailingGarbage) {
+TEST(Reliability, GzipMembersAndTrailingGarbage)
+{
   const std::string d = dir();
   std::string f0 = dilated_frame(0, 1e-4), f1 = dilated_frame(100, 1e-4);
   // two concatenated members are one stream (gzip -c a b)
@@ -459,7 +507,8 @@ TEST(Reliability, GzipMembersAndTrailingGarbage) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "trail.dump.gz")) << r.err;
   EXPECT_TRUE(contains(r.err, "warning: ignoring 17 bytes of trailing garbage")) << r.err;
-  EXPECT_EQ(read_file(d + "/o_trail/strain_summary.csv"), read_file(d + "/o_two/strain_summary.csv"));
+  EXPECT_EQ(read_file(d + "/o_trail/strain_summary.csv"),
+            read_file(d + "/o_two/strain_summary.csv"));
   // a truncated member is still an error
   std::string t = read_file(d + "/two.dump.gz");
   write_file(d + "/cut.dump.gz", t.substr(0, t.size() - 30));
@@ -468,4 +517,4 @@ TEST(Reliability, GzipMembersAndTrailingGarbage) {
   EXPECT_TRUE(contains(r.err, "cut.dump.gz")) << r.err;
 }
 
-}  // namespace
+}    // namespace

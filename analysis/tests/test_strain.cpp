@@ -29,7 +29,8 @@ struct Packing {
   size_t n = 0;
 };
 
-const Packing& packing() {
+const Packing &packing()
+{
   static Packing p = [] {
     Packing q;
     q.X = bga_test::random_packing(8000, LO, HI, DMIN, 42);
@@ -42,7 +43,8 @@ const Packing& packing() {
   return p;
 }
 
-std::vector<double> deform(const Eigen::Matrix3d& F, const std::vector<double>& X) {
+std::vector<double> deform(const Eigen::Matrix3d &F, const std::vector<double> &X)
+{
   std::vector<double> x(X.size());
   const Eigen::Vector3d c(0.3, -0.2, 0.1);
   for (size_t i = 0; i < X.size() / 3; ++i) {
@@ -52,11 +54,18 @@ std::vector<double> deform(const Eigen::Matrix3d& F, const std::vector<double>& 
   return x;
 }
 
-void to6(const Eigen::Matrix3d& m, double* t) {
-  t[0] = m(0, 0); t[1] = m(1, 1); t[2] = m(2, 2); t[3] = m(0, 1); t[4] = m(0, 2); t[5] = m(1, 2);
+void to6(const Eigen::Matrix3d &m, double *t)
+{
+  t[0] = m(0, 0);
+  t[1] = m(1, 1);
+  t[2] = m(2, 2);
+  t[3] = m(0, 1);
+  t[4] = m(0, 2);
+  t[5] = m(1, 2);
 }
 
-bool interior(const double* X, const int32_t* v, int nv, double margin) {
+bool interior(const double *X, const int32_t *v, int nv, double margin)
+{
   for (int k = 0; k < nv; ++k)
     for (int d = 0; d < 3; ++d) {
       double c = X[3 * size_t(v[k]) + d];
@@ -67,8 +76,9 @@ bool interior(const double* X, const int32_t* v, int nv, double margin) {
 
 // Checks every valid cell and every valid particle against the imposed F; returns the
 // strain field for further checks.
-DelaunayStrain check_affine(const Eigen::Matrix3d& F, const char* what) {
-  const Packing& p = packing();
+DelaunayStrain check_affine(const Eigen::Matrix3d &F, const char *what)
+{
+  const Packing &p = packing();
   Tessellation t = delaunay_3d(p.X.data(), p.n);
   EXPECT_GT(t.ncells(), 4 * p.n);
   std::vector<double> x = deform(F, p.X);
@@ -86,7 +96,7 @@ DelaunayStrain check_affine(const Eigen::Matrix3d& F, const char* what) {
   double maxerr = 0, maxgerr = 0;
   size_t interior_cells = 0, interior_valid = 0;
   for (size_t c = 0; c < sf.ncells(); ++c) {
-    const int32_t* v = &t.cells[4 * c];
+    const int32_t *v = &t.cells[4 * c];
     if (interior(p.X.data(), v, 4, 2.0)) {
       ++interior_cells;
       interior_valid += sf.flag[c] == CELL_VALID;
@@ -125,23 +135,26 @@ DelaunayStrain check_affine(const Eigen::Matrix3d& F, const char* what) {
   return sf;
 }
 
-}  // namespace
+}    // namespace
 
-TEST(StrainAffine, PackingIsDense) {
-  const Packing& p = packing();
+TEST(StrainAffine, PackingIsDense)
+{
+  const Packing &p = packing();
   EXPECT_GT(p.n, 900u);
 }
 
-TEST(StrainAffine, UniaxialStretch) {
+TEST(StrainAffine, UniaxialStretch)
+{
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   F(0, 0) = 1.01;
   check_affine(F, "stretch");
 }
 
-TEST(StrainAffine, SimpleShear) {
+TEST(StrainAffine, SimpleShear)
+{
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   const double g = 0.02;
-  F(0, 2) = g;  // x += g z
+  F(0, 2) = g;    // x += g z
   DelaunayStrain sf = check_affine(F, "simple shear");
   // explicit values: eps_xz = g/2, E_zz = g^2/2, evol = 0, J2 = (g/2)^2
   for (size_t c = 0; c < sf.ncells(); ++c) {
@@ -154,7 +167,8 @@ TEST(StrainAffine, SimpleShear) {
   }
 }
 
-TEST(StrainAffine, PureShearHasZeroVolumetricStrain) {
+TEST(StrainAffine, PureShearHasZeroVolumetricStrain)
+{
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   F(0, 0) = 1.03;
   F(2, 2) = 0.97;
@@ -170,13 +184,16 @@ TEST(StrainAffine, PureShearHasZeroVolumetricStrain) {
   EXPECT_GT(checked, 1000u);
 }
 
-TEST(StrainAffine, RigidRotationHasZeroGreenLagrange) {
-  Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+TEST(StrainAffine, RigidRotationHasZeroGreenLagrange)
+{
+  Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   DelaunayStrain sf = check_affine(R, "rotation");
   // Green-Lagrange vanishes; the small strain of a finite rotation does not:
   // sym(R - I) = (cos(t) - 1)(I - n n^T), non-zero for t = 0.5.
   Eigen::Vector3d n = Eigen::Vector3d(1, 2, 3).normalized();
-  Eigen::Matrix3d expect = (std::cos(0.5) - 1.0) * (Eigen::Matrix3d::Identity() - n * n.transpose());
+  Eigen::Matrix3d expect =
+      (std::cos(0.5) - 1.0) * (Eigen::Matrix3d::Identity() - n * n.transpose());
   size_t checked = 0;
   for (size_t c = 0; c < sf.ncells(); ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
@@ -188,17 +205,19 @@ TEST(StrainAffine, RigidRotationHasZeroGreenLagrange) {
   EXPECT_GT(checked, 1000u);
 }
 
-TEST(StrainAffine, IsotropicCompaction) {
+TEST(StrainAffine, IsotropicCompaction)
+{
   Eigen::Matrix3d F = 0.99 * Eigen::Matrix3d::Identity();
   DelaunayStrain sf = check_affine(F, "compaction");
   for (size_t c = 0; c < sf.ncells(); ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
-    EXPECT_NEAR(sym_trace(&sf.eps[6 * c]), -0.03, kTol);  // tr, not tr/3 (OVITO)
+    EXPECT_NEAR(sym_trace(&sf.eps[6 * c]), -0.03, kTol);    // tr, not tr/3 (OVITO)
     EXPECT_NEAR(sym_j2(&sf.eps[6 * c]), 0.0, kTol);
   }
 }
 
-TEST(StrainAffine, GeneralDeformation) {
+TEST(StrainAffine, GeneralDeformation)
+{
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(-0.05, 0.05);
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
@@ -207,10 +226,11 @@ TEST(StrainAffine, GeneralDeformation) {
   check_affine(F, "general");
 }
 
-TEST(StrainAlpha, FreeSurfaceNotchCellsExcluded) {
+TEST(StrainAlpha, FreeSurfaceNotchCellsExcluded)
+{
   // packing with a V-shaped valley cut into its top (a folded free surface)
-  const Packing& p = packing();
-  auto in_notch = [](const double* x, double margin) {
+  const Packing &p = packing();
+  auto in_notch = [](const double *x, double margin) {
     // valley: z > 9 + |x - 7| (walls at 45 degrees), whole y range
     return x[2] - margin * std::sqrt(2.0) > 9.0 + std::fabs(x[0] - 7.0);
   };
@@ -226,11 +246,11 @@ TEST(StrainAlpha, FreeSurfaceNotchCellsExcluded) {
   F(0, 2) = 0.01;
   std::vector<double> x = deform(F, X);
   for (int with_radius = 0; with_radius < 2; ++with_radius) {
-    DelaunayStrain sf = compute_strain(t, X.data(), x.data(), n, with_radius ? r.data() : nullptr, nullptr,
-                                    StrainParams());
+    DelaunayStrain sf = compute_strain(t, X.data(), x.data(), n, with_radius ? r.data() : nullptr,
+                                       nullptr, StrainParams());
     size_t notch_cells = 0, bulk = 0, bulk_valid = 0;
     for (size_t c = 0; c < sf.ncells(); ++c) {
-      const int32_t* v = &t.cells[4 * c];
+      const int32_t *v = &t.cells[4 * c];
       double cen[3] = {0, 0, 0};
       for (int k = 0; k < 4; ++k)
         for (int d = 0; d < 3; ++d) cen[d] += 0.25 * X[3 * size_t(v[k]) + d];
@@ -259,7 +279,8 @@ TEST(StrainAlpha, FreeSurfaceNotchCellsExcluded) {
   }
 }
 
-TEST(StrainDegenerate, FlatCellsFlaggedNeverNaN) {
+TEST(StrainDegenerate, FlatCellsFlaggedNeverNaN)
+{
   // a perfect cubic lattice: 8 co-spherical points per cube give flat tetrahedra
   std::vector<double> X;
   for (int i = 0; i < 5; ++i)
@@ -282,9 +303,7 @@ TEST(StrainDegenerate, FlatCellsFlaggedNeverNaN) {
       ++flat;
       EXPECT_EQ(sf.flag[c], CELL_DEGENERATE);
     }
-    if (sf.flag[c] == CELL_VALID) {
-      EXPECT_NEAR(sf.eps[6 * c + 1], 0.02, kTol);
-    }
+    if (sf.flag[c] == CELL_VALID) { EXPECT_NEAR(sf.eps[6 * c + 1], 0.02, kTol); }
   }
   EXPECT_EQ(sf.count[CELL_DEGENERATE], flat);
   for (size_t i = 0; i < n; ++i)
@@ -300,21 +319,24 @@ TEST(StrainDegenerate, FlatCellsFlaggedNeverNaN) {
   EXPECT_EQ(delaunay_3d(P.data(), P.size() / 3).ncells(), 0u);
 }
 
-TEST(StrainTypes, CellsTouchingExcludedTypesAreExcluded) {
-  const Packing& p = packing();
+TEST(StrainTypes, CellsTouchingExcludedTypesAreExcluded)
+{
+  const Packing &p = packing();
   Tessellation t = delaunay_3d(p.X.data(), p.n);
   std::vector<int32_t> type(p.n, 1);
   for (size_t i = 0; i < p.n; ++i) {
-    if (p.X[3 * i + 2] < 1.0) type[i] = 2;  // floor
-    if (p.X[3 * i] < 1.0) type[i] = 3;      // piston
+    if (p.X[3 * i + 2] < 1.0) type[i] = 2;    // floor
+    if (p.X[3 * i] < 1.0) type[i] = 3;        // piston
   }
   Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
   F(0, 0) = 0.99;
   std::vector<double> x = deform(F, p.X);
   StrainParams opt;
   opt.exclude_types = {2, 3};
-  DelaunayStrain sf = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), opt);
-  DelaunayStrain ref = compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), StrainParams());
+  DelaunayStrain sf =
+      compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), opt);
+  DelaunayStrain ref =
+      compute_strain(t, p.X.data(), x.data(), p.n, p.radius.data(), type.data(), StrainParams());
   size_t touching_valid_before = 0;
   for (size_t c = 0; c < sf.ncells(); ++c) {
     bool touches = false;
@@ -332,12 +354,11 @@ TEST(StrainTypes, CellsTouchingExcludedTypesAreExcluded) {
   EXPECT_GE(sf.count[CELL_TYPE], touching_valid_before);
   EXPECT_EQ(sf.count[CELL_DEGENERATE], ref.count[CELL_DEGENERATE]);
   for (size_t i = 0; i < p.n; ++i)
-    if (type[i] != 1) {
-      EXPECT_EQ(sf.p_valid[i], 0) << "wall particle " << i;
-    }
+    if (type[i] != 1) { EXPECT_EQ(sf.p_valid[i], 0) << "wall particle " << i; }
 }
 
-TEST(Strain2D, PlaneStrainInXZ) {
+TEST(Strain2D, PlaneStrainInXZ)
+{
   // quasi-2D slab: thin in y, deformation in the x-z plane only
   const double lo[3] = {0, 0, 0}, hi[3] = {20, 1.0, 10};
   std::vector<double> X = bga_test::random_packing(3000, lo, hi, 0.5, 11);
@@ -352,7 +373,7 @@ TEST(Strain2D, PlaneStrainInXZ) {
   ASSERT_EQ(t.dim, 2);
   ASSERT_GT(t.ncells(), n);
   StrainParams opt;
-  opt.alpha = 0;  // projected slab: the 2D tessellation is fine-grained; test exactness only
+  opt.alpha = 0;    // projected slab: the 2D tessellation is fine-grained; test exactness only
   DelaunayStrain sf = compute_strain(t, X.data(), x.data(), n, nullptr, nullptr, opt);
   Eigen::Matrix3d H = F - Eigen::Matrix3d::Identity();
   Eigen::Matrix3d E = 0.5 * (H + H.transpose());
@@ -360,7 +381,7 @@ TEST(Strain2D, PlaneStrainInXZ) {
   for (size_t c = 0; c < sf.ncells(); ++c) {
     if (sf.flag[c] != CELL_VALID) continue;
     ++valid;
-    const double* e = &sf.eps[6 * c];
+    const double *e = &sf.eps[6 * c];
     EXPECT_NEAR(e[0], E(0, 0), kTol);
     EXPECT_NEAR(e[2], E(2, 2), kTol);
     EXPECT_NEAR(e[4], E(0, 2), kTol);
@@ -370,7 +391,8 @@ TEST(Strain2D, PlaneStrainInXZ) {
     EXPECT_NEAR(sym_trace(e), E(0, 0) + E(2, 2), kTol);
     // plane-strain deviator includes dev_yy = -evol/3
     double m = (E(0, 0) + E(2, 2)) / 3;
-    double j2 = 0.5 * ((E(0, 0) - m) * (E(0, 0) - m) + m * m + (E(2, 2) - m) * (E(2, 2) - m)) + E(0, 2) * E(0, 2);
+    double j2 = 0.5 * ((E(0, 0) - m) * (E(0, 0) - m) + m * m + (E(2, 2) - m) * (E(2, 2) - m)) +
+        E(0, 2) * E(0, 2);
     EXPECT_NEAR(sym_j2(e), j2, kTol);
   }
   EXPECT_GT(valid, sf.ncells() / 2);
@@ -380,8 +402,9 @@ TEST(Strain2D, PlaneStrainInXZ) {
 // where built with TBB): same cells in the same (canonical) order, positively oriented,
 // also for a perfect lattice (cospherical points, resolved by CGAL's symbolic
 // perturbation) and with coincident points.
-TEST(Tessellation, SameCellsForAnyThreadCount) {
-  auto orient = [](const std::vector<double>& X, const int32_t* v) {
+TEST(Tessellation, SameCellsForAnyThreadCount)
+{
+  auto orient = [](const std::vector<double> &X, const int32_t *v) {
     Eigen::Matrix3d D;
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i) D(i, j) = X[3 * size_t(v[j + 1]) + i] - X[3 * size_t(v[0]) + i];
@@ -396,9 +419,9 @@ TEST(Tessellation, SameCellsForAnyThreadCount) {
         lattice.push_back(k);
       }
   std::vector<double> dup = packing().X;
-  dup.insert(dup.end(), dup.begin(), dup.begin() + 30);  // 10 coincident points
-  const std::vector<double>* sets[3] = {&packing().X, &lattice, &dup};
-  for (const auto* X : sets) {
+  dup.insert(dup.end(), dup.begin(), dup.begin() + 30);    // 10 coincident points
+  const std::vector<double> *sets[3] = {&packing().X, &lattice, &dup};
+  for (const auto *X : sets) {
     const size_t n = X->size() / 3;
     Tessellation t1 = delaunay_3d(X->data(), n, 1);
     Tessellation t2 = delaunay_3d(X->data(), n, 2);
@@ -406,7 +429,7 @@ TEST(Tessellation, SameCellsForAnyThreadCount) {
     EXPECT_EQ(t1.cells, t2.cells);
     EXPECT_EQ(t1.duplicates, t2.duplicates);
     for (size_t c = 0; c < t1.ncells(); ++c) {
-      const int32_t* v = &t1.cells[4 * c];
+      const int32_t *v = &t1.cells[4 * c];
       ASSERT_TRUE(v[0] < v[1] && v[0] < v[2] && v[0] < v[3]);
       ASSERT_GE(orient(*X, v), 0.0);
     }

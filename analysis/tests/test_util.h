@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace bga_test {
@@ -18,7 +18,8 @@ namespace bga_test {
 // Fresh, empty work directory BGA_TESTWORK/<name>.
 // A fresh directory for this process: ctest runs the cases of one test binary
 // as separate processes in parallel, so the name carries the process id.
-inline std::string workdir(const std::string& name) {
+inline std::string workdir(const std::string &name)
+{
   std::filesystem::path p =
       std::filesystem::path(BGA_TESTWORK) / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
@@ -26,12 +27,14 @@ inline std::string workdir(const std::string& name) {
   return p.string();
 }
 
-inline void write_file(const std::string& path, const std::string& text) {
+inline void write_file(const std::string &path, const std::string &text)
+{
   std::ofstream f(path, std::ios::binary);
   f << text;
 }
 
-inline std::string read_file(const std::string& path) {
+inline std::string read_file(const std::string &path)
+{
   std::ifstream f(path, std::ios::binary);
   std::stringstream s;
   s << f.rdbuf();
@@ -40,11 +43,12 @@ inline std::string read_file(const std::string& path) {
 
 struct RunResult {
   int status = -1;
-  std::string err;  // stderr
+  std::string err;    // stderr
 };
 
 // Runs a shell command, stderr captured; returns the exit status.
-inline RunResult run(const std::string& cmd, const std::string& errfile) {
+inline RunResult run(const std::string &cmd, const std::string &errfile)
+{
   RunResult r;
   int s = std::system((cmd + " 2>" + errfile).c_str());
   r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
@@ -53,8 +57,9 @@ inline RunResult run(const std::string& cmd, const std::string& errfile) {
 }
 
 // Random points with a minimum separation (dart throwing on a grid), in [lo,hi]^3.
-inline std::vector<double> random_packing(size_t target, const double lo[3], const double hi[3], double dmin,
-                                          unsigned seed) {
+inline std::vector<double> random_packing(size_t target, const double lo[3], const double hi[3],
+                                          double dmin, unsigned seed)
+{
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   std::vector<double> p;
@@ -62,7 +67,9 @@ inline std::vector<double> random_packing(size_t target, const double lo[3], con
   int n[3];
   for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cell) + 1);
   std::vector<std::vector<size_t>> grid(static_cast<size_t>(n[0]) * n[1] * n[2]);
-  auto gidx = [&](int i, int j, int k) { return (static_cast<size_t>(i) * n[1] + j) * n[2] + k; };
+  auto gidx = [&](int i, int j, int k) {
+    return (static_cast<size_t>(i) * n[1] + j) * n[2] + k;
+  };
   size_t tries = 0;
   while (p.size() / 3 < target && tries < 200 * target) {
     ++tries;
@@ -92,11 +99,13 @@ inline std::vector<double> random_packing(size_t target, const double lo[3], con
 }
 
 // Text dump frame (dump custom style) from positions; extra columns appended.
-inline std::string text_frame(long step, const std::vector<double>& pos, const std::vector<long>& ids,
-                              const std::vector<int>& types, const std::vector<double>& radius,
-                              const double lo[3], const double hi[3]) {
+inline std::string text_frame(long step, const std::vector<double> &pos,
+                              const std::vector<long> &ids, const std::vector<int> &types,
+                              const std::vector<double> &radius, const double lo[3],
+                              const double hi[3])
+{
   std::string s = "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ATOMS\n" +
-                  std::to_string(ids.size()) + "\nITEM: BOX BOUNDS ff ff ff\n";
+      std::to_string(ids.size()) + "\nITEM: BOX BOUNDS ff ff ff\n";
   char buf[256];
   for (int k = 0; k < 3; ++k) {
     std::snprintf(buf, sizeof buf, "%.17g %.17g\n", lo[k], hi[k]);
@@ -111,4 +120,4 @@ inline std::string text_frame(long step, const std::vector<double>& pos, const s
   return s;
 }
 
-}  // namespace bga_test
+}    // namespace bga_test

@@ -7,32 +7,35 @@
 //   bga_bench_gen tess N THREADS [REPS]   time delaunay_3d of N jittered-cubic points (the
 //                                         packing of `gen`) with THREADS threads: wall and CPU
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "io/dump_reader.h"
 #include "io/dump_writer.h"
-#include "core/errors.h"
 #include "strain/tessellation.h"
 
-static double now_s() {
+static double now_s()
+{
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-static double cpu_s() {
+static double cpu_s()
+{
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 // jittered cubic packing of `gen` (same generator and seed, first frame)
-static std::vector<double> cubic_points(size_t n) {
+static std::vector<double> cubic_points(size_t n)
+{
   const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> J(-0.2, 0.2);
@@ -46,7 +49,8 @@ static std::vector<double> cubic_points(size_t n) {
   return pos;
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv)
+{
   std::string mode = argc > 1 ? argv[1] : "";
   try {
     if (mode == "gen" && argc == 5) {
@@ -83,7 +87,7 @@ int main(int argc, char** argv) {
         bga::write_text_dump(tmp, 1000 * f, box, ids, cols);
         std::string cmd = "cat '" + tmp + "' >> '" + out + "' && rm '" + tmp + "'";
         if (std::system(cmd.c_str()) != 0) return 1;
-        for (size_t i = 0; i < n; ++i) {  // next frame: shear x += 1e-3 z, plus noise
+        for (size_t i = 0; i < n; ++i) {    // next frame: shear x += 1e-3 z, plus noise
           pos[3 * i] += 1e-3 * pos[3 * i + 2] + noise(rng);
           pos[3 * i + 1] += noise(rng);
           pos[3 * i + 2] += -5e-4 * pos[3 * i + 2] + noise(rng);
@@ -100,15 +104,15 @@ int main(int argc, char** argv) {
         double t0 = now_s(), c0 = cpu_s();
         bga::Tessellation t = bga::delaunay_3d(pos.data(), n, threads);
         double t1 = now_s(), c1 = cpu_s();
-        std::printf("tess %zu points, %d threads: %zu cells, %.3f s wall, %.3f s CPU\n", n, threads, t.ncells(),
-                    t1 - t0, c1 - c0);
+        std::printf("tess %zu points, %d threads: %zu cells, %.3f s wall, %.3f s CPU\n", n, threads,
+                    t.ncells(), t1 - t0, c1 - c0);
       }
       return 0;
     }
     if (mode == "read" && argc >= 3) {
       std::vector<std::string> files(argv + 2, argv + argc);
       uint64_t bytes = 0;
-      for (const auto& f : files) bytes += std::filesystem::file_size(f);
+      for (const auto &f : files) bytes += std::filesystem::file_size(f);
       double t0 = now_s();
       bga::DumpReader r(files);
       bga::Frame f;
@@ -118,14 +122,16 @@ int main(int argc, char** argv) {
         atoms += f.natoms();
       }
       double dt = now_s() - t0;
-      std::printf("read %zu frames, %zu atom rows, %.1f MB in %.3f s: %.1f MB/s\n", frames, atoms, bytes / 1e6, dt,
-                  bytes / 1e6 / dt);
+      std::printf("read %zu frames, %zu atom rows, %.1f MB in %.3f s: %.1f MB/s\n", frames, atoms,
+                  bytes / 1e6, dt, bytes / 1e6 / dt);
       return 0;
     }
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: bga_bench_gen gen N FRAMES OUT.dump | read FILE... | tess N THREADS [REPS]\n");
+  std::fprintf(
+      stderr,
+      "usage: bga_bench_gen gen N FRAMES OUT.dump | read FILE... | tess N THREADS [REPS]\n");
   return 2;
 }

@@ -36,21 +36,21 @@ void ArgReader::unknown_option() const
   throw UsageError("unknown option " + arg_);
 }
 
-double option_double(const std::string& opt, const std::string& value)
+double option_double(const std::string &opt, const std::string &value)
 {
   double v = 0;
   if (!to_finite_double(value, v)) throw UsageError(opt + ": not a number: '" + value + "'");
   return v;
 }
 
-int64_t option_int(const std::string& opt, const std::string& value)
+int64_t option_int(const std::string &opt, const std::string &value)
 {
   int64_t v = 0;
   if (!to_int64(value, v)) throw UsageError(opt + ": not an integer: '" + value + "'");
   return v;
 }
 
-std::vector<std::string> split_list(const std::string& s)
+std::vector<std::string> split_list(const std::string &s)
 {
   std::vector<std::string> out;
   size_t i = 0;
@@ -63,4 +63,4 @@ std::vector<std::string> split_list(const std::string& s)
   return out;
 }
 
-}  // namespace bga
+}    // namespace bga

@@ -12,11 +12,11 @@ namespace bga {
 class ArgReader {
  public:
   // argv[0] is the command name (skipped).
-  ArgReader(int argc, char** argv) : argc_(argc), argv_(argv) {}
+  ArgReader(int argc, char **argv) : argc_(argc), argv_(argv) {}
   // Moves to the next argument; false after the last one.
   bool next();
   // The current argument.
-  const std::string& arg() const { return arg_; }
+  const std::string &arg() const { return arg_; }
   // The current argument is an option ("-x", "--x"; "-" alone is not).
   bool is_option() const { return arg_.size() > 1 && arg_[0] == '-'; }
   // Consumes the argument after the current option: "OPT needs a value" if none.
@@ -30,16 +30,16 @@ class ArgReader {
 
  private:
   int argc_;
-  char** argv_;
+  char **argv_;
   int i_ = 0;
   std::string arg_;
 };
 
 // The value of option `opt` as a finite number / an int64 (UsageError as above).
-double option_double(const std::string& opt, const std::string& value);
-int64_t option_int(const std::string& opt, const std::string& value);
+double option_double(const std::string &opt, const std::string &value);
+int64_t option_int(const std::string &opt, const std::string &value);
 
 // Items of a comma-separated list ("3,4"); empty items are dropped.
-std::vector<std::string> split_list(const std::string& s);
+std::vector<std::string> split_list(const std::string &s);
 
-}  // namespace bga
+}    // namespace bga

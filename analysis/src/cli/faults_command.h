@@ -11,21 +11,21 @@
 namespace bga {
 
 struct FaultsCommandOptions {
-  bool help = false;        // --help: print kFaultsUsage, nothing else
-  std::string out, strain;  // --out DIR, --strain DIR
-  std::string fractures;    // --fractures FILE (fracture density), may be empty
+  bool help = false;          // --help: print kFaultsUsage, nothing else
+  std::string out, strain;    // --out DIR, --strain DIR
+  std::string fractures;      // --fractures FILE (fracture density), may be empty
   std::string column = "shear";
-  FaultParams params;       // lengths 0: defaults in cells (faults/faults.h)
-  double dist_bin = 0, dist_max = 0;  // 0: 1 cell, 15 cells
+  FaultParams params;                   // lengths 0: defaults in cells (faults/faults.h)
+  double dist_bin = 0, dist_max = 0;    // 0: 1 cell, 15 cells
   int64_t max_cells = kDefaultMaxCells;
   int64_t max_line = static_cast<int64_t>(kDefaultMaxLineBytes);
 };
 
-extern const char* const kFaultsUsage;
+extern const char *const kFaultsUsage;
 
 // argv[0] is "faults". UsageError on a bad command line.
-FaultsCommandOptions parse_faults_options(int argc, char** argv);
+FaultsCommandOptions parse_faults_options(int argc, char **argv);
 // Runs the command; returns the exit status (0) or throws InputError.
-int run_faults(const FaultsCommandOptions& opt);
+int run_faults(const FaultsCommandOptions &opt);
 
-}  // namespace bga
+}    // namespace bga

@@ -21,7 +21,7 @@
 
 namespace bga {
 
-const char* const kFracturesUsage =
+const char *const kFracturesUsage =
     "usage: bondgran-analyze fractures [options] --out DIR FILE\n"
     "\n"
     "Statistics of a bondgran/fracture event file FILE.\n"
@@ -42,92 +42,102 @@ const char* const kFracturesUsage =
     "outputs: fractures_per_interval.csv peaks.csv fracture_events.csv summary.txt\n"
     "         fracture_strain_correlation.csv fracture_strain_cells.csv (with --strain), PNGs\n";
 
-FracturesCommandOptions parse_fractures_options(int argc, char** argv)
+FracturesCommandOptions parse_fractures_options(int argc, char **argv)
 {
-    FracturesCommandOptions opt;
-    ArgReader args(argc, argv);
-    while (args.next()) {
-        const std::string& a = args.arg();
-        if (a == "--help" || a == "-h") {
-            opt.help = true;
-            return opt;
-        } else if (a == "--out") opt.out = args.value();
-        else if (a == "--interval") {
-            opt.interval = args.integer();
-            if (opt.interval <= 0) throw UsageError("--interval must be positive");
-        } else if (a == "--strain") opt.strain = args.value();
-        else if (a == "--strain-column") opt.column = args.value();
-        else if (a == "--cell") {
-            opt.cell = args.number();
-            if (!(opt.cell > 0)) throw UsageError("--cell must be positive");
-        } else if (a == "--peak-k") {
-            opt.peak_k = args.number();
-            if (!(opt.peak_k >= 0)) throw UsageError("--peak-k must be >= 0");
-        } else if (a == "--peak-sep") {
-            opt.peak_sep = args.integer();
-            if (opt.peak_sep < 1) throw UsageError("--peak-sep must be >= 1");
-        } else if (a == "--max-intervals") {
-            opt.max_intervals = args.integer();
-            if (opt.max_intervals < 1) throw UsageError("--max-intervals must be positive");
-        } else if (a == "--max-cells") {
-            opt.max_cells = args.integer();
-            if (opt.max_cells < 1) throw UsageError("--max-cells must be positive");
-        } else if (a == "--max-line-bytes") {
-            opt.max_line = args.integer();
-            if (opt.max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
-        } else if (args.is_option()) args.unknown_option();
-        else if (!opt.file.empty()) throw UsageError("more than one fracture file given");
-        else opt.file = a;
-    }
-    if (opt.out.empty()) throw UsageError("--out DIR is required");
-    if (opt.file.empty()) throw UsageError("no fracture file given");
-    return opt;
+  FracturesCommandOptions opt;
+  ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string &a = args.arg();
+    if (a == "--help" || a == "-h") {
+      opt.help = true;
+      return opt;
+    } else if (a == "--out")
+      opt.out = args.value();
+    else if (a == "--interval") {
+      opt.interval = args.integer();
+      if (opt.interval <= 0) throw UsageError("--interval must be positive");
+    } else if (a == "--strain")
+      opt.strain = args.value();
+    else if (a == "--strain-column")
+      opt.column = args.value();
+    else if (a == "--cell") {
+      opt.cell = args.number();
+      if (!(opt.cell > 0)) throw UsageError("--cell must be positive");
+    } else if (a == "--peak-k") {
+      opt.peak_k = args.number();
+      if (!(opt.peak_k >= 0)) throw UsageError("--peak-k must be >= 0");
+    } else if (a == "--peak-sep") {
+      opt.peak_sep = args.integer();
+      if (opt.peak_sep < 1) throw UsageError("--peak-sep must be >= 1");
+    } else if (a == "--max-intervals") {
+      opt.max_intervals = args.integer();
+      if (opt.max_intervals < 1) throw UsageError("--max-intervals must be positive");
+    } else if (a == "--max-cells") {
+      opt.max_cells = args.integer();
+      if (opt.max_cells < 1) throw UsageError("--max-cells must be positive");
+    } else if (a == "--max-line-bytes") {
+      opt.max_line = args.integer();
+      if (opt.max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
+    } else if (args.is_option())
+      args.unknown_option();
+    else if (!opt.file.empty())
+      throw UsageError("more than one fracture file given");
+    else
+      opt.file = a;
+  }
+  if (opt.out.empty()) throw UsageError("--out DIR is required");
+  if (opt.file.empty()) throw UsageError("no fracture file given");
+  return opt;
 }
 
-int run_fractures(const FracturesCommandOptions& opt)
+int run_fractures(const FracturesCommandOptions &opt)
 {
-    FracturesSummary summary;
-    summary.file = opt.file;
-    summary.column = opt.column;
-    summary.peak_k = opt.peak_k;
-    summary.peak_sep = opt.peak_sep;
-    const std::vector<FractureEvent> ev = read_fractures(opt.file, &summary.info, static_cast<size_t>(opt.max_line));
-    if (summary.info.superseded > 0)
-        std::cerr << "fractures: note: " << summary.info.superseded
-                  << " events superseded by a restarted block were dropped\n";
-    std::vector<ParticleStrainXZ> dumps;
-    if (!opt.strain.empty()) dumps = read_strain_dumps(opt.strain, opt.column, static_cast<size_t>(opt.max_line));
-    summary.strain_dumps = dumps.size();
+  FracturesSummary summary;
+  summary.file = opt.file;
+  summary.column = opt.column;
+  summary.peak_k = opt.peak_k;
+  summary.peak_sep = opt.peak_sep;
+  const std::vector<FractureEvent> ev =
+      read_fractures(opt.file, &summary.info, static_cast<size_t>(opt.max_line));
+  if (summary.info.superseded > 0)
+    std::cerr << "fractures: note: " << summary.info.superseded
+              << " events superseded by a restarted block were dropped\n";
+  std::vector<ParticleStrainXZ> dumps;
+  if (!opt.strain.empty())
+    dumps = read_strain_dumps(opt.strain, opt.column, static_cast<size_t>(opt.max_line));
+  summary.strain_dumps = dumps.size();
 
-    std::vector<int64_t> dump_steps;
-    for (const auto& f : dumps) dump_steps.push_back(f.step);
-    try {
-        summary.intervals = choose_intervals(ev, dump_steps, opt.interval, opt.max_intervals);
-    } catch (const InputError& e) {
-        // name the input whose steps made the grid
-        throw InputError("fracture file " + opt.file + (opt.strain.empty() ? "" : " and strain dumps " + opt.strain) +
-                         ": " + e.what());
-    }
-    const IntervalGrid& grid = summary.intervals.grid;
-    const std::vector<IntervalCount> counts = count_per_interval(ev, grid);
-    std::vector<double> series;
-    for (const auto& c : counts) series.push_back(static_cast<double>(c.total));
-    const PeakResult peaks = find_peaks(series, opt.peak_k, opt.peak_sep);
+  std::vector<int64_t> dump_steps;
+  for (const auto &f : dumps) dump_steps.push_back(f.step);
+  try {
+    summary.intervals = choose_intervals(ev, dump_steps, opt.interval, opt.max_intervals);
+  } catch (const InputError &e) {
+    // name the input whose steps made the grid
+    throw InputError("fracture file " + opt.file +
+                     (opt.strain.empty() ? "" : " and strain dumps " + opt.strain) + ": " +
+                     e.what());
+  }
+  const IntervalGrid &grid = summary.intervals.grid;
+  const std::vector<IntervalCount> counts = count_per_interval(ev, grid);
+  std::vector<double> series;
+  for (const auto &c : counts) series.push_back(static_cast<double>(c.total));
+  const PeakResult peaks = find_peaks(series, opt.peak_k, opt.peak_sep);
 
-    make_output_dir(opt.out);
-    write_fracture_counts(opt.out, counts, peaks);
-    write_fracture_peaks(opt.out, counts, peaks);
-    write_fracture_events(opt.out, ev, grid);
-    const StrainCorrelation corr = correlate_increments(dumps, ev, grid.interval, opt.cell, opt.max_cells);
-    if (!dumps.empty()) write_fracture_strain_correlation(opt.out, corr);
-    write_fractures_summary(opt.out, summary, ev, counts, peaks, corr);
+  make_output_dir(opt.out);
+  write_fracture_counts(opt.out, counts, peaks);
+  write_fracture_peaks(opt.out, counts, peaks);
+  write_fracture_events(opt.out, ev, grid);
+  const StrainCorrelation corr =
+      correlate_increments(dumps, ev, grid.interval, opt.cell, opt.max_cells);
+  if (!dumps.empty()) write_fracture_strain_correlation(opt.out, corr);
+  write_fractures_summary(opt.out, summary, ev, counts, peaks, corr);
 
-    std::cout << "fractures: " << ev.size() << " events, " << counts.size() << " intervals of " << grid.interval
-              << " steps, " << peaks.peaks.size() << " peaks";
-    if (!dumps.empty()) std::cout << ", pooled spearman " << csv_num(corr.spearman);
-    std::cout << " -> " << opt.out << "\n";
-    run_plot("fractures.py", {opt.out});
-    return 0;
+  std::cout << "fractures: " << ev.size() << " events, " << counts.size() << " intervals of "
+            << grid.interval << " steps, " << peaks.peaks.size() << " peaks";
+  if (!dumps.empty()) std::cout << ", pooled spearman " << csv_num(corr.spearman);
+  std::cout << " -> " << opt.out << "\n";
+  run_plot("fractures.py", {opt.out});
+  return 0;
 }
 
-}  // namespace bga
+}    // namespace bga

@@ -10,23 +10,23 @@
 namespace bga {
 
 struct FracturesCommandOptions {
-  bool help = false;      // --help: print kFracturesUsage, nothing else
-  std::string out, file;  // --out DIR, the fracture file
-  std::string strain;     // --strain DIR (fracture/strain correlation)
+  bool help = false;        // --help: print kFracturesUsage, nothing else
+  std::string out, file;    // --out DIR, the fracture file
+  std::string strain;       // --strain DIR (fracture/strain correlation)
   std::string column = "shear";
-  int64_t interval = 0;   // 0: chosen (strain dump spacing, or 1/50 of the step range)
-  double cell = 0;        // 0: chosen from the particle diameter
+  int64_t interval = 0;    // 0: chosen (strain dump spacing, or 1/50 of the step range)
+  double cell = 0;         // 0: chosen from the particle diameter
   double peak_k = 3.0;
   int64_t peak_sep = 2;
   int64_t max_intervals = kDefaultMaxIntervals, max_cells = kDefaultMaxCells;
   int64_t max_line = static_cast<int64_t>(kDefaultMaxLineBytes);
 };
 
-extern const char* const kFracturesUsage;
+extern const char *const kFracturesUsage;
 
 // argv[0] is "fractures". UsageError on a bad command line.
-FracturesCommandOptions parse_fractures_options(int argc, char** argv);
+FracturesCommandOptions parse_fractures_options(int argc, char **argv);
 // Runs the command; returns the exit status (0) or throws InputError.
-int run_fractures(const FracturesCommandOptions& opt);
+int run_fractures(const FracturesCommandOptions &opt);
 
-}  // namespace bga
+}    // namespace bga

@@ -15,7 +15,7 @@
 
 namespace {
 
-const char* kUsage =
+const char *kUsage =
     "usage: bondgran-analyze <command> [options] ...\n"
     "\n"
     "commands:\n"
@@ -33,8 +33,9 @@ const char* kUsage =
 
 // parse, then --help or run
 template <class Options>
-int run_command(Options (*parse)(int, char**), int (*run)(const Options&), const char* usage, int argc,
-                char** argv) {
+int run_command(Options (*parse)(int, char **), int (*run)(const Options &), const char *usage,
+                int argc, char **argv)
+{
   const Options opt = parse(argc, argv);
   if (opt.help) {
     std::fputs(usage, stdout);
@@ -43,21 +44,26 @@ int run_command(Options (*parse)(int, char**), int (*run)(const Options&), const
   return run(opt);
 }
 
-int strain_main(int argc, char** argv) {
+int strain_main(int argc, char **argv)
+{
   return run_command(bga::parse_strain_options, bga::run_strain, bga::kStrainUsage, argc, argv);
 }
-int fractures_main(int argc, char** argv) {
-  return run_command(bga::parse_fractures_options, bga::run_fractures, bga::kFracturesUsage, argc, argv);
+int fractures_main(int argc, char **argv)
+{
+  return run_command(bga::parse_fractures_options, bga::run_fractures, bga::kFracturesUsage, argc,
+                     argv);
 }
-int faults_main(int argc, char** argv) {
+int faults_main(int argc, char **argv)
+{
   return run_command(bga::parse_faults_options, bga::run_faults, bga::kFaultsUsage, argc, argv);
 }
 
-}  // namespace
+}    // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv)
+{
   // --no-plots is global: strip it so every subcommand sees the same arguments.
-  std::vector<char*> args;
+  std::vector<char *> args;
   for (int i = 0; i < argc; ++i) {
     if (i > 0 && std::strcmp(argv[i], "--no-plots") == 0) {
       bga::set_plots_enabled(false);
@@ -80,27 +86,30 @@ int main(int argc, char** argv) {
     std::printf("bondgran-analyze %s\n", BGA_VERSION);
     return 0;
   }
-  int (*fn)(int, char**) = nullptr;
-  if (sub == "strain") fn = strain_main;
-  else if (sub == "fractures") fn = fractures_main;
-  else if (sub == "faults") fn = faults_main;
+  int (*fn)(int, char **) = nullptr;
+  if (sub == "strain")
+    fn = strain_main;
+  else if (sub == "fractures")
+    fn = fractures_main;
+  else if (sub == "faults")
+    fn = faults_main;
   if (!fn) {
     std::fprintf(stderr, "bondgran-analyze: unknown command '%s'\n\n%s", sub.c_str(), kUsage);
     return 2;
   }
   try {
     return fn(n - 1, args.data() + 1);
-  } catch (const bga::UsageError& e) {
+  } catch (const bga::UsageError &e) {
     std::fprintf(stderr, "bondgran-analyze %s: %s\n(run 'bondgran-analyze %s --help')\n",
                  sub.c_str(), e.what(), sub.c_str());
     return 2;
-  } catch (const bga::InputError& e) {
+  } catch (const bga::InputError &e) {
     std::fprintf(stderr, "bondgran-analyze %s: error: %s\n", sub.c_str(), e.what());
     return 1;
-  } catch (const std::bad_alloc&) {
+  } catch (const std::bad_alloc &) {
     std::fprintf(stderr, "bondgran-analyze %s: error: out of memory\n", sub.c_str());
     return 1;
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::fprintf(stderr, "bondgran-analyze %s: error: %s\n", sub.c_str(), e.what());
     return 1;
   }

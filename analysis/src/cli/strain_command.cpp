@@ -28,8 +28,7 @@
 
 namespace bga {
 
-
-const char* const kStrainUsage =
+const char *const kStrainUsage =
     "usage: bondgran-analyze strain [--increment | --cumulative] [--2d] [--exclude-types LIST]\n"
     "                               [options] --out DIR DUMP...\n"
     "\n"
@@ -46,7 +45,8 @@ const char* const kStrainUsage =
     "  --all-cells        write flagged cells to the .vtu too (with a 'flag' array)\n"
     "  --no-vtu           do not write .vtu/.pvd files\n"
     "  --green-lagrange   also write the Green-Lagrange tensor (dump columns glxx..glyz glj2,\n"
-    "                     .vtu arrays green_lagrange); glvol = tr(E) and glshear are always written\n"
+    "                     .vtu arrays green_lagrange); glvol = tr(E) and glshear are always "
+    "written\n"
     "  --bin-columns L    column names for old binary dumps without names (comma list)\n"
     "  --any-order        use the frames in the order given (default: files ordered by the\n"
     "                     TIMESTEP of their first frame, and a frame whose step is not above\n"
@@ -62,28 +62,39 @@ const char* const kStrainUsage =
     "writes DIR/strain.pvd, DIR/strain.<step>.vtu, DIR/particles.<step>.dump,\n"
     "DIR/strain_summary.csv and DIR/strain_map.<step>.png (<step>: the later frame).\n";
 
-StrainCommandOptions parse_strain_options(int argc, char** argv) {
+StrainCommandOptions parse_strain_options(int argc, char **argv)
+{
   StrainCommandOptions opt;
   bool inc = false;
   ArgReader args(argc, argv);
   while (args.next()) {
-    const std::string& a = args.arg();
+    const std::string &a = args.arg();
     if (a == "--help" || a == "-h") {
       opt.help = true;
       return opt;
-    } else if (a == "--increment") inc = true;
-    else if (a == "--cumulative") opt.cumulative = true;
-    else if (a == "--2d") opt.two_d = true;
-    else if (a == "--all-cells") opt.all_cells = true;
-    else if (a == "--no-vtu") opt.vtu = false;
-    else if (a == "--green-lagrange") opt.green_lagrange = true;
-    else if (a == "--quiet" || a == "-q") opt.quiet = true;
-    else if (a == "--any-order") opt.any_order = true;
+    } else if (a == "--increment")
+      inc = true;
+    else if (a == "--cumulative")
+      opt.cumulative = true;
+    else if (a == "--2d")
+      opt.two_d = true;
+    else if (a == "--all-cells")
+      opt.all_cells = true;
+    else if (a == "--no-vtu")
+      opt.vtu = false;
+    else if (a == "--green-lagrange")
+      opt.green_lagrange = true;
+    else if (a == "--quiet" || a == "-q")
+      opt.quiet = true;
+    else if (a == "--any-order")
+      opt.any_order = true;
     else if (a == "--max-line-bytes") {
       double v = args.number();
-      if (v < 64 || v != std::floor(v) || v > 1e15) throw UsageError("--max-line-bytes needs an integer >= 64");
+      if (v < 64 || v != std::floor(v) || v > 1e15)
+        throw UsageError("--max-line-bytes needs an integer >= 64");
       opt.max_line = static_cast<size_t>(v);
-    } else if (a == "--out") opt.out = args.value();
+    } else if (a == "--out")
+      opt.out = args.value();
     else if (a == "--alpha") {
       opt.params.alpha = args.number();
       if (opt.params.alpha < 0) throw UsageError("--alpha must be >= 0");
@@ -101,16 +112,18 @@ StrainCommandOptions parse_strain_options(int argc, char** argv) {
       opt.have_reference = true;
     } else if (a == "--every") {
       double v = args.number();
-      if (v < 1 || v != std::floor(v) || v > 1e9) throw UsageError("--every needs a positive integer");
+      if (v < 1 || v != std::floor(v) || v > 1e9)
+        throw UsageError("--every needs a positive integer");
       opt.every = static_cast<int>(v);
     } else if (a == "--threads") {
       double v = args.number();
-      if (v < 1 || v != std::floor(v) || v > 1024) throw UsageError("--threads needs a positive integer");
+      if (v < 1 || v != std::floor(v) || v > 1024)
+        throw UsageError("--threads needs a positive integer");
       opt.threads = static_cast<int>(v);
     } else if (a == "--exclude-types") {
       auto items = split_list(args.value());
       if (items.empty()) throw UsageError("--exclude-types needs a list such as 3,4");
-      for (const auto& t : items) {
+      for (const auto &t : items) {
         int v = 0;
         auto r = std::from_chars(t.data(), t.data() + t.size(), v);
         if (r.ec != std::errc() || r.ptr != t.data() + t.size())
@@ -132,7 +145,8 @@ StrainCommandOptions parse_strain_options(int argc, char** argv) {
   return opt;
 }
 
-int run_strain(const StrainCommandOptions& opt) {
+int run_strain(const StrainCommandOptions &opt)
+{
   make_output_dir(opt.out);
   DumpReader reader(opt.dumps, opt.quiet);
   if (!opt.bin_columns.empty()) reader.set_binary_columns(opt.bin_columns);
@@ -152,19 +166,21 @@ int run_strain(const StrainCommandOptions& opt) {
   }
   if (!got) {
     if (opt.have_reference)
-      throw InputError("reference step " + std::to_string(opt.reference) + " not found in the dumps");
+      throw InputError("reference step " + std::to_string(opt.reference) +
+                       " not found in the dumps");
     throw InputError("no frame in the dumps");
   }
   load_strain_frame(*ref, need_types);
 
-  auto tessellate = [&](const StrainFrame& s) {
+  auto tessellate = [&](const StrainFrame &s) {
     return opt.two_d ? delaunay_2d_xz(s.pos.data(), s.frame.natoms())
                      : delaunay_3d(s.pos.data(), s.frame.natoms(), opt.threads);
   };
-  auto check_tessellation = [&](const StrainFrame& s, const Tessellation& t) {
+  auto check_tessellation = [&](const StrainFrame &s, const Tessellation &t) {
     if (t.ncells() == 0)
-      throw InputError(s.frame.where() + ": no Delaunay cell (fewer than " + std::to_string(opt.two_d ? 3 : 4) +
-                       " particles, or all " + (opt.two_d ? "collinear in x-z" : "coplanar") + ")");
+      throw InputError(s.frame.where() + ": no Delaunay cell (fewer than " +
+                       std::to_string(opt.two_d ? 3 : 4) + " particles, or all " +
+                       (opt.two_d ? "collinear in x-z" : "coplanar") + ")");
   };
 
   StrainFileOptions files;
@@ -173,7 +189,9 @@ int run_strain(const StrainCommandOptions& opt) {
   files.all_cells = opt.all_cells;
   files.two_d = opt.two_d;
   files.green_lagrange = opt.green_lagrange;
-  files.threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  files.threads = opt.threads > 0
+      ? opt.threads
+      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   StrainCollection collection(opt.out);
   StrainSummaryCsv summary(opt.out);
   std::vector<std::string> dumps_out;
@@ -185,7 +203,7 @@ int run_strain(const StrainCommandOptions& opt) {
   // while the reference is tessellated, the later ones while the previous pair is
   // computed and written. A reference is tessellated only once a later frame is known
   // to exist (except the first: its tessellation overlaps the first read).
-  Prefetch<StrainFrame> ahead([&](StrainFrame& s) {
+  Prefetch<StrainFrame> ahead([&](StrainFrame &s) {
     for (int k = 0; k < opt.every; ++k)
       if (!reader.next(s.frame)) return false;
     load_strain_frame(s, need_types);
@@ -212,13 +230,14 @@ int run_strain(const StrainCommandOptions& opt) {
     } else if (!ahead.take(cur)) {
       break;
     }
-    ahead.start();  // the frame after cur, read while this pair is computed and written
+    ahead.start();    // the frame after cur, read while this pair is computed and written
     check_tessellation(*ref, tess);
     check_same_ids(ref->frame, cur->frame);
     double t1 = now_s();
-    DelaunayStrain strain = compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
-                                           ref->radius.empty() ? nullptr : ref->radius.data(),
-                                           ref->type.empty() ? nullptr : ref->type.data(), params);
+    DelaunayStrain strain =
+        compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
+                       ref->radius.empty() ? nullptr : ref->radius.data(),
+                       ref->type.empty() ? nullptr : ref->type.data(), params);
     check_valid_cells(strain, tess, *ref, *cur);
     double t2 = now_s();
     const std::string tag = std::to_string(cur->frame.step);
@@ -228,8 +247,10 @@ int run_strain(const StrainCommandOptions& opt) {
     summary.add(cur->frame, ref->frame, strain);
     if (!opt.quiet)
       std::fprintf(stderr,
-                   "strain: step %lld vs %lld: %zu cells, %zu valid; excluded %zu open (alpha), %zu degenerate, "
-                   "%zu by type; %zu/%zu particles valid [tessellation %.2f s, strain %.2f s, output %.2f s]\n",
+                   "strain: step %lld vs %lld: %zu cells, %zu valid; excluded %zu open (alpha), "
+                   "%zu degenerate, "
+                   "%zu by type; %zu/%zu particles valid [tessellation %.2f s, strain %.2f s, "
+                   "output %.2f s]\n",
                    static_cast<long long>(cur->frame.step), static_cast<long long>(ref->frame.step),
                    strain.ncells(), strain.count[CELL_VALID], strain.count[CELL_OPEN],
                    strain.count[CELL_DEGENERATE], strain.count[CELL_TYPE], strain.particles_valid,
@@ -237,11 +258,12 @@ int run_strain(const StrainCommandOptions& opt) {
     if (opt.vtu) collection.add(cur->frame.step, tag);
     dumps_out.push_back(opt.out + "/particles." + tag + ".dump");
     if (!opt.cumulative) {
-      std::swap(ref, cur);  // the later frame is the next reference; cur is recycled
+      std::swap(ref, cur);    // the later frame is the next reference; cur is recycled
       have_tess = false;
     }
   }
-  if (pairs == 0) throw InputError("need at least two frames (got one: " + ref->frame.where() + ")");
+  if (pairs == 0)
+    throw InputError("need at least two frames (got one: " + ref->frame.where() + ")");
   if (opt.vtu) collection.finish();
   std::vector<std::string> plot_args{"--out", opt.out};
   if (opt.two_d) plot_args.push_back("--2d");
@@ -250,4 +272,4 @@ int run_strain(const StrainCommandOptions& opt) {
   return 0;
 }
 
-}  // namespace bga
+}    // namespace bga

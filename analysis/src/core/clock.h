@@ -15,7 +15,7 @@ inline double now_s()
 
 // With BGA_PROFILE set in the environment, prints the wall time of phase `what` (since t)
 // on stderr (benchmarking aid); sets t to now.
-inline void profile(const char* what, double& t)
+inline void profile(const char *what, double &t)
 {
   static const bool on = std::getenv("BGA_PROFILE") != nullptr;
   double t1 = now_s();
@@ -23,4 +23,4 @@ inline void profile(const char* what, double& t)
   t = t1;
 }
 
-}  // namespace bga
+}    // namespace bga

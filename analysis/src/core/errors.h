@@ -16,4 +16,4 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace bga
+}    // namespace bga

@@ -7,10 +7,11 @@
 namespace bga {
 
 struct FileCloser {
-  void operator()(std::FILE* f) const {
+  void operator()(std::FILE *f) const
+  {
     if (f) std::fclose(f);
   }
 };
 using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
-}  // namespace bga
+}    // namespace bga

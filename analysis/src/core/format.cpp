@@ -14,4 +14,4 @@ std::string csv_num(double v)
   return buf;
 }
 
-}  // namespace bga
+}    // namespace bga

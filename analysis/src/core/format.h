@@ -8,4 +8,4 @@ namespace bga {
 // %.10g, "nan" for NaN (the number format of every CSV file of bondgran-analyze).
 std::string csv_num(double v);
 
-}  // namespace bga
+}    // namespace bga

@@ -15,4 +15,4 @@ constexpr int64_t kDefaultMaxIntervals = 1000000;
 // Cells of an x-z grid (fracture/strain correlation, fault detection), --max-cells.
 constexpr int64_t kDefaultMaxCells = 4000000;
 
-}  // namespace bga
+}    // namespace bga

@@ -7,27 +7,27 @@
 
 namespace bga {
 
-bool to_int64(const std::string& s, int64_t& v)
+bool to_int64(const std::string &s, int64_t &v)
 {
-    if (s.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    long long r = std::strtoll(s.c_str(), &end, 10);
-    if (errno != 0 || *end != '\0') return false;
-    v = static_cast<int64_t>(r);
-    return true;
+  if (s.empty()) return false;
+  errno = 0;
+  char *end = nullptr;
+  long long r = std::strtoll(s.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0') return false;
+  v = static_cast<int64_t>(r);
+  return true;
 }
 
-bool to_finite_double(const std::string& s, double& v)
+bool to_finite_double(const std::string &s, double &v)
 {
-    if (s.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    double r = std::strtod(s.c_str(), &end);
-    if (errno == ERANGE && std::abs(r) > 1.0) return false;
-    if (*end != '\0' || !std::isfinite(r)) return false;
-    v = r;
-    return true;
+  if (s.empty()) return false;
+  errno = 0;
+  char *end = nullptr;
+  double r = std::strtod(s.c_str(), &end);
+  if (errno == ERANGE && std::abs(r) > 1.0) return false;
+  if (*end != '\0' || !std::isfinite(r)) return false;
+  v = r;
+  return true;
 }
 
-}  // namespace bga
+}    // namespace bga

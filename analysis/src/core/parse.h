@@ -8,8 +8,8 @@
 namespace bga {
 
 // s is a decimal integer in the int64 range (leading blanks allowed, nothing after).
-bool to_int64(const std::string& s, int64_t& v);
+bool to_int64(const std::string &s, int64_t &v);
 // s is a finite number (strtod syntax, nothing after).
-bool to_finite_double(const std::string& s, double& v);
+bool to_finite_double(const std::string &s, double &v);
 
-}  // namespace bga
+}    // namespace bga

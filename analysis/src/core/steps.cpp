@@ -7,7 +7,7 @@
 
 namespace bga {
 
-int64_t median_step_spacing(const std::vector<int64_t>& steps)
+int64_t median_step_spacing(const std::vector<int64_t> &steps)
 {
   if (steps.size() < 2) return 0;
   std::vector<double> d;
@@ -16,4 +16,4 @@ int64_t median_step_spacing(const std::vector<int64_t>& steps)
   return md < 9.2e18 ? static_cast<int64_t>(std::llround(md)) : INT64_MAX;
 }
 
-}  // namespace bga
+}    // namespace bga

@@ -29,6 +29,6 @@ inline double step_diff(int64_t a, int64_t b)
 
 // Median of the differences of consecutive steps, rounded (INT64_MAX if it does not fit);
 // 0 for fewer than two steps. The spacing of a series of dumps.
-int64_t median_step_spacing(const std::vector<int64_t>& steps);
+int64_t median_step_spacing(const std::vector<int64_t> &steps);
 
-}  // namespace bga
+}    // namespace bga

@@ -11,11 +11,12 @@
 
 namespace bga {
 
-double default_fault_cell(const ParticleStrainXZ& first)
+double default_fault_cell(const ParticleStrainXZ &first)
 {
   double h = 0;
   double d = median_diameter(first);
-  if (std::isfinite(d) && d > 0) h = 2.0 * d;
+  if (std::isfinite(d) && d > 0)
+    h = 2.0 * d;
   else {
     auto mm = std::minmax_element(first.x.begin(), first.x.end());
     h = (*mm.second - *mm.first) / 200.0;
@@ -24,26 +25,27 @@ double default_fault_cell(const ParticleStrainXZ& first)
   return h;
 }
 
-std::vector<int64_t> increment_begins(const std::vector<ParticleStrainXZ>& frames)
+std::vector<int64_t> increment_begins(const std::vector<ParticleStrainXZ> &frames)
 {
   std::vector<int64_t> steps;
-  for (const auto& f : frames) steps.push_back(f.step);
+  for (const auto &f : frames) steps.push_back(f.step);
   const int64_t spacing = median_step_spacing(steps);
   std::vector<int64_t> begin(frames.size());
   for (size_t k = 0; k < frames.size(); ++k)
-    begin[k] = k > 0 ? frames[k - 1].step
-                     : (spacing > 0 ? sat_sub(frames[0].step, spacing) : std::numeric_limits<int64_t>::min());
+    begin[k] = k > 0
+        ? frames[k - 1].step
+        : (spacing > 0 ? sat_sub(frames[0].step, spacing) : std::numeric_limits<int64_t>::min());
   return begin;
 }
 
-FaultSeries detect_fault_series(const std::vector<ParticleStrainXZ>& frames, const FaultParams& p,
-                                int64_t max_cells, const GridObserver& on_grid)
+FaultSeries detect_fault_series(const std::vector<ParticleStrainXZ> &frames, const FaultParams &p,
+                                int64_t max_cells, const GridObserver &on_grid)
 {
   FaultSeries s;
   s.frames.resize(frames.size());
   s.track.resize(frames.size());
   for (size_t k = 0; k < frames.size(); ++k) {
-    const ParticleStrainXZ& f = frames[k];
+    const ParticleStrainXZ &f = frames[k];
     const double z_floor = *std::min_element(f.z.begin(), f.z.end());
     StrainGrid g = rasterise(f, p.cell, max_cells);
     s.frames[k] = detect_faults(g, z_floor, p);
@@ -53,10 +55,11 @@ FaultSeries detect_fault_series(const std::vector<ParticleStrainXZ>& frames, con
   return s;
 }
 
-std::vector<std::vector<FaultActivity>> fault_activity(const FaultSeries& s,
-                                                       const std::vector<ParticleStrainXZ>& frames,
-                                                       const std::vector<FractureEvent>& ev,
-                                                       const std::vector<int64_t>& begin, const FaultParams& p)
+std::vector<std::vector<FaultActivity>> fault_activity(const FaultSeries &s,
+                                                       const std::vector<ParticleStrainXZ> &frames,
+                                                       const std::vector<FractureEvent> &ev,
+                                                       const std::vector<int64_t> &begin,
+                                                       const FaultParams &p)
 {
   const double h = p.cell;
   // geometry of track t in frame k: detected there, else the nearest frame
@@ -64,11 +67,13 @@ std::vector<std::vector<FaultActivity>> fault_activity(const FaultSeries& s,
   const size_t nt = s.tracks.size();
   std::vector<std::vector<int>> seg_of(frames.size(), std::vector<int>(nt, -1));
   for (size_t k = 0; k < frames.size(); ++k)
-    for (size_t j = 0; j < s.track[k].size(); ++j) seg_of[k][static_cast<size_t>(s.track[k][j] - 1)] = static_cast<int>(j);
-  auto geometry = [&](size_t k, size_t t, bool& detected) -> FaultLine {
+    for (size_t j = 0; j < s.track[k].size(); ++j)
+      seg_of[k][static_cast<size_t>(s.track[k][j] - 1)] = static_cast<int>(j);
+  auto geometry = [&](size_t k, size_t t, bool &detected) -> FaultLine {
     detected = seg_of[k][t] >= 0;
     for (size_t dk = 0; dk < frames.size(); ++dk) {
-      if (k >= dk && seg_of[k - dk][t] >= 0) return s.frames[k - dk].segments[static_cast<size_t>(seg_of[k - dk][t])].line;
+      if (k >= dk && seg_of[k - dk][t] >= 0)
+        return s.frames[k - dk].segments[static_cast<size_t>(seg_of[k - dk][t])].line;
       if (k + dk < frames.size() && seg_of[k + dk][t] >= 0)
         return s.frames[k + dk].segments[static_cast<size_t>(seg_of[k + dk][t])].line;
     }
@@ -80,12 +85,15 @@ std::vector<std::vector<FaultActivity>> fault_activity(const FaultSeries& s,
     double best = -1;
     size_t bt = 0;
     // events of the increment (begin, end]; ev is sorted by step
-    auto by_step = [](const FractureEvent& e, int64_t step) { return e.step <= step; };
-    const size_t ev_lo = static_cast<size_t>(std::lower_bound(ev.begin(), ev.end(), begin[k], by_step) - ev.begin());
-    const size_t ev_hi =
-        static_cast<size_t>(std::lower_bound(ev.begin(), ev.end(), frames[k].step, by_step) - ev.begin());
+    auto by_step = [](const FractureEvent &e, int64_t step) {
+      return e.step <= step;
+    };
+    const size_t ev_lo =
+        static_cast<size_t>(std::lower_bound(ev.begin(), ev.end(), begin[k], by_step) - ev.begin());
+    const size_t ev_hi = static_cast<size_t>(
+        std::lower_bound(ev.begin(), ev.end(), frames[k].step, by_step) - ev.begin());
     for (size_t t = 0; t < nt; ++t) {
-      FaultActivity& r = rows[k][t];
+      FaultActivity &r = rows[k][t];
       r.line = geometry(k, t, r.detected);
       r.share = strip_share(frames[k], r.line, p.halfwidth, 0.5 * h);
       r.concentration = r.share.vol_share > 0 ? r.share.share / r.share.vol_share : std::nan("");
@@ -95,9 +103,10 @@ std::vector<std::vector<FaultActivity>> fault_activity(const FaultSeries& s,
         bt = t;
       }
       for (size_t j = ev_lo; j < ev_hi; ++j) {
-        const FractureEvent& e = ev[j];
+        const FractureEvent &e = ev[j];
         double d = r.line.distance(e.x, e.z), a = r.line.along(e.x, e.z);
-        if (std::abs(d) <= p.halfwidth && a >= r.line.tmin - 0.5 * h && a <= r.line.tmax + 0.5 * h) ++r.fractures;
+        if (std::abs(d) <= p.halfwidth && a >= r.line.tmin - 0.5 * h && a <= r.line.tmax + 0.5 * h)
+          ++r.fractures;
       }
     }
     if (nt > 0 && best > 0) rows[k][bt].dominant = true;
@@ -105,7 +114,8 @@ std::vector<std::vector<FaultActivity>> fault_activity(const FaultSeries& s,
   return rows;
 }
 
-std::vector<size_t> reference_frames(const std::vector<std::vector<FaultActivity>>& activity, size_t ntracks)
+std::vector<size_t> reference_frames(const std::vector<std::vector<FaultActivity>> &activity,
+                                     size_t ntracks)
 {
   std::vector<size_t> ref(ntracks, 0);
   for (size_t t = 0; t < ntracks; ++t) {
@@ -119,10 +129,11 @@ std::vector<size_t> reference_frames(const std::vector<std::vector<FaultActivity
   return ref;
 }
 
-std::vector<std::vector<DensityBin>> fault_density_profiles(
-    const std::vector<ParticleStrainXZ>& frames, const std::vector<std::vector<FaultActivity>>& activity,
-    const std::vector<size_t>& ref, const std::vector<FractureEvent>& ev, double bin, double dmax,
-    const FaultParams& p, int64_t max_cells)
+std::vector<std::vector<DensityBin>>
+fault_density_profiles(const std::vector<ParticleStrainXZ> &frames,
+                       const std::vector<std::vector<FaultActivity>> &activity,
+                       const std::vector<size_t> &ref, const std::vector<FractureEvent> &ev,
+                       double bin, double dmax, const FaultParams &p, int64_t max_cells)
 {
   std::vector<std::vector<DensityBin>> out(ref.size());
   for (size_t t = 0; t < ref.size(); ++t) {
@@ -133,4 +144,4 @@ std::vector<std::vector<DensityBin>> fault_density_profiles(
   return out;
 }
 
-}  // namespace bga
+}    // namespace bga

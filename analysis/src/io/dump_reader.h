@@ -17,15 +17,15 @@ class DumpReader {
  public:
   // Each entry is a file name or a pattern with one '*' in the file name (LAMMPS
   // series: the '*' stands for the step; files are ordered by that number).
-  explicit DumpReader(const std::vector<std::string>& paths_or_patterns, bool quiet = true);
+  explicit DumpReader(const std::vector<std::string> &paths_or_patterns, bool quiet = true);
   ~DumpReader();
-  DumpReader(const DumpReader&) = delete;
-  DumpReader& operator=(const DumpReader&) = delete;
+  DumpReader(const DumpReader &) = delete;
+  DumpReader &operator=(const DumpReader &) = delete;
   // Reads the next frame; false at end of all files. Throws InputError naming file,
   // frame and line.
-  bool next(Frame& f);
+  bool next(Frame &f);
   // Files after pattern expansion.
-  const std::vector<std::string>& files() const { return files_; }
+  const std::vector<std::string> &files() const { return files_; }
   // Column names to assume for binary dumps without names (old revision), e.g.
   // {"id","type","xs","ys","zs"}. Default: dump atom layout guessed from size.
   void set_binary_columns(std::vector<std::string> cols) { bin_columns_ = std::move(cols); }
@@ -40,7 +40,7 @@ class DumpReader {
   void set_require_increasing_steps(bool on) { increasing_ = on; }
   size_t frames_read() const { return frames_read_; }
 
-  struct Source;  // implementation detail
+  struct Source;    // implementation detail
 
  private:
   bool open_next_file();
@@ -63,14 +63,14 @@ class DumpReader {
 
 // TIMESTEP of the first frame of a dump file (text, gzip or binary); false if it
 // cannot be read (the file is then left for the reader to report).
-bool peek_first_step(const std::string& path, int64_t& step);
+bool peek_first_step(const std::string &path, int64_t &step);
 
 // Expand a list of names/patterns into files (InputError if a pattern matches nothing,
 // a file does not exist or is a directory).
-std::vector<std::string> expand_dump_paths(const std::vector<std::string>& paths_or_patterns);
+std::vector<std::string> expand_dump_paths(const std::vector<std::string> &paths_or_patterns);
 
 // Throws InputError unless `cur` has exactly the atom ids of `ref` (both sorted),
 // naming the first duplicate/missing/extra id and both frames.
-void check_same_ids(const Frame& ref, const Frame& cur);
+void check_same_ids(const Frame &ref, const Frame &cur);
 
-}  // namespace bga
+}    // namespace bga

@@ -22,78 +22,93 @@ using scan::trim;
 
 namespace {
 
-const char* bflag_char(int b) {
-  switch (b) {
-    case 0: return "p";
-    case 1: return "f";
-    case 2: return "s";
-    case 3: return "m";
-    default: return nullptr;
-  }
-}
-
-// Integer columns the commands use: they must hold integers in the int32 range (a NaN
-// or 1e300 image flag or type is an error, not INT_MIN).
-bool is_int_name(const std::string& c) {
-  return c == "type" || c == "ix" || c == "iy" || c == "iz" || c == "mol" || c == "valid";
-}
-inline bool is_int32_value(double v) { return v == std::floor(v) && v >= -2147483648.0 && v <= 2147483647.0; }
-
-bool is_coord_name(const std::string& c) {
-  static const char* names[] = {"x", "y", "z", "xs", "ys", "zs", "xu", "yu", "zu", "xsu", "ysu", "zsu"};
-  for (const char* n : names)
-    if (c == n) return true;
-  return false;
-}
-
-// Sets lo/hi (and the tilts) of the box from the values of the file. Triclinic dumps
-// give the bounding box: lo/hi of the parallelepiped are recovered from it.
-void set_box(Box& b, const double lo[3], const double hi[3], const double* tilt) {
-  for (int k = 0; k < 3; ++k) {
-    b.lo[k] = lo[k];
-    b.hi[k] = hi[k];
-  }
-  if (!tilt) return;
-  b.triclinic = true;
-  b.xy = tilt[0];
-  b.xz = tilt[1];
-  b.yz = tilt[2];
-  const double xy = b.xy, xz = b.xz, yz = b.yz;
-  const double xmin = std::min({0.0, xy, xz, xy + xz}), xmax = std::max({0.0, xy, xz, xy + xz});
-  b.lo[0] -= xmin;
-  b.hi[0] -= xmax;
-  b.lo[1] -= std::min(0.0, yz);
-  b.hi[1] -= std::max(0.0, yz);
-}
-
-}  // namespace
-
-DumpReader::Source::Source(const std::string& p, size_t max_line_bytes) :
-    path(p), bytes(p), max_line(max_line_bytes) {
-    std::error_code fec;
-    file_bytes = fs::file_size(p, fec);
-    if (fec) file_bytes = 0;
-    gzipped = bytes.gzip();
-    // 4 MB buffer for big files; small files (series, tests, fuzzing) get less
-    uint64_t want = gzipped ? file_bytes * 8 : file_bytes + 16;
-    buf.resize(static_cast<size_t>(std::clamp<uint64_t>(want, 4096, uint64_t(4) << 20)));
-    std::string base = ends_with(p, ".gz") ? p.substr(0, p.size() - 3) : p;
-    binary = ends_with(base, ".bin");
-    if (!binary) {
-      // sniff the magic header of a binary dump written without the .bin suffix
-      fill();
-      if (end - pos >= 18) {
-        int64_t m;
-        std::memcpy(&m, buf.data() + pos, 8);
-        if (m == -10 && std::memcmp(buf.data() + pos + 8, "DUMPCUSTOM", 10) == 0) binary = true;
-        if (m == -8 && std::memcmp(buf.data() + pos + 8, "DUMPATOM", 8) == 0) binary = true;
-      }
+  const char *bflag_char(int b)
+  {
+    switch (b) {
+      case 0:
+        return "p";
+      case 1:
+        return "f";
+      case 2:
+        return "s";
+      case 3:
+        return "m";
+      default:
+        return nullptr;
     }
+  }
+
+  // Integer columns the commands use: they must hold integers in the int32 range (a NaN
+  // or 1e300 image flag or type is an error, not INT_MIN).
+  bool is_int_name(const std::string &c)
+  {
+    return c == "type" || c == "ix" || c == "iy" || c == "iz" || c == "mol" || c == "valid";
+  }
+  inline bool is_int32_value(double v)
+  {
+    return v == std::floor(v) && v >= -2147483648.0 && v <= 2147483647.0;
+  }
+
+  bool is_coord_name(const std::string &c)
+  {
+    static const char *names[] = {"x",  "y",  "z",  "xs",  "ys",  "zs",
+                                  "xu", "yu", "zu", "xsu", "ysu", "zsu"};
+    for (const char *n : names)
+      if (c == n) return true;
+    return false;
+  }
+
+  // Sets lo/hi (and the tilts) of the box from the values of the file. Triclinic dumps
+  // give the bounding box: lo/hi of the parallelepiped are recovered from it.
+  void set_box(Box &b, const double lo[3], const double hi[3], const double *tilt)
+  {
+    for (int k = 0; k < 3; ++k) {
+      b.lo[k] = lo[k];
+      b.hi[k] = hi[k];
+    }
+    if (!tilt) return;
+    b.triclinic = true;
+    b.xy = tilt[0];
+    b.xz = tilt[1];
+    b.yz = tilt[2];
+    const double xy = b.xy, xz = b.xz, yz = b.yz;
+    const double xmin = std::min({0.0, xy, xz, xy + xz}), xmax = std::max({0.0, xy, xz, xy + xz});
+    b.lo[0] -= xmin;
+    b.hi[0] -= xmax;
+    b.lo[1] -= std::min(0.0, yz);
+    b.hi[1] -= std::max(0.0, yz);
+  }
+
+}    // namespace
+
+DumpReader::Source::Source(const std::string &p, size_t max_line_bytes) :
+    path(p), bytes(p), max_line(max_line_bytes)
+{
+  std::error_code fec;
+  file_bytes = fs::file_size(p, fec);
+  if (fec) file_bytes = 0;
+  gzipped = bytes.gzip();
+  // 4 MB buffer for big files; small files (series, tests, fuzzing) get less
+  uint64_t want = gzipped ? file_bytes * 8 : file_bytes + 16;
+  buf.resize(static_cast<size_t>(std::clamp<uint64_t>(want, 4096, uint64_t(4) << 20)));
+  std::string base = ends_with(p, ".gz") ? p.substr(0, p.size() - 3) : p;
+  binary = ends_with(base, ".bin");
+  if (!binary) {
+    // sniff the magic header of a binary dump written without the .bin suffix
+    fill();
+    if (end - pos >= 18) {
+      int64_t m;
+      std::memcpy(&m, buf.data() + pos, 8);
+      if (m == -10 && std::memcmp(buf.data() + pos + 8, "DUMPCUSTOM", 10) == 0) binary = true;
+      if (m == -8 && std::memcmp(buf.data() + pos + 8, "DUMPATOM", 8) == 0) binary = true;
+    }
+  }
 }
 
 // ------------------------------------------------------- steps shared by both formats
 
-void DumpReader::Source::begin_frame(Frame& f) {
+void DumpReader::Source::begin_frame(Frame &f)
+{
   cur = &f;
   f.step = std::numeric_limits<int64_t>::min();
   f.source = path;
@@ -102,26 +117,31 @@ void DumpReader::Source::begin_frame(Frame& f) {
   f.columns.clear();
 }
 
-int DumpReader::Source::id_column(const Frame& f) const {
+int DumpReader::Source::id_column(const Frame &f) const
+{
   int cid = f.col("id");
   if (cid < 0) fail(f, "missing column 'id'");
   return cid;
 }
 
-DumpReader::Source::ColumnKinds DumpReader::Source::column_kinds(const Frame& f) {
+DumpReader::Source::ColumnKinds DumpReader::Source::column_kinds(const Frame &f)
+{
   const size_t nc = f.columns.size();
   ColumnKinds kind(nc, 0);
-  for (size_t i = 0; i < nc; ++i) kind[i] = is_coord_name(f.columns[i]) ? 1 : is_int_name(f.columns[i]) ? 2 : 0;
+  for (size_t i = 0; i < nc; ++i)
+    kind[i] = is_coord_name(f.columns[i]) ? 1 : is_int_name(f.columns[i]) ? 2 : 0;
   return kind;
 }
 
-void DumpReader::Source::end_frame(Frame& f, size_t first_row_line) {
+void DumpReader::Source::end_frame(Frame &f, size_t first_row_line)
+{
   sort_rows(f, first_row_line);
   ++frame_index;
 }
 
 // Sorts the rows held in ids_raw/scratch by id into f.id/f.data; rejects duplicates.
-void DumpReader::Source::sort_rows(Frame& f, size_t first_row_line) {
+void DumpReader::Source::sort_rows(Frame &f, size_t first_row_line)
+{
   const size_t n = ids_raw.size(), nc = f.columns.size();
   bool sorted = true;
   for (size_t i = 1; i < n && sorted; ++i) sorted = ids_raw[i - 1] < ids_raw[i];
@@ -137,7 +157,7 @@ void DumpReader::Source::sort_rows(Frame& f, size_t first_row_line) {
     if (a > b) std::swap(a, b);
     std::string where = binary ? "rows " + std::to_string(a) + " and " + std::to_string(b)
                                : "lines " + std::to_string(first_row_line + a) + " and " +
-                                     std::to_string(first_row_line + b);
+            std::to_string(first_row_line + b);
     line = first_row_line + b;
     fail(f, "duplicate atom id " + std::to_string(ids_raw[a]) + " (" + where + ")");
   };
@@ -159,7 +179,9 @@ void DumpReader::Source::sort_rows(Frame& f, size_t first_row_line) {
   } else {
     perm.resize(n);
     for (size_t i = 0; i < n; ++i) perm[i] = i;
-    std::sort(perm.begin(), perm.end(), [&](size_t a, size_t b) { return ids_raw[a] < ids_raw[b]; });
+    std::sort(perm.begin(), perm.end(), [&](size_t a, size_t b) {
+      return ids_raw[a] < ids_raw[b];
+    });
     for (size_t i = 1; i < n; ++i)
       if (ids_raw[perm[i - 1]] == ids_raw[perm[i]]) dup(perm[i - 1], perm[i]);
   }
@@ -172,12 +194,13 @@ void DumpReader::Source::sort_rows(Frame& f, size_t first_row_line) {
     f.id[i] = ids_raw[r];
     std::memcpy(&f.data[i * nc], &scratch[r * nc], nc * sizeof(double));
   }
-  f.row_index.swap(perm);  // (perm gets the previous frame's vector back: no allocation)
+  f.row_index.swap(perm);    // (perm gets the previous frame's vector back: no allocation)
 }
 
 // ------------------------------------------------------------------------------ text
 
-bool DumpReader::Source::next_text(Frame& f) {
+bool DumpReader::Source::next_text(Frame &f)
+{
   begin_frame(f);
   std::string_view ln;
   do {
@@ -198,12 +221,14 @@ bool DumpReader::Source::next_text(Frame& f) {
 
 // The ITEM: sections from `ln` (the first line of the frame) up to and including
 // ITEM: ATOMS; sets step, box and columns and returns the number of atoms.
-size_t DumpReader::Source::read_text_header(Frame& f, std::string_view ln) {
+size_t DumpReader::Source::read_text_header(Frame &f, std::string_view ln)
+{
   bool have_step = false, have_box = false;
   int64_t natoms = -1;
   for (;;) {
     std::string_view t = trim(ln);
-    if (t.substr(0, 5) != "ITEM:") fail(f, "expected an 'ITEM:' line, found '" + printable(t) + "'");
+    if (t.substr(0, 5) != "ITEM:")
+      fail(f, "expected an 'ITEM:' line, found '" + printable(t) + "'");
     std::string_view item = trim(t.substr(5));
     if (item == "TIMESTEP") {
       if (!getline(ln) || !parse_int64(ln, f.step)) fail(f, "bad or missing TIMESTEP value");
@@ -237,12 +262,15 @@ size_t DumpReader::Source::read_text_header(Frame& f, std::string_view ln) {
 
 // ITEM: BOX BOUNDS [xy xz yz] [3 boundary flags] (`flags`: the rest of the item line),
 // then one line per dimension: lo hi [tilt].
-void DumpReader::Source::read_text_box(Frame& f, std::string_view flags_text) {
+void DumpReader::Source::read_text_box(Frame &f, std::string_view flags_text)
+{
   std::vector<std::string_view> flags;
   bool triclinic = false;
   for (auto s : split_ws(flags_text)) {
-    if (s == "xy" || s == "xz" || s == "yz") triclinic = true;
-    else flags.push_back(s);
+    if (s == "xy" || s == "xz" || s == "yz")
+      triclinic = true;
+    else
+      flags.push_back(s);
   }
   if (!flags.empty() && flags.size() != 3) fail(f, "BOX BOUNDS needs 3 boundary flags");
   for (size_t k = 0; k < flags.size(); ++k) f.box.bflags[k] = std::string(flags[k]);
@@ -255,9 +283,10 @@ void DumpReader::Source::read_text_box(Frame& f, std::string_view flags_text) {
     if (v.size() != need) fail(f, "BOX BOUNDS line needs " + std::to_string(need) + " numbers");
     double d[3];
     for (size_t j = 0; j < need; ++j) {
-      const char* e = v[j].data() + v[j].size();
-      const char* p = parse_double(v[j].data(), e, d[j]);
-      if (p != e || !std::isfinite(d[j])) fail(f, "bad number '" + printable(v[j]) + "' in BOX BOUNDS");
+      const char *e = v[j].data() + v[j].size();
+      const char *p = parse_double(v[j].data(), e, d[j]);
+      if (p != e || !std::isfinite(d[j]))
+        fail(f, "bad number '" + printable(v[j]) + "' in BOX BOUNDS");
     }
     lo[k] = d[0];
     hi[k] = d[1];
@@ -269,7 +298,8 @@ void DumpReader::Source::read_text_box(Frame& f, std::string_view flags_text) {
 // n atom rows of f.columns.size() values each, checked as they are parsed; the id
 // column (cid) must hold integers ("12.0" accepted), the columns of kind 1 finite
 // values, those of kind 2 int32 integers.
-void DumpReader::Source::read_text_rows(Frame& f, size_t n, int cid, const ColumnKinds& coord) {
+void DumpReader::Source::read_text_rows(Frame &f, size_t n, int cid, const ColumnKinds &coord)
+{
   const size_t nc = f.columns.size();
   std::string_view ln;
   // rows are appended to reserved storage: no zero-filling of the big arrays
@@ -279,22 +309,27 @@ void DumpReader::Source::read_text_rows(Frame& f, size_t n, int cid, const Colum
   reserve_big(ids_raw, cap);
   reserve_big(scratch, cap * nc);
   rowbuf.resize(nc);
-  double* out = rowbuf.data();
+  double *out = rowbuf.data();
   for (size_t r = 0; r < n; ++r) {
     if (!getline(ln))
-      fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
+      fail(f,
+           "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
     if (last_unterminated)
-      fail(f, "truncated atom row at end of file (no newline): expected " + std::to_string(n) + " atoms");
-    const char* p = ln.data();
-    const char* e = p + ln.size();
+      fail(f,
+           "truncated atom row at end of file (no newline): expected " + std::to_string(n) +
+               " atoms");
+    const char *p = ln.data();
+    const char *e = p + ln.size();
     for (size_t c = 0; c < nc; ++c) {
       while (p < e && is_space(*p)) ++p;
       if (p == e) {
         if (c == 0 && ln.substr(0, 5) == "ITEM:")
-          fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));
+          fail(f,
+               "truncated frame: expected " + std::to_string(n) + " atoms, got " +
+                   std::to_string(r));
         fail(f, "atom row has " + std::to_string(c) + " values, expected " + std::to_string(nc));
       }
-      const char* q;
+      const char *q;
       if (static_cast<int>(c) == cid) {
         int64_t v;
         auto res = std::from_chars(p, e, v);
@@ -303,8 +338,10 @@ void DumpReader::Source::read_text_rows(Frame& f, size_t n, int cid, const Colum
           // "12.0"-style ids are accepted if integral
           double d;
           q = parse_double(p, e, d);
-          if (q && d == std::floor(d) && std::fabs(d) < 9e15) v = static_cast<int64_t>(d);
-          else q = nullptr;
+          if (q && d == std::floor(d) && std::fabs(d) < 9e15)
+            v = static_cast<int64_t>(d);
+          else
+            q = nullptr;
         }
         ids_raw.push_back(v);
         out[c] = static_cast<double>(v);
@@ -312,17 +349,21 @@ void DumpReader::Source::read_text_rows(Frame& f, size_t n, int cid, const Colum
         q = parse_double(p, e, out[c]);
         if (q && coord[c]) {
           if (coord[c] == 1 && !std::isfinite(out[c]))
-            fail(f, "non-finite coordinate '" + printable(std::string_view(p, q - p)) + "' in column " +
-                        f.columns[c]);
+            fail(f,
+                 "non-finite coordinate '" + printable(std::string_view(p, q - p)) +
+                     "' in column " + f.columns[c]);
           if (coord[c] == 2 && !is_int32_value(out[c]))
-            fail(f, "bad integer '" + printable(std::string_view(p, q - p)) + "' in column " + f.columns[c] +
-                        " (must be an integer in [-2147483648, 2147483647])");
+            fail(f,
+                 "bad integer '" + printable(std::string_view(p, q - p)) + "' in column " +
+                     f.columns[c] + " (must be an integer in [-2147483648, 2147483647])");
         }
       }
       if (!q || (q < e && !is_space(*q))) {
-        const char* te = p;
+        const char *te = p;
         while (te < e && !is_space(*te)) ++te;
-        fail(f, "bad number '" + printable(std::string_view(p, te - p)) + "' in column " + f.columns[c]);
+        fail(f,
+             "bad number '" + printable(std::string_view(p, te - p)) + "' in column " +
+                 f.columns[c]);
       }
       p = q;
     }
@@ -334,7 +375,8 @@ void DumpReader::Source::read_text_rows(Frame& f, size_t n, int cid, const Colum
 
 // ---------------------------------------------------------------------------- binary
 
-bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& default_cols) {
+bool DumpReader::Source::next_binary(Frame &f, const std::vector<std::string> &default_cols)
+{
   begin_frame(f);
   f.line = offset();
   const std::string ctx = "file " + path + ", frame " + std::to_string(frame_index);
@@ -349,37 +391,42 @@ bool DumpReader::Source::next_binary(Frame& f, const std::vector<std::string>& d
 // The header record (LAMMPS dump_custom binary: optional magic, endian flag and
 // revision, then step, atoms, box, columns; revision 2 adds units, time and the column
 // names). False at a clean end of file before it.
-bool DumpReader::Source::read_binary_header(Frame& f, const std::vector<std::string>& default_cols,
-                                            const std::string& ctx, size_t& n) {
+bool DumpReader::Source::read_binary_header(Frame &f, const std::vector<std::string> &default_cols,
+                                            const std::string &ctx, size_t &n)
+{
   int64_t first;
   if (!read_exact(&first, 8, true, ctx)) return false;
   int revision = 0;
   if (first < 0) {
-    if (first < -64) fail(f, "bad binary header (magic string length " + std::to_string(-first) + ")");
+    if (first < -64)
+      fail(f, "bad binary header (magic string length " + std::to_string(-first) + ")");
     std::string magic(static_cast<size_t>(-first), '\0');
     read_exact(magic.data(), magic.size(), false, ctx);
     if (magic != "DUMPCUSTOM" && magic != "DUMPATOM")
       fail(f, "wrong magic string '" + printable(magic) + "' (expected DUMPCUSTOM)");
     int endian = 0;
     read_exact(&endian, 4, false, ctx);
-    if (endian != 1) fail(f, "unsupported byte order in binary dump (endian flag " + std::to_string(endian) + ")");
+    if (endian != 1)
+      fail(f, "unsupported byte order in binary dump (endian flag " + std::to_string(endian) + ")");
     read_exact(&revision, 4, false, ctx);
-    if (revision < 1 || revision > 2) fail(f, "unknown binary dump revision " + std::to_string(revision));
+    if (revision < 1 || revision > 2)
+      fail(f, "unknown binary dump revision " + std::to_string(revision));
     read_exact(&f.step, 8, false, ctx);
   } else {
     f.step = first;
   }
   int64_t natoms;
   read_exact(&natoms, 8, false, ctx);
-  if (natoms < 0 || natoms > (int64_t(1) << 40)) fail(f, "bad number of atoms " + std::to_string(natoms));
+  if (natoms < 0 || natoms > (int64_t(1) << 40))
+    fail(f, "bad number of atoms " + std::to_string(natoms));
   int tri;
   read_exact(&tri, 4, false, ctx);
   if (tri != 0 && tri != 1) fail(f, "bad triclinic flag " + std::to_string(tri));
   int bnd[6];
   read_exact(bnd, sizeof bnd, false, ctx);
   for (int k = 0; k < 3; ++k) {
-    const char* a = bflag_char(bnd[2 * k]);
-    const char* b = bflag_char(bnd[2 * k + 1]);
+    const char *a = bflag_char(bnd[2 * k]);
+    const char *b = bflag_char(bnd[2 * k + 1]);
     if (!a || !b) fail(f, "bad boundary flags in binary header");
     f.box.bflags[k] = std::string(a) + b;
   }
@@ -391,7 +438,8 @@ bool DumpReader::Source::read_binary_header(Frame& f, const std::vector<std::str
   set_box(f.box, lo, hi, tri ? bx + 6 : nullptr);
   int size_one;
   read_exact(&size_one, 4, false, ctx);
-  if (size_one <= 0 || size_one > 4096) fail(f, "bad number of columns " + std::to_string(size_one));
+  if (size_one <= 0 || size_one > 4096)
+    fail(f, "bad number of columns " + std::to_string(size_one));
   if (revision >= 2) {
     int len;
     read_exact(&len, 4, false, ctx);
@@ -410,19 +458,23 @@ bool DumpReader::Source::read_binary_header(Frame& f, const std::vector<std::str
     read_exact(cols.data(), cols.size(), false, ctx);
     for (auto s : split_ws(cols)) f.columns.emplace_back(s);
     if (f.columns.size() != static_cast<size_t>(size_one))
-      fail(f, "binary header lists " + std::to_string(f.columns.size()) + " column names for " +
-                  std::to_string(size_one) + " columns");
+      fail(f,
+           "binary header lists " + std::to_string(f.columns.size()) + " column names for " +
+               std::to_string(size_one) + " columns");
   } else if (!default_cols.empty()) {
     if (default_cols.size() != static_cast<size_t>(size_one))
-      fail(f, "given column names do not match the " + std::to_string(size_one) + " columns of the file");
+      fail(f,
+           "given column names do not match the " + std::to_string(size_one) +
+               " columns of the file");
     f.columns = default_cols;
   } else if (size_one == 5) {
     f.columns = {"id", "type", "xs", "ys", "zs"};
   } else if (size_one == 8) {
     f.columns = {"id", "type", "xs", "ys", "zs", "ix", "iy", "iz"};
   } else {
-    fail(f, "binary dump without column names (old revision) and " + std::to_string(size_one) +
-                " columns: column names must be given");
+    fail(f,
+         "binary dump without column names (old revision) and " + std::to_string(size_one) +
+             " columns: column names must be given");
   }
   n = static_cast<size_t>(natoms);
   return true;
@@ -431,8 +483,9 @@ bool DumpReader::Source::read_binary_header(Frame& f, const std::vector<std::str
 // The chunks of rows (count, then per chunk its number of values and the values),
 // checked after they are read: integral ids, finite coordinates (kind 1), int32
 // integer columns (kind 2).
-void DumpReader::Source::read_binary_rows(Frame& f, size_t n, int cid, const ColumnKinds& coord,
-                                          const std::string& ctx) {
+void DumpReader::Source::read_binary_rows(Frame &f, size_t n, int cid, const ColumnKinds &coord,
+                                          const std::string &ctx)
+{
   const size_t nc = f.columns.size();
   const int size_one = static_cast<int>(nc);
   int nchunk;
@@ -458,21 +511,24 @@ void DumpReader::Source::read_binary_rows(Frame& f, size_t n, int cid, const Col
     rows += static_cast<size_t>(m) / nc;
   }
   if (rows != n)
-    fail(f, "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(rows));
-  reserve_big(ids_raw, n);  // n rows were read: bounded by the data
+    fail(f,
+         "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(rows));
+  reserve_big(ids_raw, n);    // n rows were read: bounded by the data
   ids_raw.resize(n);
   for (size_t r = 0; r < n; ++r) {
     double d = scratch[r * nc + cid];
-    if (!(d == std::floor(d)) || std::fabs(d) > 9e15) fail(f, "non-integer atom id in row " + std::to_string(r));
+    if (!(d == std::floor(d)) || std::fabs(d) > 9e15)
+      fail(f, "non-integer atom id in row " + std::to_string(r));
     ids_raw[r] = static_cast<int64_t>(d);
     for (size_t c = 0; c < nc; ++c) {
       if (coord[c] == 1 && !std::isfinite(scratch[r * nc + c]))
         fail(f, "non-finite coordinate in column " + f.columns[c] + " of row " + std::to_string(r));
       if (coord[c] == 2 && !is_int32_value(scratch[r * nc + c]))
-        fail(f, "bad integer in column " + f.columns[c] + " of row " + std::to_string(r) +
-                    " (must be an integer in [-2147483648, 2147483647])");
+        fail(f,
+             "bad integer in column " + f.columns[c] + " of row " + std::to_string(r) +
+                 " (must be an integer in [-2147483648, 2147483647])");
     }
   }
 }
 
-}  // namespace bga
+}    // namespace bga

@@ -31,12 +31,12 @@ struct DumpReader::Source {
   bool binary = false;
   ByteSource bytes;
   size_t max_line = kDefaultMaxLineBytes;
-  const Frame* cur = nullptr;  // frame being read (for the step in error messages)
+  const Frame *cur = nullptr;    // frame being read (for the step in error messages)
   std::vector<char> buf;
   size_t pos = 0, end = 0;
   bool eof = false;
-  uint64_t consumed = 0;  // bytes consumed before buf[0]
-  size_t line = 0;        // number of the last line returned
+  uint64_t consumed = 0;    // bytes consumed before buf[0]
+  size_t line = 0;          // number of the last line returned
   size_t last_start = 0;
   size_t frame_index = 0;
   std::vector<double> scratch;
@@ -49,18 +49,19 @@ struct DumpReader::Source {
   // Upper bound of the rows the rest of the input can hold (to cap reservations made
   // from header counts, which may be corrupt): >= 2 bytes per text value, 8 per binary
   // value, and a generous 1:64 ratio for gzip.
-  size_t max_rows(size_t nc) const {
+  size_t max_rows(size_t nc) const
+  {
     uint64_t bytes = file_bytes * (gzipped ? 64 : 1) + 4096;
     return static_cast<size_t>(bytes / ((binary ? 8 : 2) * std::max<size_t>(nc, 1))) + 1;
   }
 
-
-  Source(const std::string& p, size_t max_line_bytes);
+  Source(const std::string &p, size_t max_line_bytes);
 
   uint64_t compressed_offset() const { return bytes.offset(); }
 
   // Reads more bytes into the buffer (after compacting). Returns bytes added.
-  size_t fill() {
+  size_t fill()
+  {
     if (eof) return 0;
     if (pos > 0) {
       std::memmove(buf.data(), buf.data() + pos, end - pos);
@@ -76,14 +77,15 @@ struct DumpReader::Source {
     return got;
   }
 
-  bool last_unterminated = false;  // the last line returned had no '\n' (end of file)
-  bool getline(std::string_view& out) {
+  bool last_unterminated = false;    // the last line returned had no '\n' (end of file)
+  bool getline(std::string_view &out)
+  {
     last_unterminated = false;
     for (;;) {
-      const char* b = buf.data() + pos;
-      const void* nl = std::memchr(b, '\n', end - pos);
+      const char *b = buf.data() + pos;
+      const void *nl = std::memchr(b, '\n', end - pos);
       if (nl) {
-        const char* e = static_cast<const char*>(nl);
+        const char *e = static_cast<const char *>(nl);
         size_t len = static_cast<size_t>(e - b);
         if (len > 0 && b[len - 1] == '\r') --len;
         out = std::string_view(b, len);
@@ -94,8 +96,9 @@ struct DumpReader::Source {
       }
       if (end - pos > max_line) {
         ++line;
-        fail(*cur, "line longer than " + std::to_string(max_line) +
-                       " bytes (corrupt file? raise the limit with --max-line-bytes)");
+        fail(*cur,
+             "line longer than " + std::to_string(max_line) +
+                 " bytes (corrupt file? raise the limit with --max-line-bytes)");
       }
       if (eof || fill() == 0) {
         if (pos < end) {
@@ -110,15 +113,17 @@ struct DumpReader::Source {
       }
     }
   }
-  void unget() {
+  void unget()
+  {
     pos = last_start;
     --line;
   }
 
   // binary: exact read of n bytes; false if nothing at all was available (clean EOF
   // only allowed when allow_eof), throws on a partial read.
-  bool read_exact(void* dst, size_t n, bool allow_eof, const std::string& ctx) {
-    char* d = static_cast<char*>(dst);
+  bool read_exact(void *dst, size_t n, bool allow_eof, const std::string &ctx)
+  {
+    char *d = static_cast<char *>(dst);
     size_t done = 0;
     while (done < n) {
       if (pos == end && fill() == 0) {
@@ -135,40 +140,44 @@ struct DumpReader::Source {
   }
   uint64_t offset() const { return consumed + pos; }
 
-  [[noreturn]] void fail(const Frame& f, const std::string& msg) const {
+  [[noreturn]] void fail(const Frame &f, const std::string &msg) const
+  {
     std::string s = "file " + path + ", frame " + std::to_string(frame_index);
-    if (f.step != std::numeric_limits<int64_t>::min()) s += " (step " + std::to_string(f.step) + ")";
-    if (binary) s += ", byte " + std::to_string(offset());
-    else s += ", line " + std::to_string(line);
+    if (f.step != std::numeric_limits<int64_t>::min())
+      s += " (step " + std::to_string(f.step) + ")";
+    if (binary)
+      s += ", byte " + std::to_string(offset());
+    else
+      s += ", line " + std::to_string(line);
     throw InputError(s + ": " + msg);
   }
 
   // Reads the next frame into f; false at the end of the file.
-  bool next_text(Frame& f);
-  bool next_binary(Frame& f, const std::vector<std::string>& default_cols);
+  bool next_text(Frame &f);
+  bool next_binary(Frame &f, const std::vector<std::string> &default_cols);
 
  private:
   // kind of each column for the value checks: 1 coordinate (must be finite), 2 integer
   // column (int32 range), 0 other
   using ColumnKinds = std::vector<char>;
 
-  void begin_frame(Frame& f);
-  int id_column(const Frame& f) const;
-  static ColumnKinds column_kinds(const Frame& f);
-  void end_frame(Frame& f, size_t first_row_line);
-  void sort_rows(Frame& f, size_t first_row_line);
+  void begin_frame(Frame &f);
+  int id_column(const Frame &f) const;
+  static ColumnKinds column_kinds(const Frame &f);
+  void end_frame(Frame &f, size_t first_row_line);
+  void sort_rows(Frame &f, size_t first_row_line);
 
   // text: the header up to ITEM: ATOMS (returns the number of atoms), its BOX BOUNDS
   // item, the rows
-  size_t read_text_header(Frame& f, std::string_view first_line);
-  void read_text_box(Frame& f, std::string_view flags_text);
-  void read_text_rows(Frame& f, size_t n, int cid, const ColumnKinds& kind);
+  size_t read_text_header(Frame &f, std::string_view first_line);
+  void read_text_box(Frame &f, std::string_view flags_text);
+  void read_text_rows(Frame &f, size_t n, int cid, const ColumnKinds &kind);
   // binary: the header record (false at a clean end of file; natoms set), the chunks
   // of rows
-  bool read_binary_header(Frame& f, const std::vector<std::string>& default_cols,
-                          const std::string& ctx, size_t& natoms);
-  void read_binary_rows(Frame& f, size_t n, int cid, const ColumnKinds& kind,
-                        const std::string& ctx);
+  bool read_binary_header(Frame &f, const std::vector<std::string> &default_cols,
+                          const std::string &ctx, size_t &natoms);
+  void read_binary_rows(Frame &f, size_t n, int cid, const ColumnKinds &kind,
+                        const std::string &ctx);
 };
 
-}  // namespace bga
+}    // namespace bga

@@ -11,17 +11,18 @@ namespace bga {
 
 struct DumpColumn {
   std::string name;
-  const double* data = nullptr;  // value of row i at data[i * stride]
+  const double *data = nullptr;    // value of row i at data[i * stride]
   size_t stride = 1;
-  bool integer = false;          // print as an integer
-  int digits = 10;               // significant digits of non-integer values
+  bool integer = false;    // print as an integer
+  int digits = 10;         // significant digits of non-integer values
 };
 
 // Writes one frame "ITEM: TIMESTEP ... ITEM: ATOMS id <columns>" (ids first).
 // Rows are formatted in blocks by `threads` threads and written in order (the file
 // does not depend on the thread count).
 // Throws InputError (naming the path) if the file cannot be written.
-void write_text_dump(const std::string& path, int64_t step, const Box& box,
-                     const std::vector<int64_t>& ids, const std::vector<DumpColumn>& cols, int threads = 1);
+void write_text_dump(const std::string &path, int64_t step, const Box &box,
+                     const std::vector<int64_t> &ids, const std::vector<DumpColumn> &cols,
+                     int threads = 1);
 
-}  // namespace bga
+}    // namespace bga

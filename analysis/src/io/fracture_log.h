@@ -13,18 +13,18 @@ namespace bga {
 
 // One line of a bondgran/fracture file.
 struct FractureEvent {
-    int64_t step = 0;
-    double time = 0.0;
-    int64_t id1 = 0, id2 = 0;
-    int mode = 0; // 1 tensile, 2 shear
-    double x = 0, y = 0, z = 0;
-    double nx = 0, ny = 0, nz = 0;
-    double fn = 0, fs = 0, d0 = 0, energy = 0;
+  int64_t step = 0;
+  double time = 0.0;
+  int64_t id1 = 0, id2 = 0;
+  int mode = 0;    // 1 tensile, 2 shear
+  double x = 0, y = 0, z = 0;
+  double nx = 0, ny = 0, nz = 0;
+  double fn = 0, fs = 0, d0 = 0, energy = 0;
 };
 
 struct FractureReadInfo {
-    int header_blocks = 0;       // number of "# columns:" header lines seen
-    int64_t superseded = 0;      // events dropped because a later block restarted earlier
+  int header_blocks = 0;     // number of "# columns:" header lines seen
+  int64_t superseded = 0;    // events dropped because a later block restarted earlier
 };
 
 // Parse a fracture file. Comment lines (first non-blank character '#') and
@@ -37,10 +37,10 @@ struct FractureReadInfo {
 // earlier point) and counted in info->superseded.
 // The result is sorted by (step, id1, id2).
 // A line longer than max_line_bytes is an InputError naming --max-line-bytes.
-std::vector<FractureEvent> parse_fractures(std::istream& in, const std::string& name,
-                                           FractureReadInfo* info = nullptr,
+std::vector<FractureEvent> parse_fractures(std::istream &in, const std::string &name,
+                                           FractureReadInfo *info = nullptr,
                                            size_t max_line_bytes = kDefaultMaxLineBytes);
-std::vector<FractureEvent> read_fractures(const std::string& path, FractureReadInfo* info = nullptr,
+std::vector<FractureEvent> read_fractures(const std::string &path, FractureReadInfo *info = nullptr,
                                           size_t max_line_bytes = kDefaultMaxLineBytes);
 
-}  // namespace bga
+}    // namespace bga

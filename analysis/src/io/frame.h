@@ -9,10 +9,10 @@
 namespace bga {
 
 struct Box {
-  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // lo/hi of the (untilted) box, not bounding box
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};    // lo/hi of the (untilted) box, not bounding box
   double xy = 0, xz = 0, yz = 0;
   bool triclinic = false;
-  std::string bflags[3];  // e.g. "pp", "ff", "fs", "mm" (empty if the file had none)
+  std::string bflags[3];    // e.g. "pp", "ff", "fs", "mm" (empty if the file had none)
 };
 
 struct Frame {
@@ -27,7 +27,7 @@ struct Frame {
   bool binary = false;                 // from a binary dump (rows are named by index, not line)
   size_t first_row_line = 0;           // text: line of the first atom row
   std::vector<size_t> row_index;       // row in the file of each sorted row (empty: same order)
-  int col(const std::string& name) const;  // index or -1
+  int col(const std::string &name) const;    // index or -1
   double get(size_t row, int c) const { return data[row * columns.size() + c]; }
   size_t natoms() const { return id.size(); }
   // unwrapped Cartesian positions (from xu / x+image / xsu / xs+image, triclinic aware),
@@ -39,4 +39,4 @@ struct Frame {
   std::string row_where(size_t row) const;
 };
 
-}  // namespace bga
+}    // namespace bga

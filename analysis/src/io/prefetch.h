@@ -19,20 +19,22 @@ namespace bga {
 
 template <class T> class Prefetch {
  public:
-  using Reader = std::function<bool(T&)>;
+  using Reader = std::function<bool(T &)>;
   explicit Prefetch(Reader read) : read_(std::move(read)), slot_(std::make_unique<T>()) {}
-  Prefetch(const Prefetch&) = delete;
-  Prefetch& operator=(const Prefetch&) = delete;
+  Prefetch(const Prefetch &) = delete;
+  Prefetch &operator=(const Prefetch &) = delete;
   ~Prefetch() { wait(); }
 
   // Starts reading the next item into the spare slot (no read may be running).
   void start()
   {
-    T* s = slot_.get();
-    pending_ = std::async(std::launch::async, [this, s] { return read_(*s); });
+    T *s = slot_.get();
+    pending_ = std::async(std::launch::async, [this, s] {
+      return read_(*s);
+    });
   }
   // Result of the read started last: true and the item in `item`, or false at the end.
-  bool take(std::unique_ptr<T>& item)
+  bool take(std::unique_ptr<T> &item)
   {
     bool got = pending_.get();
     if (got) std::swap(item, slot_);
@@ -47,7 +49,7 @@ template <class T> class Prefetch {
  private:
   Reader read_;
   std::unique_ptr<T> slot_;
-  std::future<bool> pending_;  // (after slot_: destroyed, i.e. waited for, first)
+  std::future<bool> pending_;    // (after slot_: destroyed, i.e. waited for, first)
 };
 
-}  // namespace bga
+}    // namespace bga

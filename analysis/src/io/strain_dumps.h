@@ -15,22 +15,22 @@ namespace bga {
 // output), projected on the x-z section. (Not bga::DelaunayStrain of strain/strain.h,
 // the per-cell and per-particle result of compute_strain.)
 struct ParticleStrainXZ {
-    int64_t step = 0;        // step of the later frame (end of the increment)
-    std::vector<double> x, z, r, value; // r may be empty (no radius column)
-    std::vector<char> valid;
-    std::string where;       // "file F, frame K (step S)" (empty if not read from a file)
+  int64_t step = 0;                      // step of the later frame (end of the increment)
+  std::vector<double> x, z, r, value;    // r may be empty (no radius column)
+  std::vector<char> valid;
+  std::string where;    // "file F, frame K (step S)" (empty if not read from a file)
 };
 
 // Median particle diameter (2 x median radius), or NaN without radii.
-double median_diameter(const ParticleStrainXZ& f);
+double median_diameter(const ParticleStrainXZ &f);
 
 // Reads the per-particle strain dumps of `strain DIR`: DIR/particles.*.dump if
 // `dir_or_pattern` is a directory, else a file name or '*' pattern. Keeps x, z
 // (unwrapped positions), radius (if present; finite and >= 0), `column` (InputError
 // if absent) and valid (if present). Files are ordered by the step of their first
 // frame; steps must increase. Lines are capped at max_line_bytes.
-std::vector<ParticleStrainXZ> read_strain_dumps(const std::string& dir_or_pattern,
-                                                const std::string& column,
+std::vector<ParticleStrainXZ> read_strain_dumps(const std::string &dir_or_pattern,
+                                                const std::string &column,
                                                 size_t max_line_bytes = kDefaultMaxLineBytes);
 
-}  // namespace bga
+}    // namespace bga

@@ -8,7 +8,7 @@
 
 namespace bga {
 
-void make_output_dir(const std::string& dir)
+void make_output_dir(const std::string &dir)
 {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -16,11 +16,11 @@ void make_output_dir(const std::string& dir)
     throw InputError("cannot create output directory " + dir + (ec ? ": " + ec.message() : ""));
 }
 
-std::ofstream open_output(const std::string& path)
+std::ofstream open_output(const std::string &path)
 {
   std::ofstream o(path);
   if (!o) throw InputError("cannot write " + path);
   return o;
 }
 
-}  // namespace bga
+}    // namespace bga

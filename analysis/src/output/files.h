@@ -7,9 +7,9 @@
 namespace bga {
 
 // Creates dir (and its parents); InputError "cannot create output directory ..." on failure.
-void make_output_dir(const std::string& dir);
+void make_output_dir(const std::string &dir);
 
 // Opens path for writing (a CSV or text result); InputError "cannot write PATH" on failure.
-std::ofstream open_output(const std::string& path);
+std::ofstream open_output(const std::string &path);
 
-}  // namespace bga
+}    // namespace bga

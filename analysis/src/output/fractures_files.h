@@ -13,31 +13,32 @@
 namespace bga {
 
 // DIR/fractures_per_interval.csv: counts, cumulative count and peak number per interval.
-void write_fracture_counts(const std::string& dir, const std::vector<IntervalCount>& counts,
-                           const PeakResult& peaks);
+void write_fracture_counts(const std::string &dir, const std::vector<IntervalCount> &counts,
+                           const PeakResult &peaks);
 // DIR/peaks.csv: each peak, its extent and the threshold.
-void write_fracture_peaks(const std::string& dir, const std::vector<IntervalCount>& counts,
-                          const PeakResult& peaks);
+void write_fracture_peaks(const std::string &dir, const std::vector<IntervalCount> &counts,
+                          const PeakResult &peaks);
 // DIR/fracture_events.csv: each event with its interval index in `grid`.
-void write_fracture_events(const std::string& dir, const std::vector<FractureEvent>& ev,
-                           const IntervalGrid& grid);
+void write_fracture_events(const std::string &dir, const std::vector<FractureEvent> &ev,
+                           const IntervalGrid &grid);
 // DIR/fracture_strain_correlation.csv (one line per increment) and
 // DIR/fracture_strain_cells.csv (one line per used cell).
-void write_fracture_strain_correlation(const std::string& dir, const StrainCorrelation& corr);
+void write_fracture_strain_correlation(const std::string &dir, const StrainCorrelation &corr);
 
 // What summary.txt reports.
 struct FracturesSummary {
-  std::string file;             // the fracture file
+  std::string file;    // the fracture file
   FractureReadInfo info;
   IntervalChoice intervals;
   double peak_k = 0;
   int64_t peak_sep = 0;
-  std::string column;           // the strain measure correlated
-  size_t strain_dumps = 0;      // 0: no correlation
+  std::string column;         // the strain measure correlated
+  size_t strain_dumps = 0;    // 0: no correlation
 };
 // DIR/summary.txt.
-void write_fractures_summary(const std::string& dir, const FracturesSummary& s,
-                             const std::vector<FractureEvent>& ev, const std::vector<IntervalCount>& counts,
-                             const PeakResult& peaks, const StrainCorrelation& corr);
+void write_fractures_summary(const std::string &dir, const FracturesSummary &s,
+                             const std::vector<FractureEvent> &ev,
+                             const std::vector<IntervalCount> &counts, const PeakResult &peaks,
+                             const StrainCorrelation &corr);
 
-}  // namespace bga
+}    // namespace bga

@@ -11,11 +11,11 @@ namespace bga {
 // are disabled (--no-plots, which the front end strips from any command line and turns
 // into set_plots_enabled(false), or BGA_NO_PLOTS=1 in the environment) or when
 // /usr/bin/python3 cannot import matplotlib.
-int run_plot(const std::string& script, const std::vector<std::string>& args);
+int run_plot(const std::string &script, const std::vector<std::string> &args);
 
 void set_plots_enabled(bool on);
 bool plots_enabled();
 // Directory of the plot scripts (BGA_PLOT_DIR, overridable with BGA_PLOT_DIR env var).
 std::string plot_dir();
 
-}  // namespace bga
+}    // namespace bga

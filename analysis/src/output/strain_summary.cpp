@@ -10,30 +10,33 @@
 
 namespace bga {
 
-StrainSummaryCsv::StrainSummaryCsv(const std::string& dir) :
+StrainSummaryCsv::StrainSummaryCsv(const std::string &dir) :
     file_(std::fopen((dir + "/strain_summary.csv").c_str(), "w"))
 {
   if (!file_) throw InputError("cannot write " + dir + "/strain_summary.csv");
-  std::fprintf(file_.get(),
-               "step,ref_step,cells,valid,open,degenerate,excluded_type,particles,particles_valid,mean_evol,"
-               "mean_shear\n");
+  std::fprintf(
+      file_.get(),
+      "step,ref_step,cells,valid,open,degenerate,excluded_type,particles,particles_valid,mean_evol,"
+      "mean_shear\n");
 }
 
-void StrainSummaryCsv::add(const Frame& cur, const Frame& ref, const DelaunayStrain& s)
+void StrainSummaryCsv::add(const Frame &cur, const Frame &ref, const DelaunayStrain &s)
 {
   const ValidCellSums sum = valid_cell_sums(s);
   const double sw = sum.volume, se = sum.evol, ss = sum.shear;
   if (sw > 0 && !(std::isfinite(se / sw) && std::isfinite(ss / sw) && std::isfinite(sw)))
-    throw InputError(cur.where() + ": the mean strain of the frame (strain_summary.csv, columns "
+    throw InputError(cur.where() +
+                     ": the mean strain of the frame (strain_summary.csv, columns "
                      "mean_evol, mean_shear) is not finite (cell volumes or strains too large)");
   std::fprintf(file_.get(), "%lld,%lld,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%.10g,%.10g\n",
                static_cast<long long>(cur.step), static_cast<long long>(ref.step), s.ncells(),
-               s.count[CELL_VALID], s.count[CELL_OPEN], s.count[CELL_DEGENERATE], s.count[CELL_TYPE],
-               cur.natoms(), s.particles_valid, sw > 0 ? se / sw : 0.0, sw > 0 ? ss / sw : 0.0);
+               s.count[CELL_VALID], s.count[CELL_OPEN], s.count[CELL_DEGENERATE],
+               s.count[CELL_TYPE], cur.natoms(), s.particles_valid, sw > 0 ? se / sw : 0.0,
+               sw > 0 ? ss / sw : 0.0);
   std::fflush(file_.get());
 }
 
-void StrainCollection::add(int64_t step, const std::string& tag)
+void StrainCollection::add(int64_t step, const std::string &tag)
 {
   entries_.emplace_back(static_cast<double>(step), "strain." + tag + ".vtu");
   write_pvd(dir_ + "/strain.pvd", entries_, kStrainDefinitions);
@@ -44,4 +47,4 @@ void StrainCollection::finish()
   if (entries_.empty()) write_pvd(dir_ + "/strain.pvd", entries_, kStrainDefinitions);
 }
 
-}  // namespace bga
+}    // namespace bga

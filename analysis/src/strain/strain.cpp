@@ -4,8 +4,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
-#include <mutex>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 #include "core/big_buffer.h"
@@ -14,90 +14,112 @@ namespace bga {
 
 namespace {
 
-inline bool excluded_type(const std::vector<int>& ex, int32_t t) {
-  for (int e : ex)
-    if (e == t) return true;
-  return false;
-}
+  inline bool excluded_type(const std::vector<int> &ex, int32_t t)
+  {
+    for (int e : ex)
+      if (e == t) return true;
+    return false;
+  }
 
-// One tetrahedron. Returns flag; fills eps/gl (6 each), vol and circumradius.
-inline uint8_t cell3(const double* ref, const double* cur, const int32_t* v, double min_q, double& vol,
-                     double& rcirc, double* eps, double* gl) {
-  Eigen::Matrix3d Dm, Du;
-  const double* X0 = ref + 3 * static_cast<size_t>(v[0]);
-  const double* x0 = cur + 3 * static_cast<size_t>(v[0]);
-  for (int j = 0; j < 3; ++j) {
-    const double* X = ref + 3 * static_cast<size_t>(v[j + 1]);
-    const double* x = cur + 3 * static_cast<size_t>(v[j + 1]);
-    for (int i = 0; i < 3; ++i) {
-      Dm(i, j) = X[i] - X0[i];
-      Du(i, j) = (x[i] - X[i]) - (x0[i] - X0[i]);  // u_j - u_0
+  // One tetrahedron. Returns flag; fills eps/gl (6 each), vol and circumradius.
+  inline uint8_t cell3(const double *ref, const double *cur, const int32_t *v, double min_q,
+                       double &vol, double &rcirc, double *eps, double *gl)
+  {
+    Eigen::Matrix3d Dm, Du;
+    const double *X0 = ref + 3 * static_cast<size_t>(v[0]);
+    const double *x0 = cur + 3 * static_cast<size_t>(v[0]);
+    for (int j = 0; j < 3; ++j) {
+      const double *X = ref + 3 * static_cast<size_t>(v[j + 1]);
+      const double *x = cur + 3 * static_cast<size_t>(v[j + 1]);
+      for (int i = 0; i < 3; ++i) {
+        Dm(i, j) = X[i] - X0[i];
+        Du(i, j) = (x[i] - X[i]) - (x0[i] - X0[i]);    // u_j - u_0
+      }
     }
-  }
-  // mean squared edge length over the 6 edges
-  Eigen::Vector3d a = Dm.col(0), b = Dm.col(1), c = Dm.col(2);
-  double l2 = (a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + (b - a).squaredNorm() +
-               (c - a).squaredNorm() + (c - b).squaredNorm()) / 6.0;
-  double det = Dm.determinant();
-  vol = std::fabs(det) / 6.0;
-  // quality: 6 sqrt(2) V / l_rms^3 (1 for the regular tetrahedron)
-  double q = (l2 > 0) ? 6.0 * std::sqrt(2.0) * vol / (l2 * std::sqrt(l2)) : 0.0;
-  if (!(q >= min_q) || q == 0.0) {
-    rcirc = std::numeric_limits<double>::infinity();
-    return CELL_DEGENERATE;
-  }
-  Eigen::Vector3d oc = (a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) +
-                        c.squaredNorm() * a.cross(b)) / (2.0 * det);
-  rcirc = oc.norm();
-  Eigen::Matrix3d H = Du * Dm.inverse();
-  Eigen::Matrix3d E = 0.5 * (H + H.transpose());
-  Eigen::Matrix3d G = E + 0.5 * H.transpose() * H;
-  eps[0] = E(0, 0); eps[1] = E(1, 1); eps[2] = E(2, 2);
-  eps[3] = E(0, 1); eps[4] = E(0, 2); eps[5] = E(1, 2);
-  gl[0] = G(0, 0); gl[1] = G(1, 1); gl[2] = G(2, 2);
-  gl[3] = G(0, 1); gl[4] = G(0, 2); gl[5] = G(1, 2);
-  return CELL_VALID;
-}
-
-// One triangle in the x-z plane (components 0 and 2).
-inline uint8_t cell2(const double* ref, const double* cur, const int32_t* v, double min_q, double& area,
-                     double& rcirc, double* eps, double* gl) {
-  Eigen::Matrix2d Dm, Du;
-  const double* X0 = ref + 3 * static_cast<size_t>(v[0]);
-  const double* x0 = cur + 3 * static_cast<size_t>(v[0]);
-  for (int j = 0; j < 2; ++j) {
-    const double* X = ref + 3 * static_cast<size_t>(v[j + 1]);
-    const double* x = cur + 3 * static_cast<size_t>(v[j + 1]);
-    for (int i = 0; i < 2; ++i) {
-      int k = 2 * i;  // x -> 0, z -> 2
-      Dm(i, j) = X[k] - X0[k];
-      Du(i, j) = (x[k] - X[k]) - (x0[k] - X0[k]);
+    // mean squared edge length over the 6 edges
+    Eigen::Vector3d a = Dm.col(0), b = Dm.col(1), c = Dm.col(2);
+    double l2 = (a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + (b - a).squaredNorm() +
+                 (c - a).squaredNorm() + (c - b).squaredNorm()) /
+        6.0;
+    double det = Dm.determinant();
+    vol = std::fabs(det) / 6.0;
+    // quality: 6 sqrt(2) V / l_rms^3 (1 for the regular tetrahedron)
+    double q = (l2 > 0) ? 6.0 * std::sqrt(2.0) * vol / (l2 * std::sqrt(l2)) : 0.0;
+    if (!(q >= min_q) || q == 0.0) {
+      rcirc = std::numeric_limits<double>::infinity();
+      return CELL_DEGENERATE;
     }
+    Eigen::Vector3d oc = (a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) +
+                          c.squaredNorm() * a.cross(b)) /
+        (2.0 * det);
+    rcirc = oc.norm();
+    Eigen::Matrix3d H = Du * Dm.inverse();
+    Eigen::Matrix3d E = 0.5 * (H + H.transpose());
+    Eigen::Matrix3d G = E + 0.5 * H.transpose() * H;
+    eps[0] = E(0, 0);
+    eps[1] = E(1, 1);
+    eps[2] = E(2, 2);
+    eps[3] = E(0, 1);
+    eps[4] = E(0, 2);
+    eps[5] = E(1, 2);
+    gl[0] = G(0, 0);
+    gl[1] = G(1, 1);
+    gl[2] = G(2, 2);
+    gl[3] = G(0, 1);
+    gl[4] = G(0, 2);
+    gl[5] = G(1, 2);
+    return CELL_VALID;
   }
-  Eigen::Vector2d a = Dm.col(0), b = Dm.col(1);
-  double la = a.norm(), lb = b.norm(), lc = (b - a).norm();
-  double l2 = (la * la + lb * lb + lc * lc) / 3.0;
-  double det = Dm.determinant();
-  area = std::fabs(det) / 2.0;
-  double q = (l2 > 0) ? 4.0 * area / (std::sqrt(3.0) * l2) : 0.0;
-  if (!(q >= min_q) || q == 0.0) {
-    rcirc = std::numeric_limits<double>::infinity();
-    return CELL_DEGENERATE;
+
+  // One triangle in the x-z plane (components 0 and 2).
+  inline uint8_t cell2(const double *ref, const double *cur, const int32_t *v, double min_q,
+                       double &area, double &rcirc, double *eps, double *gl)
+  {
+    Eigen::Matrix2d Dm, Du;
+    const double *X0 = ref + 3 * static_cast<size_t>(v[0]);
+    const double *x0 = cur + 3 * static_cast<size_t>(v[0]);
+    for (int j = 0; j < 2; ++j) {
+      const double *X = ref + 3 * static_cast<size_t>(v[j + 1]);
+      const double *x = cur + 3 * static_cast<size_t>(v[j + 1]);
+      for (int i = 0; i < 2; ++i) {
+        int k = 2 * i;    // x -> 0, z -> 2
+        Dm(i, j) = X[k] - X0[k];
+        Du(i, j) = (x[k] - X[k]) - (x0[k] - X0[k]);
+      }
+    }
+    Eigen::Vector2d a = Dm.col(0), b = Dm.col(1);
+    double la = a.norm(), lb = b.norm(), lc = (b - a).norm();
+    double l2 = (la * la + lb * lb + lc * lc) / 3.0;
+    double det = Dm.determinant();
+    area = std::fabs(det) / 2.0;
+    double q = (l2 > 0) ? 4.0 * area / (std::sqrt(3.0) * l2) : 0.0;
+    if (!(q >= min_q) || q == 0.0) {
+      rcirc = std::numeric_limits<double>::infinity();
+      return CELL_DEGENERATE;
+    }
+    rcirc = la * lb * lc / (4.0 * area);
+    Eigen::Matrix2d H = Du * Dm.inverse();
+    Eigen::Matrix2d E = 0.5 * (H + H.transpose());
+    Eigen::Matrix2d G = E + 0.5 * H.transpose() * H;
+    eps[0] = E(0, 0);
+    eps[1] = 0;
+    eps[2] = E(1, 1);
+    eps[3] = 0;
+    eps[4] = E(0, 1);
+    eps[5] = 0;
+    gl[0] = G(0, 0);
+    gl[1] = 0;
+    gl[2] = G(1, 1);
+    gl[3] = 0;
+    gl[4] = G(0, 1);
+    gl[5] = 0;
+    return CELL_VALID;
   }
-  rcirc = la * lb * lc / (4.0 * area);
-  Eigen::Matrix2d H = Du * Dm.inverse();
-  Eigen::Matrix2d E = 0.5 * (H + H.transpose());
-  Eigen::Matrix2d G = E + 0.5 * H.transpose() * H;
-  eps[0] = E(0, 0); eps[1] = 0; eps[2] = E(1, 1);
-  eps[3] = 0; eps[4] = E(0, 1); eps[5] = 0;
-  gl[0] = G(0, 0); gl[1] = 0; gl[2] = G(1, 1);
-  gl[3] = 0; gl[4] = G(0, 1); gl[5] = 0;
-  return CELL_VALID;
-}
 
-}  // namespace
+}    // namespace
 
-double mean_nearest_neighbour_distance(const Tessellation& tess, const double* xyz, size_t n) {
+double mean_nearest_neighbour_distance(const Tessellation &tess, const double *xyz, size_t n)
+{
   const int nv = tess.dim + 1;
   const size_t nc = tess.ncells();
   std::vector<double> dmin(n, std::numeric_limits<double>::infinity());
@@ -111,7 +133,7 @@ double mean_nearest_neighbour_distance(const Tessellation& tess, const double* x
     return s;
   };
   for (size_t c = 0; c < nc; ++c) {
-    const int32_t* v = &tess.cells[c * nv];
+    const int32_t *v = &tess.cells[c * nv];
     for (int i = 0; i < nv; ++i)
       for (int j = i + 1; j < nv; ++j) {
         double d = d2(v[i], v[j]);
@@ -132,30 +154,35 @@ double mean_nearest_neighbour_distance(const Tessellation& tess, const double* x
 }
 
 namespace {
-// Runs f(begin, end) on nt contiguous slices of [0, n) (nt threads, the calling one
-// included); serial below `min_per_thread` items per thread.
-template <class F>
-void parallel_slices(int nt, size_t n, size_t min_per_thread, const F& f) {
-  if (nt > 1 && n / static_cast<size_t>(nt) < min_per_thread) nt = std::max<size_t>(1, n / min_per_thread);
-  if (nt <= 1) {
-    f(size_t(0), n);
-    return;
+  // Runs f(begin, end) on nt contiguous slices of [0, n) (nt threads, the calling one
+  // included); serial below `min_per_thread` items per thread.
+  template <class F> void parallel_slices(int nt, size_t n, size_t min_per_thread, const F &f)
+  {
+    if (nt > 1 && n / static_cast<size_t>(nt) < min_per_thread)
+      nt = std::max<size_t>(1, n / min_per_thread);
+    if (nt <= 1) {
+      f(size_t(0), n);
+      return;
+    }
+    std::vector<std::thread> th;
+    for (int k = 1; k < nt; ++k) th.emplace_back(f, n * k / nt, n * (k + 1) / nt);
+    f(size_t(0), n / nt);
+    for (auto &t : th) t.join();
   }
-  std::vector<std::thread> th;
-  for (int k = 1; k < nt; ++k) th.emplace_back(f, n * k / nt, n * (k + 1) / nt);
-  f(size_t(0), n / nt);
-  for (auto& t : th) t.join();
-}
-}  // namespace
+}    // namespace
 
-DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const double* cur, size_t n,
-                           const double* radius, const int32_t* type, const StrainParams& opt) {
+DelaunayStrain compute_strain(const Tessellation &tess, const double *ref, const double *cur,
+                              size_t n, const double *radius, const int32_t *type,
+                              const StrainParams &opt)
+{
   DelaunayStrain sf;
   sf.dim = tess.dim;
   sf.tess = &tess;
   const int nv = tess.dim + 1;
   const size_t nc = tess.ncells();
-  const int nt = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int nt = opt.threads > 0
+      ? opt.threads
+      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // (the huge-page hint of assign_big keeps the first touch of these arrays cheap)
   assign_big(sf.flag, nc, uint8_t(CELL_VALID));
   assign_big(sf.volume, nc, 0.0);
@@ -165,12 +192,13 @@ DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const
   // the per-particle Green-Lagrange average uses the cell tensor right after it is
   // computed, so it is stored per cell only if asked for
 
-  if (!radius && opt.alpha > 0) sf.length_scale = 0.5 * mean_nearest_neighbour_distance(tess, ref, n);
+  if (!radius && opt.alpha > 0)
+    sf.length_scale = 0.5 * mean_nearest_neighbour_distance(tess, ref, n);
   const bool use_types = type && !opt.exclude_types.empty();
 
   // One cell: flag, volume, eps and gl (gl may point to scratch).
-  auto eval_cell = [&](size_t c, double& vol, double* e, double* g) -> uint8_t {
-    const int32_t* v = &tess.cells[c * nv];
+  auto eval_cell = [&](size_t c, double &vol, double *e, double *g) -> uint8_t {
+    const int32_t *v = &tess.cells[c * nv];
     double rc = 0;
     uint8_t fl = tess.dim == 3 ? cell3(ref, cur, v, opt.min_quality, vol, rc, e, g)
                                : cell2(ref, cur, v, opt.min_quality, vol, rc, e, g);
@@ -210,7 +238,7 @@ DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const
   // cells are sorted by their smallest index iff sorted_first: true for delaunay_3d
   bool sorted_first = true;
   for (size_t c = 0; c < nc && sorted_first; ++c) {
-    const int32_t* v = &tess.cells[c * nv];
+    const int32_t *v = &tess.cells[c * nv];
     for (int k = 1; k < nv; ++k) sorted_first &= v[0] < v[k];
     if (c > 0) sorted_first &= tess.cells[(c - 1) * nv] <= v[0];
   }
@@ -225,19 +253,21 @@ DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const
         size_t a = 0, b = nc;
         while (a < b) {
           size_t m = (a + b) / 2;
-          if (tess.cells[m * nv] < x) a = m + 1;
-          else b = m;
+          if (tess.cells[m * nv] < x)
+            a = m + 1;
+          else
+            b = m;
         }
         return a;
       };
       c_lo = first_at_least(lo);
       c_hi = p1 >= n ? nc : first_at_least(hi);
     } else if (p0 > 0) {
-      c_lo = c_hi = nc;  // unsorted cells: the first slice evaluates and stores all cells
+      c_lo = c_hi = nc;    // unsorted cells: the first slice evaluates and stores all cells
     }
     const size_t c_end = sorted_first ? c_hi : nc;
     for (size_t c = 0; c < c_end; ++c) {
-      const int32_t* v = &tess.cells[c * nv];
+      const int32_t *v = &tess.cells[c * nv];
       const bool own = c >= c_lo && c < c_hi;
       if (!own) {
         bool touches = false;
@@ -245,8 +275,8 @@ DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const
         if (!touches) continue;
       }
       double vol = 0, etmp[6], gtmp[6];
-      double* e = own ? &sf.eps[6 * c] : etmp;
-      double* g = own && keep_gl ? &sf.gl[6 * c] : gtmp;
+      double *e = own ? &sf.eps[6 * c] : etmp;
+      double *g = own && keep_gl ? &sf.gl[6 * c] : gtmp;
       uint8_t fl = eval_cell(c, vol, e, g);
       if (own) {
         sf.volume[c] = vol;
@@ -258,8 +288,8 @@ DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const
         if (v[k] < lo || v[k] >= hi) continue;
         size_t p = static_cast<size_t>(v[k]);
         w[p] += vol;
-        double* pe = &sf.p_eps[6 * p];
-        double* pg = &sf.p_gl[6 * p];
+        double *pe = &sf.p_eps[6 * p];
+        double *pg = &sf.p_gl[6 * p];
         for (int j = 0; j < 6; ++j) {
           pe[j] += vol * e[j];
           pg[j] += vol * g[j];
@@ -286,13 +316,15 @@ DelaunayStrain compute_strain(const Tessellation& tess, const double* ref, const
   };
   std::atomic<size_t> valid_particles{0};
   // unsorted cells (2D) are evaluated by one thread
-  parallel_slices(sorted_first ? nt : 1, n, 50000,
-                  [&](size_t p0, size_t p1) { valid_particles += particle_range(p0, p1); });
+  parallel_slices(sorted_first ? nt : 1, n, 50000, [&](size_t p0, size_t p1) {
+    valid_particles += particle_range(p0, p1);
+  });
   sf.particles_valid = valid_particles;
   return sf;
 }
 
-ValidCellSums valid_cell_sums(const DelaunayStrain& s) {
+ValidCellSums valid_cell_sums(const DelaunayStrain &s)
+{
   ValidCellSums r;
   for (size_t c = 0; c < s.ncells(); ++c) {
     if (s.flag[c] != CELL_VALID) continue;
@@ -303,4 +335,4 @@ ValidCellSums valid_cell_sums(const DelaunayStrain& s) {
   return r;
 }
 
-}  // namespace bga
+}    // namespace bga

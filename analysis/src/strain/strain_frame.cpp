@@ -10,8 +10,9 @@
 
 namespace bga {
 
-void load_strain_frame(StrainFrame& s, bool need_types) {
-  const Frame& f = s.frame;
+void load_strain_frame(StrainFrame &s, bool need_types)
+{
+  const Frame &f = s.frame;
   s.pos = f.positions();
   double m = 0;
   for (double v : s.pos) m = std::max(m, std::fabs(v));
@@ -20,10 +21,11 @@ void load_strain_frame(StrainFrame& s, bool need_types) {
     while (std::fabs(s.pos[k]) <= kMaxCoordinate) ++k;
     char v[40];
     std::snprintf(v, sizeof v, "%g", s.pos[k]);
-    throw InputError(f.row_where(k / 3) + ": coordinate " + "xyz"[k % 3] + " = " + v + " of atom " +
-                     std::to_string(f.id[k / 3]) + " (column " + "xyz"[k % 3] +
-                     " or the columns it is computed from) is too large: |coordinates| above 1e100 would make "
-                     "the cell volumes (~ length^3) non-finite");
+    throw InputError(
+        f.row_where(k / 3) + ": coordinate " + "xyz"[k % 3] + " = " + v + " of atom " +
+        std::to_string(f.id[k / 3]) + " (column " + "xyz"[k % 3] +
+        " or the columns it is computed from) is too large: |coordinates| above 1e100 would make "
+        "the cell volumes (~ length^3) non-finite");
   }
   s.radius.clear();
   s.type.clear();
@@ -33,8 +35,8 @@ void load_strain_frame(StrainFrame& s, bool need_types) {
     for (size_t i = 0; i < f.natoms(); ++i) {
       double r = cr >= 0 ? f.get(i, cr) : 0.5 * f.get(i, cd);
       if (!std::isfinite(r) || r < 0 || r > kMaxCoordinate)
-        throw InputError(f.row_where(i) + ": bad radius of atom " + std::to_string(f.id[i]) + " in column " +
-                         (cr >= 0 ? "radius" : "diameter"));
+        throw InputError(f.row_where(i) + ": bad radius of atom " + std::to_string(f.id[i]) +
+                         " in column " + (cr >= 0 ? "radius" : "diameter"));
       s.radius[i] = r;
     }
   }
@@ -48,4 +50,4 @@ void load_strain_frame(StrainFrame& s, bool need_types) {
   if (f.natoms() > static_cast<size_t>(INT32_MAX)) throw InputError(f.where() + ": too many atoms");
 }
 
-}  // namespace bga
+}    // namespace bga

@@ -11,9 +11,9 @@ namespace bga {
 
 struct StrainFrame {
   Frame frame;
-  std::vector<double> pos;     // unwrapped positions, 3 per row
-  std::vector<double> radius;  // empty if no radius (or diameter) column
-  std::vector<int32_t> type;   // empty if no type column
+  std::vector<double> pos;       // unwrapped positions, 3 per row
+  std::vector<double> radius;    // empty if no radius (or diameter) column
+  std::vector<int32_t> type;     // empty if no type column
 };
 
 // Largest accepted |coordinate|: cell volumes (~ length^3, up to (2e100)^3 = 8e300) and
@@ -22,6 +22,6 @@ constexpr double kMaxCoordinate = 1e100;
 
 // Fills pos, radius and type of s from s.frame. InputError for a coordinate or radius
 // beyond kMaxCoordinate, a bad radius, too many atoms, or (need_types) no type column.
-void load_strain_frame(StrainFrame& s, bool need_types);
+void load_strain_frame(StrainFrame &s, bool need_types);
 
-}  // namespace bga
+}    // namespace bga

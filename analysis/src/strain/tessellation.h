@@ -8,10 +8,10 @@
 namespace bga {
 
 struct Tessellation {
-  int dim = 3;                  // 3: tetrahedra, 2: triangles
-  std::vector<int32_t> cells;   // (dim+1) point indices per finite cell
+  int dim = 3;                   // 3: tetrahedra, 2: triangles
+  std::vector<int32_t> cells;    // (dim+1) point indices per finite cell
   size_t ncells() const { return cells.size() / static_cast<size_t>(dim + 1); }
-  size_t duplicates = 0;        // points dropped because they coincide with another one
+  size_t duplicates = 0;    // points dropped because they coincide with another one
 };
 
 // 3D Delaunay of n points (3 doubles each). Cells are positively oriented and in a
@@ -24,13 +24,13 @@ struct Tessellation {
 // inputs with coincident points are tessellated serially (which duplicate keeps its
 // row would otherwise depend on the thread schedule).
 // Fewer than 4 affinely independent points give an empty tessellation.
-Tessellation delaunay_3d(const double* xyz, size_t n, int threads = 0);
+Tessellation delaunay_3d(const double *xyz, size_t n, int threads = 0);
 
 // 2D Delaunay of n points given as 3D positions projected on the x-z plane
 // (components 0 and 2 of each triplet). Triangles are counter-clockwise in (x,z).
-Tessellation delaunay_2d_xz(const double* xyz, size_t n);
+Tessellation delaunay_2d_xz(const double *xyz, size_t n);
 
 // true if delaunay_3d can use several threads (built with TBB)
 bool parallel_tessellation_available();
 
-}  // namespace bga
+}    // namespace bga
