@@ -3,7 +3,11 @@
 # (inputs/sandbox/in.sandbox, default scale quick) and analyse it with
 # bondgran-analyze. Everything goes under out/sandbox/:
 #   dump.sandbox.<step>, fractures.txt, sandbox.txt, log.lammps   (the run)
-#   strain/ fractures/ faults/                                   (PNG + VTK)
+#   strain/     strain increments: VTK (.vtu/.pvd for ParaView), particle dumps, maps
+#   fractures/  fracture counts, peaks, maps, fracture-strain correlation (CSV + PNG)
+#   faults/     faults per frame and tracked, sections, timeline, fracture density
+#   layers.png fracture_rate.png   quick-look figures (inputs/sandbox/plot_sandbox.py)
+#   report.md   the study's conclusions as numbers (analysis/plot/report.py)
 # Environment: BONDGRAN_NP (MPI ranks, default 2), BONDGRAN_SANDBOX_ARGS
 # (extra lmp arguments, e.g. "-var scale paper"), BONDGRAN_OUT (output
 # directory instead of out/sandbox).
@@ -11,6 +15,8 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+# the scripts import the bondgran package of this clone
+export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"
 LMP="$ROOT/build/lmp_bondgran"
 BGA="$ROOT/build/bondgran-analyze"
 if [ ! -x "$LMP" ]; then
@@ -37,6 +43,16 @@ if [ ! -x "$BGA" ]; then
   exit 0
 fi
 "$BGA" strain --increment --2d --out "$OUT/strain" "${DUMPS[@]}"
-"$BGA" fractures --out "$OUT/fractures" "$OUT/fractures.txt"
-"$BGA" faults --strain "$OUT/strain" --fractures "$OUT/fractures.txt" --out "$OUT/faults"
-echo "run-main.sh: done; figures and VTK files under $OUT/{strain,fractures,faults}"
+# fracture counts per quarter of the dump interval (0.52 % of shortening at both
+# scales): fine enough for the peaks; the correlation with the strain is per dump
+STEPS=($(for f in "${DUMPS[@]}"; do echo "${f##*.}"; done | sort -n))
+INTERVAL=$(( (STEPS[1] - STEPS[0]) / 4 ))
+"$BGA" fractures --wall "$OUT/sandbox.txt" --strain "$OUT/strain" --interval "$INTERVAL" \
+  --out "$OUT/fractures" "$OUT/fractures.txt"
+"$BGA" faults --strain "$OUT/strain" --wall "$OUT/sandbox.txt" --fractures "$OUT/fractures.txt" \
+  --at-shortening "${BONDGRAN_AT_SHORTENING:-10.5,21,30}" --out "$OUT/faults"
+/usr/bin/python3 "$ROOT/inputs/sandbox/plot_sandbox.py" "$OUT"
+/usr/bin/python3 "$ROOT/analysis/plot/report.py" --run "$OUT" --fractures "$OUT/fractures" \
+  --faults "$OUT/faults" --title "Sandbox ($(grep -o 'scale [a-z]*' "$OUT/log.lammps" | head -1 || echo run))" \
+  --out "$OUT/report.md"
+echo "run-main.sh: done; report $OUT/report.md, figures and VTK files under $OUT/{strain,fractures,faults}"

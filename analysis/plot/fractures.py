@@ -4,15 +4,17 @@
 
 usage: fractures.py DIR
 
-Writes into DIR:
-  fractures_per_interval.png  new fractures per interval, tensile/shear stacked,
-                              peaks and the peak threshold marked (study Fig. 12)
-  fractures_shear_share.png   shear share of the new fractures per interval (Fig. 13)
-  fractures_map_mode.png      x-z positions of the fractures, one panel per group of
-                              intervals (at most 12 panels), coloured by mode
-  fractures_map_time.png      all fractures on the x-z section coloured by step
-  fracture_strain_correlation.png  per-interval Pearson/Spearman and the pooled
-                              cell scatter (only when the correlation CSVs exist)
+Writes into DIR (time in % shortening when the run was analysed with --wall,
+else in steps):
+  fractures_per_interval.png  new fractures per interval (tensile and shear stacked),
+                              the running-median background and the peak threshold,
+                              the detected peaks (P1, P2, ...) and the study's four
+                              peaks; below, the shear share per interval
+  fractures_map.png           fracture density on the x-z section (fractures per m2 of
+                              section, 2 x 2 m bins) and the shortening at which each
+                              fracture formed
+  fracture_strain_correlation.png  rank correlation between fractures and shear-strain
+                              increment per cell, per strain increment (with --strain)
 """
 import os
 import sys
@@ -20,15 +22,22 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+STUDY_PEAKS = [(0.0, 1.0), (6.6, 8.4), (12.3, 14.7), (21.8, 23.6)]   # % shortening
 
 
 def load(path):
     if not os.path.exists(path):
         return None
     d = np.genfromtxt(path, delimiter=",", names=True, ndmin=1)
-    return d
+    return d if d.size else None
+
+
+def has(a, name):
+    return a is not None and name in a.dtype.names and np.isfinite(a[name]).any()
 
 
 def main(argv):
@@ -38,92 +47,113 @@ def main(argv):
     out = argv[0]
     iv = load(os.path.join(out, "fractures_per_interval.csv"))
     pk = load(os.path.join(out, "peaks.csv"))
-    ev = load(os.path.join(out, "fracture_events.csv"))
-    if iv is None or iv.size == 0:
-        return 0
-    mid = 0.5 * (iv["step_begin"] + iv["step_end"])
-    width = (iv["step_end"] - iv["step_begin"]) * 0.9
-
-    fig, ax = plt.subplots(figsize=(9, 4))
-    ax.bar(mid, iv["tensile"], width, label="tensile", color="tab:blue")
-    ax.bar(mid, iv["shear"], width, bottom=iv["tensile"], label="shear", color="tab:red")
-    if pk is not None and pk.size > 0:
-        ax.axhline(pk["threshold"][0], color="k", ls="--", lw=0.8, label="peak threshold")
-        pm = 0.5 * (pk["step_begin"] + pk["step_end"])
-        ax.plot(pm, pk["total"], "kv", ms=7, label="peaks")
-        for j, (x, y) in enumerate(zip(pm, pk["total"])):
-            ax.annotate(str(j + 1), (x, y), textcoords="offset points", xytext=(0, 8), ha="center")
-    ax.set_xlabel("step")
+    if iv is None:
+        sys.stderr.write("fractures.py: no fractures_per_interval.csv in %s\n" % out)
+        return 1
+    short = has(iv, "shortening_begin")
+    if short:
+        x0, x1 = 100 * iv["shortening_begin"], 100 * iv["shortening_end"]
+        xlabel = "shortening (%)"
+    else:
+        x0, x1 = iv["step_begin"].astype(float), iv["step_end"].astype(float)
+        xlabel = "step"
+    x0 = np.where(np.isfinite(x0), x0, x1 - np.nanmedian(x1 - x0))
+    w = x1 - x0
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(10, 6.2), sharex=True,
+                                  gridspec_kw={"height_ratios": [3, 1.3]},
+                                  constrained_layout=True)
+    ax.bar(x0, iv["tensile"], width=w, align="edge", color="#4a7ab0", label="tensile")
+    ax.bar(x0, iv["shear"], width=w, bottom=iv["tensile"], align="edge", color="#d0553b",
+           label="shear")
+    xm = 0.5 * (x0 + x1)
+    if has(iv, "baseline"):
+        ax.plot(xm, iv["baseline"], "k-", lw=1.2, label="background (running median)")
+    if has(iv, "threshold"):
+        ax.plot(xm, iv["threshold"], "k:", lw=1.0, label="peak threshold")
+    top = float(np.max(iv["total"])) if iv.size else 1.0
+    if pk is not None:
+        for p in pk:
+            if short:
+                a, b = 100 * p["first_shortening"], 100 * p["last_shortening"]
+            else:
+                a, b = p["first_step"], p["last_step"]
+            ax.axvspan(a, b, color="#f2b134", alpha=0.35, lw=0)
+            ax.annotate("P%d" % p["peak"], (0.5 * (a + b), top * 1.02), ha="center", va="bottom",
+                        fontsize=8)
+    if short:
+        for j, (a, b) in enumerate(STUDY_PEAKS):
+            ax.axvspan(a, b, ymin=0.93, ymax=1.0, color="0.45", lw=0,
+                       label="study's peaks" if j == 0 else None)
+    ax.set_ylim(0, top * 1.15)
     ax.set_ylabel("new fractures per interval")
-    ax.legend()
-    fig.tight_layout()
+    ax.set_title("new bond breaks; shaded: peaks above the running median (P1...); grey bars at "
+                 "the top: the study's four peaks", fontsize=9)
+    ax.legend(fontsize=8, loc="upper right")
+    ss = np.where(iv["total"] > 0, iv["shear"] / np.maximum(iv["total"], 1), np.nan)
+    ax2.plot(xm, ss, "o-", color="#d0553b", ms=2.5, lw=1)
+    overall = float(np.sum(iv["shear"]) / max(np.sum(iv["total"]), 1))
+    ax2.axhline(overall, color="k", ls="--", lw=0.8, label="whole run %.2f" % overall)
+    if pk is not None:
+        for p in pk:
+            a, b = ((100 * p["first_shortening"], 100 * p["last_shortening"]) if short
+                    else (p["first_step"], p["last_step"]))
+            ax2.axvspan(a, b, color="#f2b134", alpha=0.35, lw=0)
+    ax2.set_ylabel("shear share")
+    ax2.set_ylim(0, 1)
+    ax2.set_xlabel(xlabel)
+    ax2.legend(fontsize=8, loc="upper right")
     fig.savefig(os.path.join(out, "fractures_per_interval.png"), dpi=120)
     plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(9, 3.5))
-    ax.plot(mid, iv["shear_share"], "o-", color="tab:red")
-    if pk is not None and pk.size > 0:
-        for x in 0.5 * (pk["step_begin"] + pk["step_end"]):
-            ax.axvline(x, color="k", ls=":", lw=0.8)
-    ax.set_xlabel("step")
-    ax.set_ylabel("shear share of new fractures")
-    ax.set_ylim(0, 1)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fractures_shear_share.png"), dpi=120)
-    plt.close(fig)
-
-    if ev is not None and ev.size > 0:
-        n = len(iv)
-        npan = min(12, n)
-        groups = np.array_split(np.arange(n), npan)
-        ncol = 2 if npan > 6 else 1
-        nrow = int(np.ceil(npan / ncol))
-        xr = max(np.ptp(ev["x"]), 1e-9)
-        ratio = min(max(np.ptp(ev["z"]) / xr, 0.05), 1.0)
-        pw = 12.0 / ncol
-        fig, axs = plt.subplots(nrow, ncol, figsize=(12, nrow * (pw * ratio + 0.45) + 0.8),
-                                squeeze=False, sharex=True, sharey=True)
-        for a, g in zip(axs.flat, groups):
-            sel = (ev["interval"] >= g[0]) & (ev["interval"] <= g[-1])
-            for mode, col, lab in ((1, "tab:blue", "tensile"), (2, "tab:red", "shear")):
-                m = sel & (ev["mode"] == mode)
-                a.scatter(ev["x"][m], ev["z"][m], s=2, c=col, label=lab, lw=0)
-            a.set_title("steps %d-%d" % (iv["step_begin"][g[0]], iv["step_end"][g[-1]]), fontsize=8)
-            a.set_aspect("equal", adjustable="box")
-        for a in list(axs.flat)[npan:]:
-            a.axis("off")
-        axs.flat[0].legend(fontsize=7, markerscale=4)
-        fig.supxlabel("x")
-        fig.supylabel("z")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "fractures_map_mode.png"), dpi=120)
+    ev = load(os.path.join(out, "fracture_events.csv"))
+    if ev is not None and len(ev) > 0:
+        x, z = ev["x"], ev["z"]
+        xlo, xhi = np.min(x), np.max(x)
+        zlo, zhi = 0.0, np.max(z) + 2
+        bx = np.arange(np.floor(xlo / 2) * 2, xhi + 2, 2.0)
+        bz = np.arange(0, zhi + 2, 2.0)
+        H, _, _ = np.histogram2d(x, z, bins=[bx, bz])
+        H = H / 4.0
+        wfig = 12.0
+        ph = max(1.4, wfig * 0.85 * (zhi - zlo) / (xhi - xlo))
+        fig, axs = plt.subplots(2, 1, figsize=(wfig, 2 * ph + 1.6), sharex=True,
+                                constrained_layout=True)
+        Hm = np.ma.masked_where(H <= 0, H)
+        im = axs[0].pcolormesh(bx, bz, Hm.T, cmap="viridis",
+                               norm=mcolors.LogNorm(vmin=max(Hm.min(), 0.25), vmax=Hm.max()))
+        cb = fig.colorbar(im, ax=axs[0])
+        cb.set_label("fractures per m$^2$\nof section (whole run)")
+        axs[0].set_title("fracture density (2 x 2 m bins)", fontsize=9)
+        tcol = 100 * ev["shortening"] if has(ev, "shortening") else ev["step"]
+        order = np.argsort(tcol)
+        sc = axs[1].scatter(x[order], z[order], c=tcol[order], s=1.5, cmap="plasma", lw=0)
+        cb = fig.colorbar(sc, ax=axs[1])
+        cb.set_label("shortening at break (%)" if has(ev, "shortening") else "step of break")
+        axs[1].set_title("where and when the bonds broke (positions at the break)", fontsize=9)
+        for a in axs:
+            a.set_aspect("equal")
+            a.set_ylim(zlo, zhi)
+            a.set_ylabel("height z (m)")
+        axs[1].set_xlabel("distance along the box x (m); no vertical exaggeration")
+        fig.savefig(os.path.join(out, "fractures_map.png"), dpi=120)
         plt.close(fig)
 
-        fig, ax = plt.subplots(figsize=(10, 2.8))
-        sc = ax.scatter(ev["x"], ev["z"], s=2, c=ev["step"], cmap="viridis", lw=0)
-        fig.colorbar(sc, ax=ax, label="step")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.set_xlabel("x")
-        ax.set_ylabel("z")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "fractures_map_time.png"), dpi=120)
-        plt.close(fig)
-
-    corr = load(os.path.join(out, "fracture_strain_correlation.csv"))
-    cells = load(os.path.join(out, "fracture_strain_cells.csv"))
-    if corr is not None and corr.size > 0:
-        fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 3.8))
-        a1.plot(corr["step_end"], corr["pearson"], "o-", label="Pearson")
-        a1.plot(corr["step_end"], corr["spearman"], "s-", label="Spearman")
-        a1.axhline(0, color="k", lw=0.5)
-        a1.set_xlabel("step (end of increment)")
-        a1.set_ylabel("correlation: fractures per cell vs strain")
-        a1.legend()
-        if cells is not None and cells.size > 0:
-            a2.scatter(cells["mean_strain"], cells["count"], s=3, alpha=0.5, lw=0)
-            a2.set_xlabel("mean strain increment of the cell")
-            a2.set_ylabel("new fractures in the cell")
-        fig.tight_layout()
+    cor = load(os.path.join(out, "fracture_strain_correlation.csv"))
+    if cor is not None and len(cor) > 0:
+        fig, ax = plt.subplots(figsize=(8, 3.6), constrained_layout=True)
+        if short and has(cor, "shortening_end"):
+            xc, lab = 100 * cor["shortening_end"], "shortening at the end of the increment (%)"
+        else:
+            xc, lab = cor["step_end"], "step at the end of the increment"
+        ax.plot(xc, cor["spearman"], "o-", ms=3, label="Spearman (rank)")
+        ax.plot(xc, cor["pearson"], "s--", ms=3, label="Pearson")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_ylim(-1, 1)
+        ax.set_xlabel(lab)
+        ax.set_ylabel("correlation per cell")
+        ax.set_title("fractures against shear-strain increment per cell of the x-z grid",
+                     fontsize=9)
+        ax.legend(fontsize=8)
         fig.savefig(os.path.join(out, "fracture_strain_correlation.png"), dpi=120)
         plt.close(fig)
     return 0
