@@ -33,6 +33,7 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
   endfunction()
   bondgran_python_tests(python python 600)   # the bondgran package itself
   bondgran_python_tests(lammps lammps 900)
+  bondgran_python_tests(analysis analysis 900)   # bondgran-analyze end to end (python/bondgran/synthetic)
   # same-state comparison with YADE JCFpm (bench/yade/triaxial): 77 = yade not installed
   set_tests_properties(lammps_yade_triaxial PROPERTIES SKIP_RETURN_CODE 77)
 endif()
