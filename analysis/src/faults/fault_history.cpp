@@ -53,7 +53,7 @@ FaultHistory fault_history(const std::vector<ParticleStrainXZ> &fields,
   if (ev.empty()) return H;
 
   // the fractures of each increment (begin, end] against that frame's bands
-  H.density = DensityProfile(0.5 * H.cell, H.dist_max);
+  H.density = DensityProfile(H.cell, H.dist_max);
   H.fractures.resize(nf);
   auto by_step = [](const FractureEvent &e, int64_t s) { return e.step <= s; };
   for (size_t k = 0; k < nf; ++k) {

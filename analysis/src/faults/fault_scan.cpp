@@ -429,6 +429,7 @@ BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
       s += wgt[i] * f.value[i];
     }
     b.activity = total > 0 ? s / total : 0.0;
+    if (!(b.activity > 0)) continue;    // the refined trace holds no strain: no band
     // 5. offset of the layer interfaces across the trace (hanging wall minus
     // footwall, along the trace), measured in strips beside the band
     if (!type.empty() && layers.size() > 1) {
@@ -510,6 +511,7 @@ void track_bands(std::vector<FaultTrack>& tracks, BandFrame& fr, int frame, cons
       t.polarity = B.polarity;
       t.birth_frame = frame;
       t.birth_step = fr.step;
+      t.peak_frame = frame;
       tracks.push_back(t);
       B.track = t.id;
     }
