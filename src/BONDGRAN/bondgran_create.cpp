@@ -96,19 +96,18 @@ void BondgranCreate::command(int narg, char **arg)
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
       double *h = &allhist[H_SIZE * jj];
-      if (h[H_FLAG] == FLAG_BONDED || h[H_FLAG] == FLAG_BROKEN) continue;
+      if (!can_create_bond(h)) continue;
       if (!pair->type_pair_can_bond(type[i], type[j])) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double rlim = gamma * (radius[i] + radius[j]);
+      const double branch[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dot3(branch, branch);
+      const double radsum = radius[i] + radius[j];
+      const double rlim = gamma * radsum;
       if (rsq >= rlim * rlim) continue;
-      const double d = std::sqrt(rsq);
-      const double branch[3] = {dx, dy, dz};
-      make_bond(h, branch, d);
+      const BondReach reach =
+          create_bond(pair->params(i, j), h, branch, std::sqrt(rsq), radsum);
       touch[jj] = 1;
-      const PairParams p = pair->params(i, j);
-      pair->note_bond_range(type[i], type[j], bond_reach(p, d, radius[i] + radius[j]));
-      if (max_bond_distance(p, d) > bond_reach(p, d, radius[i] + radius[j])) nlong++;
+      pair->note_bond_range(type[i], type[j], reach.listed);
+      if (reach.capped()) nlong++;
       if (newton_pair || j < nlocal || tag[i] < tag[j]) ncreated++;
     }
   }

@@ -102,7 +102,7 @@ bool event_less(const BondgranEvent &a, const BondgranEvent &b)
 /* ---------------------------------------------------------------------- */
 
 FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), nsync(0), fp(nullptr), append_flag(0), header_flag(1),
+    Fix(lmp, narg, arg), pair(nullptr), sync_every(0), fp(nullptr), append_flag(0), header_flag(1),
     ntotal(0), ntensile(0), nshear(0), ninterval(0), ninterval_shear(0), naccum(0),
     naccum_shear(0), last_sync_step(-1), run_start_total(0), intact_step(-1), intact_cached(0),
     time_offset(0.0), restart_time(0.0), offset_pending(0), array(nullptr)
@@ -112,8 +112,8 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
                "Illegal fix bondgran/fracture command: fix ID group-ID bondgran/fracture N file "
                "[append yes|no] [header yes|no]");
 
-  nsync = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nsync <= 0)
+  sync_every = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (sync_every <= 0)
     error->all(FLERR, "Illegal fix bondgran/fracture command: N must be > 0 (got {})", arg[3]);
   filename = arg[4];
 
@@ -160,7 +160,7 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   peratom_flag = 1;
   size_peratom_cols = NCOLS;
-  peratom_freq = nsync;
+  peratom_freq = sync_every;
   maxexchange = NCOLS;
 
   // per-atom storage, migrating with the atoms and stored in restart files
@@ -207,7 +207,7 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "fix bondgran/fracture {}: bond ruptures of group {} to {} every {} steps{}\n",
-                   id, group->names[igroup], filename, nsync, append_flag ? " (append)" : "");
+                   id, group->names[igroup], filename, sync_every, append_flag ? " (append)" : "");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -289,7 +289,7 @@ void FixBondgranFracture::min_setup(int vflag)
 void FixBondgranFracture::end_of_step()
 {
   if (!pair->events.empty()) collect();
-  if (update->ntimestep % nsync == 0) sync(true);
+  if (update->ntimestep % sync_every == 0) sync(true);
 }
 
 // minimisation has no end_of_step: take the events after each force evaluation
@@ -369,8 +369,8 @@ void FixBondgranFracture::sync(bool interval_end)
 
     bigint nt = 0, ns = 0;
     for (const BondgranEvent &e : gathered) {
-      const int col = (e.mode == 2) ? COL_SHEAR : COL_TENSILE;
-      if (e.mode == 2)
+      const int col = (e.mode == BondGran::Break::SHEAR) ? COL_SHEAR : COL_TENSILE;
+      if (e.mode == BondGran::Break::SHEAR)
         ns++;
       else
         nt++;
@@ -415,7 +415,7 @@ void FixBondgranFracture::write_block(const BondgranEvent *ev, size_t n)
     fmt::format_to(out,
                    "{} {:.12g} {} {} {} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} "
                    "{:.12g} {:.12g} {:.12g}\n",
-                   e.step, e.time, e.id1, e.id2, e.mode, e.x[0], e.x[1], e.x[2], e.n[0], e.n[1],
+                   e.step, e.time, e.id1, e.id2, static_cast<int>(e.mode), e.x[0], e.x[1], e.x[2], e.n[0], e.n[1],
                    e.n[2], e.fn, e.fs, e.d0, e.energy);
   }
   if (fwrite(block.data(), 1, block.size(), fp) != block.size() || fflush(fp) != 0)
@@ -452,7 +452,7 @@ double FixBondgranFracture::compute_vector(int n)
 {
   if (n <= 2) {
     bigint loc[3] = {(bigint) pending.size(), 0, 0}, all[3];
-    for (const BondgranEvent &e : pending) loc[(e.mode == 2) ? 2 : 1]++;
+    for (const BondgranEvent &e : pending) loc[(e.mode == BondGran::Break::SHEAR) ? 2 : 1]++;
     MPI_Allreduce(loc, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
     if (n == 0) return (double) (ntotal + all[0]);
     if (n == 1) return (double) (ntensile + all[1]);
@@ -481,7 +481,7 @@ void FixBondgranFracture::write_restart(FILE *fpr)
     double list[NRESTART] = {RESTART_VERSION,       (double) ntotal,       (double) ntensile,
                              (double) nshear,       (double) ninterval,    (double) ninterval_shear,
                              (double) naccum,       (double) naccum_shear, (double) last_sync_step,
-                             (double) nsync,        elapsed_time(time_offset)};
+                             (double) sync_every,        elapsed_time(time_offset)};
     int size = NRESTART * sizeof(double);
     fwrite(&size, sizeof(int), 1, fpr);
     fwrite(list, sizeof(double), NRESTART, fpr);
@@ -508,7 +508,7 @@ void FixBondgranFracture::restart(char *buf)
 
 double FixBondgranFracture::elapsed_time(double offset) const
 {
-  return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt + offset;
+  return step_time(update) + offset;
 }
 
 /* ----------------------------------------------------------------------

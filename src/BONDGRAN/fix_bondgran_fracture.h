@@ -50,7 +50,7 @@ class FixBondgranFracture : public Fix {
 
  private:
   PairBondgran *pair;
-  int nsync;                  // N: write/gather interval in steps
+  int sync_every;             // N: write/gather interval in steps
   std::string filename;
   FILE *fp;                   // event file (rank 0 only)
   int append_flag, header_flag;

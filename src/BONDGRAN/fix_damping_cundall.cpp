@@ -86,14 +86,14 @@ inline bool same_vector(const double *a, const double *b)
   return d <= SAME_FORCE * SAME_FORCE * scale;
 }
 
-// factor applied to a component: 1 - g sign(a*b), sign(0) = 0
-inline double cundall_factor(double g, double a, double b)
+// factor applied to a component: 1 - gamma sign(a*b), sign(0) = 0
+inline double cundall_factor(double gamma, double a, double b)
 {
-  // 1 - g sign(a b), without branches (the signs are random: a branch would be
+  // 1 - gamma sign(a b), without branches (the signs are random: a branch would be
   // mispredicted half the time); sign(0) = sign(NaN) = 0 leaves the value as it is
   const double p = a * b;
   const double sgn = static_cast<double>((p > 0.0) - (p < 0.0));
-  return 1.0 - g * sgn;
+  return 1.0 - gamma * sgn;
 }
 
 }    // namespace
@@ -119,17 +119,17 @@ FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
                atom->atom_style);
 
   const char *names[2] = {"gamma_l", "gamma_a"};
-  double g[2];
+  double gamma[2];
   for (int k = 0; k < 2; k++) {
-    if (!parse_real(arg[3 + k], g[k]))
+    if (!parse_real(arg[3 + k], gamma[k]))
       error->all(FLERR, "Fix damping/cundall: {} must be a number (got '{}')", names[k],
                  arg[3 + k]);
-    if (g[k] < 0.0 || g[k] >= 1.0)
+    if (gamma[k] < 0.0 || gamma[k] >= 1.0)
       error->all(FLERR, "Fix damping/cundall: {} must be in [0, 1) (got {})", names[k],
                  arg[3 + k]);
   }
-  gamma_lin = g[0];
-  gamma_ang = g[1];
+  gamma_lin = gamma[0];
+  gamma_ang = gamma[1];
   const double gmax = MAX(gamma_lin, gamma_ang);
 
   type_scale.assign(atom->ntypes + 1, 1.0);

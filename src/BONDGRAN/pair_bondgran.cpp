@@ -13,7 +13,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -35,16 +34,12 @@ using namespace BondGran;
 static constexpr double DEG2RAD = BondGran::PI / 180.0;
 // critical-step estimate (doc/pair_bondgran.rst, "Time step"): the smaller of
 // the normal mode sqrt(m_eff/kn) and the shear-rotation mode sqrt(m_t/ks) of
-// every bonded or touching pair, with 1/m_t = 1/ma + ra^2/Ia + 1/mb + rb^2/Ib
-// (I = 2/5 m R^2, ra, rb the lever arms of the contact point). Warn when the
-// time step exceeds DT_SAFE_FRACTION of it: measured stability limit of a
-// bonded block 1.0-1.2 of the estimate for ks/kn from 0.1 to 1 (bench/stability
-// and doc/pair_bondgran.rst), so 0.6 keeps a factor of about 2 to it, and the
-// decks (0.5 and 0.3 of the normal-mode estimate, ks/kn = 1/3: 0.54 and 0.32 of
-// this one) stay below it
+// every bonded or touching pair (normal_mode_dt2(), shear_mode_dt2() of the
+// law). Warn when the time step exceeds DT_SAFE_FRACTION of it: a bonded block
+// becomes unstable near the estimate itself (measured by bench/stability, see
+// bench/results/ and doc/pair_bondgran.rst), so this keeps a margin of about 2
+// below that limit, with the decks' time steps under it
 static constexpr double DT_SAFE_FRACTION = 0.6;
-// moment of inertia of a solid sphere, in units of m R^2 (fix nve/sphere)
-static constexpr double INERTIA_SPHERE = 0.4;
 // ks/kn accepted by pair_coeff: beyond 1 the shear springs are stiffer than
 // the normal ones and the packing's Poisson ratio (1 - a)/(4 + a) is negative
 static constexpr double RATIO_MAX = 1.0;
@@ -68,11 +63,10 @@ PairBondgran::PairBondgran(LAMMPS *lmp) : Pair(lmp)
   fix_history = nullptr;
   record_events = 0;
   allocated_types = 0;
-  side = nullptr;
+  material = nullptr;
   bondcut = nullptr;
   maxrad = onerad = nullptr;
   create_gamma = 0.0;
-  dt = 0.0;
   dt_report_pending = 0;
   dtcrit_local = 0.0;
   nbond_last = -1;
@@ -81,8 +75,8 @@ PairBondgran::PairBondgran(LAMMPS *lmp) : Pair(lmp)
   nmax_atom = 0;
 
   // placeholder keeps the history fix at this position in the fix list
-  fix_dummy = dynamic_cast<FixDummy *>(
-      modify->add_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
+  // (replaced by it in init_style)
+  modify->add_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me) + " all DUMMY");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -99,8 +93,8 @@ PairBondgran::~PairBondgran()
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(bondcut);
-    for (int i = 0; i <= allocated_types; i++) delete[] side[i];
-    delete[] side;
+    for (int i = 0; i <= allocated_types; i++) delete[] material[i];
+    delete[] material;
     delete[] maxrad;
     delete[] onerad;
   }
@@ -117,14 +111,14 @@ void PairBondgran::allocate()
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(bondcut, n + 1, n + 1, "pair:bondcut");
-  side = new Material *[n + 1];
-  for (int i = 0; i <= n; i++) side[i] = new Material[n + 1];
+  material = new Material *[n + 1];
+  for (int i = 0; i <= n; i++) material[i] = new Material[n + 1];
   for (int i = 0; i <= n; i++)
     for (int j = 0; j <= n; j++) {
       setflag[i][j] = 0;
       bondcut[i][j] = 0.0;
     }
-  mix.assign((size_t) (n + 1) * (n + 1), PairMix());
+  constants.assign((size_t) (n + 1) * (n + 1), PairConstants());
   maxrad = new double[n + 1];
   onerad = new double[n + 1];
   for (int i = 0; i <= n; i++) maxrad[i] = onerad[i] = 0.0;
@@ -215,7 +209,7 @@ void PairBondgran::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      side[i][j] = side[j][i] = m;
+      material[i][j] = material[j][i] = m;
       setflag[i][j] = 1;
       count++;
     }
@@ -252,14 +246,11 @@ void PairBondgran::init_style()
   neighbor->requests[irequest]->history = 1;
 #endif
 
-  dt = update->dt;
-
   if (fix_history == nullptr) {
     auto cmd = fmt::format("NEIGH_HISTORY_BG{} all NEIGH_HISTORY/BONDGRAN {}", instance_me, (int) H_SIZE);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
-    fix_dummy = nullptr;
   }
 #if LAMMPS_VERSION_NUMBER >= 20220915
   fix_history = dynamic_cast<FixNeighHistory *>(
@@ -323,12 +314,12 @@ double PairBondgran::init_one(int i, int j)
     if (setflag[i][i] == 0 || setflag[j][j] == 0)
       error->all(FLERR, "All pair coeffs are not set (pair_style bondgran, types {} {})", i, j);
     // mixing: each side keeps its own material; kn, ks are combined per pair
-    side[i][j] = side[i][i];
-    side[j][i] = side[j][j];
+    material[i][j] = material[i][i];
+    material[j][i] = material[j][j];
   }
   const int nt = allocated_types + 1;
-  mix[(size_t) i * nt + j] = mix_materials(side[i][j], side[j][i]);
-  mix[(size_t) j * nt + i] = mix_materials(side[j][i], side[i][j]);
+  constants[(size_t) i * nt + j] = pair_constants(material[i][j], material[j][i]);
+  constants[(size_t) j * nt + i] = pair_constants(material[j][i], material[i][j]);
   double cut = maxrad[i] + maxrad[j];
   cut = MAX(cut, bondcut[i][j]);
   cut = MAX(cut, bondcut[j][i]);
@@ -341,17 +332,16 @@ double PairBondgran::init_one(int i, int j)
 
 BondGran::PairParams PairBondgran::params(int i, int j) const
 {
-  // the pair loop's own table (filled in init_one), so that single(), the
-  // bond creation and the lost-bond check use the loop's parameters to the bit
-  const int nt = allocated_types + 1;
+  // the pair loop's own table (filled in init_one), so that the bond creation
+  // and the lost-bond check use the loop's constants (kn here with 1/(Ra + Rb)
+  // itself, the loop's from 1/(r^2 (Ra + Rb)): the same to rounding)
   const double Ra = atom->radius[i], Rb = atom->radius[j];
-  return make_params(mix[(size_t) atom->type[i] * nt + atom->type[j]], Ra, Rb, 1.0 / (Ra + Rb));
+  return make_params(type_pair(atom->type[i], atom->type[j]), Ra, Rb, 1.0 / (Ra + Rb));
 }
 
 bool PairBondgran::type_pair_can_bond(int itype, int jtype) const
 {
-  const Material &a = side[itype][jtype], &b = side[jtype][itype];
-  return MIN(a.tensile, b.tensile) > 0.0 || MIN(a.cohesion, b.cohesion) > 0.0;
+  return type_pair(itype, jtype).can_bond;
 }
 
 void PairBondgran::note_bond_range(int itype, int jtype, double dmax)
@@ -422,8 +412,11 @@ void PairBondgran::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the pair loop; UPDATE: advance the history (not in setup passes), EVFLAG:
-   energy/virial tallies requested, NEWTON_PAIR: newton on for pairs
+   the pair loop: for each pair, gather its positions, radii, spins and history,
+   let the law evaluate it (evaluate_pair: geometry, kinematics, forces and the
+   history update), and tally forces, torques and energy/virial.
+   UPDATE: advance the history (not in setup passes), EVFLAG: energy/virial
+   tallies requested, NEWTON_PAIR: newton on for pairs
 
    Neighbour flags (firstflag, "touch") of the history fix: 0 = no history
    (never bonded, shear force zero), 1 = history to keep, TOUCH_APART = a broken
@@ -443,22 +436,61 @@ static constexpr int PREFETCH_AHEAD = 4;
 #define BONDGRAN_LAMBDA_INLINE
 #endif
 
-template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
-void PairBondgran::eval(int eflag)
+// A pair at or beyond touching (rsq >= radsum^2) that is not known to be an
+// intact bond: true when there is nothing to evaluate. Pairs without history
+// cost one flag test; a contact that has just separated has its shear history
+// cleared; a broken bond beyond its reference distance is cleared the same way
+// and kept as broken. An intact bond beyond contact (in the rest of the list)
+// and a broken bond made at a gap that is still closer than its reference are
+// left to the law.
+template <int UPDATE>
+static BONDGRAN_INLINE bool nothing_to_evaluate(int &touch, double *h, double rsq, double radsum)
+{
+  if (touch == 0 || touch == TOUCH_APART) return true;
+  const double flag = h[H_FLAG];
+  if (flag == FLAG_NONE) {
+    touch = 0;
+    separate(h, radsum, radsum);
+    return true;
+  }
+  if (flag != FLAG_BONDED && !(rsq < h[H_D0] * h[H_D0])) {
+    if (UPDATE) {
+      separate(h, radsum, radsum);
+      touch = TOUCH_APART;
+    }
+    return true;
+  }
+  return false;
+}
+
+/* ----------------------------------------------------------------------
+   a rupture found by the pair loop: counted once over all ranks (with newton
+   off a pair with a ghost partner is evaluated on both ranks) and recorded for
+   fix bondgran/fracture (inlined: the loop's result then stays in registers)
+------------------------------------------------------------------------- */
+
+BONDGRAN_INLINE void PairBondgran::record_rupture(int i, int j, const ContactGeometry &g, const Result &res,
+                                  bool newton_pair)
+{
+  const tagint *tag = atom->tag;
+  if (!(newton_pair || j < atom->nlocal || tag[i] < tag[j])) return;
+  nbreak_local++;
+  if (record_events > 0)
+    events.push_back(make_event(update, tag[i], atom->mask[i], tag[j], atom->mask[j], atom->x[i],
+                                g.ra, g.n, res));
+}
+
+template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int eflag)
 {
   double **x = atom->x;
   double **f = atom->f;
   double **omega = atom->omega;
   double **torque = atom->torque;
-  double *radius = atom->radius;
-  int *type = atom->type;
-  int *mask = atom->mask;
-  tagint *tag = atom->tag;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const double dtstep = update->dt;
-  const bool want_events = UPDATE && record_events > 0;
+  const double dt = update->dt;
   const int nt = allocated_types + 1;
-  const PairMix *mixtab = mix.data();
 
   const int inum = list->inum;
   if (inum == 0) return;
@@ -472,8 +504,8 @@ void PairBondgran::eval(int eflag)
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
   // the bond sections are those of the current list only
-  const bool bond_section_ok = (bond_section_build == neighbor->lastcall) &&
-      ((int) bond_section.size() >= atom->nlocal);
+  const bool bond_section_ok =
+      (bond_section_build == neighbor->lastcall) && ((int) bond_section.size() >= atom->nlocal);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -482,18 +514,17 @@ void PairBondgran::eval(int eflag)
     // forces and torques on i, summed here and added once after its pairs
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
     const double radi = radius[i];
-    const int itype = type[i];
-    const PairMix *mixi = mixtab + (size_t) itype * nt;
+    const PairConstants *constants_i = constants.data() + (size_t) type[i] * nt;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *touch = firsttouch[i];
     double *allhist = firsthist[i];
 
     // the list holds the intact bonds of the last rebuild first (prune_list):
-    // [0, nb) bond section, [nb, jnum) everything else
+    // [0, nbond_first) bond section, [nbond_first, jnum) everything else
     // (every entry is handled correctly in either section: the section only
     // lets intact bonds skip the distance test, so a stale count is harmless)
-    const int nb = bond_section_ok ? MIN(bond_section[i], jnum) : 0;
+    const int nbond_first = bond_section_ok ? MIN(bond_section[i], jnum) : 0;
     auto one_pair = [&](const int jj, auto section) BONDGRAN_LAMBDA_INLINE {
       const int j = jlist[jj] & NEIGHMASK;
 #if defined(__GNUC__)
@@ -501,138 +532,38 @@ void PairBondgran::eval(int eflag)
       if (jj + PREFETCH_AHEAD < jnum)
         __builtin_prefetch(xx + 3 * (jlist[jj + PREFETCH_AHEAD] & NEIGHMASK));
 #endif
-
-      const double delx = xi - xx[3 * j + 0];
-      const double dely = yi - xx[3 * j + 1];
-      const double delz = zi - xx[3 * j + 2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radj = radius[j];
-      const double radsum = radi + radj;
+      // gather
+      PairInput in;
+      in.d[0] = xi - xx[3 * j + 0];
+      in.d[1] = yi - xx[3 * j + 1];
+      in.d[2] = zi - xx[3 * j + 2];
+      in.rsq = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
+      in.Ra = radi;
+      in.Rb = radius[j];
+      in.wa = wi;
+      in.wb = ww + 3 * j;
+      const double radsum = in.Ra + in.Rb;
       double *h = &allhist[H_SIZE * jj];
 
       // in the bond section an intact bond is evaluated whatever its distance:
       // no distance branch (which is unpredictable for bonds near contact)
       const bool intact_bond = decltype(section)::value && h[H_FLAG] == FLAG_BONDED;
-      if (!intact_bond && rsq >= radsum * radsum) {
-        // apart: nothing to do for pairs without history or with cleared shear
-        const int t = touch[jj];
-        if (t == 0 || t == TOUCH_APART) return;
-        const double flag = h[H_FLAG];
-        if (flag == FLAG_NONE) {
-          // a contact that just separated: its shear history is cleared
-          touch[jj] = 0;
-          separate(h, radsum, radsum);
-          return;
-        }
-        if (flag != FLAG_BONDED) {
-          // a broken bond made at a gap still pushes while closer than its
-          // reference (evaluated below); beyond it, apart: shear cleared, the
-          // reference back to touching, history kept (flag BROKEN)
-          if (!(rsq < h[H_D0] * h[H_D0])) {
-            if (UPDATE) {
-              separate(h, radsum, radsum);
-              touch[jj] = TOUCH_APART;
-            }
-            return;
-          }
-        }
-        // an intact bond beyond contact: evaluated below
-      }
+      if (!intact_bond && in.rsq >= radsum * radsum &&
+          nothing_to_evaluate<UPDATE>(touch[jj], h, in.rsq, radsum))
+        return;
       // NaN positions (every comparison false) and coincident atoms (r = 0) come
       // here too; they give a non-finite force, caught after the loop
 
-      const int jtype = type[j];
-      // one division, 1/(r^2 (Ra+Rb)), for 1/r, 1/(Ra+Rb) and the lever arms
-      // r R/(Ra+Rb); it does not wait for the sqrt, so the two overlap
-      const double q2 = 1.0 / (rsq * radsum);
-      const double r = std::sqrt(rsq);
-      const double inv_radsum = rsq * q2;
-      const double rinv = r * radsum * q2;
-      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
-
-      // contact point splits the centre line in the ratio of the radii
-      const double ra = r * radi * inv_radsum;
-      const double rb = r * radj * inv_radsum;
-
-      // tangential displacement of i w.r.t. j at the contact point since the
-      // pair's last evaluation (the change of its branch vector, and the spins)
-      const double d[3] = {delx, dely, delz};
-      double dus[3], twist = 0.0;
-      if (UPDATE) {
-        shear_kinematics(d, &h[H_DPREV], n, ra, wi, rb, ww + 3 * j, dtstep, dus, twist);
-        store_branch(h, d);
-      } else {
-        dus[0] = dus[1] = dus[2] = 0.0;
-        // a setup pass does not advance the history, but a pair seen for the
-        // first time gets its branch vector (a zero first increment, as in a run)
-        if (h[H_DPREV] == 0.0 && h[H_DPREV + 1] == 0.0 && h[H_DPREV + 2] == 0.0)
-          store_branch(h, d);
-      }
-
-      double fn, fs[3], kn, ks;
-      if (h[H_FLAG] == FLAG_BONDED) {
-        const PairMix &m = mixi[jtype];
-        stiffness(m, radi, radj, inv_radsum, kn, ks);
-        const double rmin = (radi < radj) ? radi : radj;
-        const double r2 = rmin * rmin;
-        if (!bond_elastic(kn, ks, m.pi_t * r2, m.pi_c * r2, m.tan_phib, h, r, n, dus, twist,
-                          UPDATE, fn, fs)) {
-          // the rest (tension beyond the elastic range, damage, rupture): the full law
-          const PairParams p = make_params(m, radi, radj, inv_radsum);
-          const double d0 = h[H_D0];
-          const Result res = bond_law(p, h, r, radsum, n, dus, twist, UPDATE);
-          fn = res.fn;
-          fs[0] = res.fs[0];
-          fs[1] = res.fs[1];
-          fs[2] = res.fs[2];
-          if (UPDATE && res.broke != Break::NONE) {
-            if (NEWTON_PAIR || j < nlocal || tag[i] < tag[j]) {
-              nbreak_local++;
-              if (want_events) {
-                BondgranEvent e;
-                e.step = update->ntimestep;
-                e.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-                const bool iforward = tag[i] < tag[j];
-                e.id1 = iforward ? tag[i] : tag[j];
-                e.id2 = iforward ? tag[j] : tag[i];
-                e.mask1 = iforward ? mask[i] : mask[j];
-                e.mask2 = iforward ? mask[j] : mask[i];
-                e.mode = static_cast<int>(res.broke);
-                const double sgn = iforward ? 1.0 : -1.0;
-                for (int k = 0; k < 3; k++) e.n[k] = sgn * n[k];
-                e.x[0] = xi - ra * n[0];
-                e.x[1] = yi - ra * n[1];
-                e.x[2] = zi - ra * n[2];
-                e.fn = res.fn_pre;
-                e.fs = res.fs_pre;
-                e.d0 = d0;
-                e.energy = res.energy_released;
-                events.push_back(e);
-              }
-            }
-          }
-        }
-      } else {
-        // unbonded (never bonded or broken) closer than its reference: frictional
-        // contact (a broken bond closer than its reference distance, a never-bonded
-        // pair touching); a broken pair that has just reached its reference
-        // separates
-        const PairParams p = make_contact_params(mixi[jtype], radi, radj, inv_radsum);
-        kn = p.kn;
-        ks = p.ks;
-        const double dref = unbonded_reference(h, radsum);
-        if (r < dref) {
-          fn = contact(p, h, r, dref, n, dus, twist, UPDATE, fs);
-        } else {
-          if (UPDATE) separate(h, r, radsum);
-          fn = fs[0] = fs[1] = fs[2] = 0.0;
-        }
-      }
+      // the law: where the pair is and how it moved, then its forces
+      const ContactGeometry g = contact_geometry(in, dt, h, UPDATE);
+      const PairResult res = evaluate_pair(constants_i[type[j]], g, h, UPDATE);
+      if (UPDATE && res.broke != Break::NONE) record_rupture(i, j, g, res, NEWTON_PAIR);
       // intact bonds and contacts carry a history worth keeping
       touch[jj] = 1;
 
+      // tally
+      const double fn = res.fn, *fs = res.fs, *n = g.n;
       if (fn == 0.0 && fs[0] == 0.0 && fs[1] == 0.0 && fs[2] == 0.0) return;
-
       const double fx = fn * n[0] + fs[0];
       const double fy = fn * n[1] + fs[1];
       const double fz = fn * n[2] + fs[2];
@@ -640,6 +571,7 @@ void PairBondgran::eval(int eflag)
       const double cx = n[1] * fs[2] - n[2] * fs[1];
       const double cy = n[2] * fs[0] - n[0] * fs[2];
       const double cz = n[0] * fs[1] - n[1] * fs[0];
+      const double ra = g.ra, rb = g.rb;
 
       fxi += fx;
       fyi += fy;
@@ -657,12 +589,13 @@ void PairBondgran::eval(int eflag)
       }
 
       if (EVFLAG) {
-        const double evdwl = eflag ? elastic_energy(kn, ks, fn, fs) : 0.0;
-        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+        const double evdwl = eflag ? elastic_energy(res.kn, res.ks, fn, fs) : 0.0;
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, in.d[0], in.d[1],
+                     in.d[2]);
       }
     };
     int jj = 0;
-    for (; jj < nb; jj++) one_pair(jj, std::true_type());
+    for (; jj < nbond_first; jj++) one_pair(jj, std::true_type());
     for (; jj < jnum; jj++) one_pair(jj, std::false_type());
     f[i][0] += fxi;
     f[i][1] += fyi;
@@ -681,6 +614,7 @@ void PairBondgran::eval(int eflag)
   }
 }
 
+
 /* ----------------------------------------------------------------------
    min over the pairs the pair loop evaluates (intact bonds, touching pairs) of
    m_eff/kn, the square of the critical-step estimate (1e300 if none)
@@ -691,7 +625,6 @@ double PairBondgran::min_dt2_evaluated_pairs() const
   double **x = atom->x;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type;
-  const int nt = allocated_types + 1;
   double dtn2 = 1.0e300, dts2 = 1.0e300;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -707,22 +640,16 @@ double PairBondgran::min_dt2_evaluated_pairs() const
           allhist[H_SIZE * jj + H_FLAG] == FLAG_BONDED;
       if (!(rsq < radsum * radsum) && !bonded) continue;
       double kn, ks;
-      stiffness(mix[(size_t) type[i] * nt + type[j]], radius[i], radius[j], 1.0 / radsum, kn, ks);
+      stiffness(type_pair(type[i], type[j]), radius[i], radius[j], 1.0 / radsum, kn, ks);
       const double mi = rmass[i], mj = rmass[j];
-      // normal mode: relative motion of the centres, m_eff = ma mb / (ma + mb)
       if (kn > 0.0) {
-        const double t2 = mi * mj / (mi + mj) / kn;
+        const double t2 = normal_mode_dt2(kn, mi, mj);
         if (t2 < dtn2) dtn2 = t2;
       }
-      // shear-rotation mode: the tangential spring at the contact point moves
-      // both centres and turns both spheres about lever arms ra, rb
       if (ks > 0.0) {
         const double r = std::sqrt(rsq);
         const double ra = r * radius[i] / radsum, rb = r * radius[j] / radsum;
-        const double inv_mt = 1.0 / mi + 1.0 / mj +
-            ra * ra / (INERTIA_SPHERE * mi * radius[i] * radius[i]) +
-            rb * rb / (INERTIA_SPHERE * mj * radius[j] * radius[j]);
-        const double t2 = 1.0 / (ks * inv_mt);
+        const double t2 = shear_mode_dt2(ks, mi, radius[i], ra, mj, radius[j], rb);
         if (t2 < dts2) dts2 = t2;
       }
     }
@@ -797,7 +724,8 @@ void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **pa
       if (v[H_FLAG] != FLAG_BONDED) continue;
       const tagint t = partner[i][m];
       int j = atom->map(t);
-      double D = 0.0, n[3] = {0.0, 0.0, 0.0};
+      // centre distance (-1: the partner is not on this rank) and unit normal
+      double dist = -1.0, n[3] = {0.0, 0.0, 0.0};
       PairParams p;
       if (j >= 0) {
         j = domain->closest_image(i, j);
@@ -805,52 +733,35 @@ void PairBondgran::break_lost_bonds(int nlocal, const int *npartner, tagint **pa
         const double rsq = dx * dx + dy * dy + dz * dz;
         // still listed (within the list cutoff): the force evaluation handles it
         if (rsq < neighbor->cutneighsq[atom->type[i]][atom->type[j]]) continue;
-        D = std::sqrt(rsq);
+        dist = std::sqrt(rsq);
         p = params(i, j);
-        if (D > 0.0) {
-          n[0] = dx / D;
-          n[1] = dy / D;
-          n[2] = dz / D;
+        if (dist > 0.0) {
+          n[0] = dx / dist;
+          n[1] = dy / dist;
+          n[2] = dz / dist;
         }
       } else {
         p = params(i, i);    // partner far beyond the ghost cutoff
-        D = -1.0;
       }
       // beyond the list's reach but not beyond the rupture length: the bond is
       // intact and would be lost, which only a practically unbreakable bond
       // (opening > radius sum) stretched that far can cause
       const double rs = (j >= 0) ? radius[i] + radius[j] : 2.0 * radius[i];
-      if (max_bond_distance(p, v[H_D0]) > bond_reach(p, v[H_D0], rs) &&
-          (D < 0.0 || D <= max_bond_distance(p, v[H_D0])))
+      const BondReach reach = bond_reach(p, v[H_D0], rs);
+      if (reach.capped() && (dist < 0.0 || dist <= reach.rupture))
         error->one(FLERR,
                    "Pair bondgran: intact bond between atoms {} and {} stretched beyond the "
                    "neighbour range (opening more than the radius sum {}); its rupture opening "
                    "is {} (check the units of E and tensile)",
-                   tag[i], t, rs, max_bond_distance(p, v[H_D0]) - v[H_D0]);
-      v[H_FLAG] = FLAG_BROKEN;
+                   tag[i], t, rs, reach.rupture - v[H_D0]);
+      const Result lost = lose_bond(p, v);
       // both atoms hold the bond in their partner arrays: count it once
       if (tag[i] > t) continue;
       nbreak_local++;
       if (record_events <= 0) continue;
-      BondgranEvent e;
-      e.step = update->ntimestep;
-      e.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-      e.id1 = tag[i];
-      e.id2 = t;
-      e.mode = static_cast<int>(Break::TENSILE);
-      e.mask1 = mask[i];
-      e.mask2 = (j >= 0) ? mask[j] : 0;
-      const double ra = (j >= 0) ? D * radius[i] / (radius[i] + radius[j]) : radius[i];
-      for (int k = 0; k < 3; k++) {
-        e.n[k] = n[k];
-        e.x[k] = x[i][k] - ra * n[k];
-      }
-      e.fn = 0.0;
-      const double *fs = &v[H_FS];
-      e.fs = std::sqrt(dot3(fs, fs));
-      e.d0 = v[H_D0];
-      e.energy = (p.ks > 0.0) ? 0.5 * dot3(fs, fs) / p.ks : 0.0;
-      lost_events.push_back(e);
+      const double ra = (j >= 0) ? dist * radius[i] / (radius[i] + radius[j]) : radius[i];
+      lost_events.push_back(
+          make_event(update, tag[i], mask[i], t, (j >= 0) ? mask[j] : 0, x[i], ra, n, lost));
     }
   }
 }
@@ -870,7 +781,7 @@ void PairBondgran::prune_list(int **firstflag, double **firstvalue)
   double **x = atom->x;
   double *radius = atom->radius;
   const double skin = neighbor->skin;
-  const double g = (create_gamma > 1.0) ? create_gamma : 1.0;
+  const double create_range = (create_gamma > 1.0) ? create_gamma : 1.0;
   const int inum = list->inum;
   if ((int) bond_section.size() < atom->nmax) bond_section.resize(atom->nmax);
   for (int ii = 0; ii < inum; ii++) {
@@ -904,7 +815,7 @@ void PairBondgran::prune_list(int **firstflag, double **firstvalue)
       if (!keep) {
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
         const double radsum = radius[i] + radius[j];
-        const double reach = MAX(radsum + skin, g * radsum);
+        const double reach = MAX(radsum + skin, create_range * radsum);
         keep = (dx * dx + dy * dy + dz * dz < reach * reach);
       }
       if (!keep) continue;
@@ -1119,20 +1030,26 @@ double PairBondgran::single(int i, int j, int /*itype*/, int /*jtype*/, double r
   if (!found) return 0.0;
   for (int k = 0; k < 3; k++) hist[H_FS + k] *= sign;
 
-  double r = std::sqrt(rsq);
-  if (r == 0.0) return 0.0;
+  if (!(rsq > 0.0)) return 0.0;
+  // the loop's evaluation of the pair, without advancing its history (as a
+  // setup pass)
   double **x = atom->x;
-  const double n[3] = {(x[i][0] - x[j][0]) / r, (x[i][1] - x[j][1]) / r, (x[i][2] - x[j][2]) / r};
-  const PairParams p = params(i, j);
-  const double dus[3] = {0.0, 0.0, 0.0};
-  const Result res = evaluate(p, hist, r, atom->radius[i] + atom->radius[j], n, dus, false);
-  fforce = res.fn / r;
+  const double zero[3] = {0.0, 0.0, 0.0};
+  PairInput in;
+  for (int k = 0; k < 3; k++) in.d[k] = x[i][k] - x[j][k];
+  in.rsq = rsq;
+  in.Ra = atom->radius[i];
+  in.Rb = atom->radius[j];
+  in.wa = in.wb = zero;
+  const ContactGeometry g = contact_geometry(in, 0.0, hist, false);
+  const PairResult res = evaluate_pair(type_pair(atom->type[i], atom->type[j]), g, hist, false);
+  fforce = res.fn / g.dist;
   svector[0] = hist[H_FLAG];
   svector[1] = hist[H_D0];
   svector[2] = res.fn;
   svector[3] = std::sqrt(dot3(res.fs, res.fs));
-  svector[4] = (hist[H_FLAG] == FLAG_BONDED) ? damage(p, hist[H_UMAX]) : 0.0;
-  svector[5] = elastic_energy(p, res.fn, res.fs);
+  svector[4] = (hist[H_FLAG] == FLAG_BONDED) ? damage(params(i, j), hist[H_UMAX]) : 0.0;
+  svector[5] = elastic_energy(res.kn, res.ks, res.fn, res.fs);
   return svector[5];
 }
 
@@ -1154,7 +1071,7 @@ void PairBondgran::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      write_material(fp, side[i][j]);
+      write_material(fp, material[i][j]);
       fwrite(&bondcut[i][j], sizeof(double), 1, fp);
     }
 }
@@ -1177,11 +1094,11 @@ void PairBondgran::read_restart(FILE *fp)
     for (int j = 1; j <= atom->ntypes; j++) {
       if (me == 0) {
         utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &side[i][j], sizeof(Material), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &material[i][j], sizeof(Material), 1, fp, nullptr, error);
         utils::sfread(FLERR, &bondcut[i][j], sizeof(double), 1, fp, nullptr, error);
       }
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      MPI_Bcast(&side[i][j], sizeof(Material), MPI_CHAR, 0, world);
+      MPI_Bcast(&material[i][j], sizeof(Material), MPI_CHAR, 0, world);
       MPI_Bcast(&bondcut[i][j], 1, MPI_DOUBLE, 0, world);
     }
   // bonds were made earlier: keep their count check off until the next rebuild
@@ -1199,7 +1116,7 @@ void PairBondgran::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     fprintf(fp, "%d ", i);
-    print_material(fp, side[i][i]);
+    print_material(fp, material[i][i]);
     fprintf(fp, "\n");
   }
 }
@@ -1210,7 +1127,7 @@ void PairBondgran::write_data_all(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       if (i != j && !setflag[i][j]) continue;    // mixed: reproduced by mixing
       fprintf(fp, "%d %d ", i, j);
-      print_material(fp, side[i][j]);
+      print_material(fp, material[i][j]);
       fprintf(fp, "\n");
     }
 }

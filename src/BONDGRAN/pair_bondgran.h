@@ -12,6 +12,7 @@ PairStyle(bondgran,PairBondgran);
 #ifndef LMP_PAIR_BONDGRAN_H
 #define LMP_PAIR_BONDGRAN_H
 
+#include "bondgran_event.h"
 #include "bondgran_law.h"
 #include "bondgran_version.h"
 #include "pair.h"
@@ -20,20 +21,6 @@ PairStyle(bondgran,PairBondgran);
 #include <vector>
 
 namespace LAMMPS_NS {
-
-// One bond rupture, as seen by the rank that evaluated the pair.
-struct BondgranEvent {
-  bigint step;
-  double time;
-  tagint id1, id2;     // id1 < id2
-  int mode;            // 1 tensile, 2 shear
-  int mask1, mask2;    // group masks of the two atoms
-  double x[3];         // contact point
-  double n[3];         // unit normal from id2 to id1
-  double fn, fs;       // force magnitudes just before rupture
-  double d0;           // bond reference distance
-  double energy;       // elastic energy released
-};
 
 class PairBondgran : public Pair {
  public:
@@ -63,6 +50,7 @@ class PairBondgran : public Pair {
   class FixNeighHistory *fix_history;
   // pair parameters for atoms i and j (local or ghost indices)
   BondGran::PairParams params(int i, int j) const;
+  // whether a pair of atoms of these types may bond (a strength nonzero)
   bool type_pair_can_bond(int itype, int jtype) const;
   // range used by bondgran/create for the next init (0 = none)
   void set_create_range(double gamma) { create_gamma = gamma; }
@@ -89,11 +77,12 @@ class PairBondgran : public Pair {
 
  protected:
   int allocated_types;
-  // side[i][j]: material of the type-i particle in a pair of types (i, j)
-  BondGran::Material **side;
-  // mix[i * (ntypes + 1) + j]: radius-independent pair constants of types (i, j),
-  // from side[i][j] and side[j][i] (filled in init_one)
-  std::vector<BondGran::PairMix> mix;
+  // material[i][j]: the material of the type-i particle in a pair of types (i, j)
+  // (pair_coeff i j sets both sides; mixing gives each side its own type's)
+  BondGran::Material **material;
+  // constants[i * (ntypes + 1) + j]: the law's constants of types (i, j), from
+  // material[i][j] and material[j][i] (filled in init_one)
+  std::vector<BondGran::PairConstants> constants;
   // intact bonds of the last list rebuild come first in each atom's list
   // (prune_list): bond_section[i] of them, valid for the list built at step
   // bond_section_build; scratch arrays of that reordering
@@ -104,7 +93,6 @@ class PairBondgran : public Pair {
   double **bondcut;    // largest distance an intact bond of type pair i,j can reach
   double *maxrad, *onerad;
   double create_gamma;
-  double dt;
   int dt_report_pending;
   double dtcrit_local;
   // squared normal-mode (m_eff/kn) and shear-rotation (m_t/ks) estimates of
@@ -114,11 +102,15 @@ class PairBondgran : public Pair {
   bigint nbreak_local;      // ruptures on this rank since the last check
   double *nbond_atom;       // per-atom scratch for count_bonds_per_atom
   int nmax_atom;
-  class FixDummy *fix_dummy;
 
   void allocate();
-  template <int UPDATE, int EVFLAG, int NEWTON_PAIR>
-  void eval(int eflag);
+  const BondGran::PairConstants &type_pair(int itype, int jtype) const
+  {
+    return constants[(size_t) itype * (allocated_types + 1) + jtype];
+  }
+  template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void eval(int eflag);
+  void record_rupture(int i, int j, const BondGran::ContactGeometry &g,
+                      const BondGran::Result &res, bool newton_pair);
   double min_dt2_evaluated_pairs() const;
   template <typename F> void for_each_bond(F f) const;
   bigint count_intact_local() const;

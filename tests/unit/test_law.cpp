@@ -1,6 +1,7 @@
 // BONDGRAN - unit tests of the bond/contact law against analytic answers
 // SPDX-License-Identifier: GPL-2.0-only
 #include "bondgran_law.h"
+#include "law_oracles.h"
 
 #include <gtest/gtest.h>
 
@@ -264,7 +265,7 @@ TEST(Unbonded, ContactSlidingAtResidualFriction)
   r = evaluate(p, h, 2.0 + 1e-6, 2.0, n, small, true);
   EXPECT_EQ(r.fn, 0.0);
   EXPECT_EQ(h[H_FS + 1], 0.0);
-  EXPECT_FALSE(r.active);
+  EXPECT_EQ(h[H_FLAG], FLAG_NONE);
 }
 
 TEST(Unbonded, SetupPassDoesNotAdvanceHistory)
@@ -282,65 +283,140 @@ TEST(Energy, ElasticEnergyFormula)
   Bond b(rock(), 1.0, 1.0, 2.0);
   const double fs[3] = {3.0, 4.0, 0.0};
   EXPECT_NEAR(elastic_energy(b.p, 10.0, fs), 50.0 / b.p.kn + 12.5 / b.p.ks, 100 * EPS);
-  EXPECT_NEAR(critical_dt(4.0, 2.0, 2.0), std::sqrt(1.0 / 4.0), 4 * EPS);
 }
 
-TEST(Split, ContactParamsMatchFullParams)
+// Critical-step estimates: the normal mode of two masses m on a spring kn is
+// m_eff/kn with m_eff = m/2; the shear-rotation mode of two equal spheres
+// (mass m, radius R, lever arms R) has 1/m_t = 2/m + 2 R^2/(2/5 m R^2) = 7/m.
+TEST(TimeStep, NormalAndShearRotationModes)
 {
-  Material a = rock(), b = rock();
-  b.E = 7e9;
-  b.ratio = 0.25;
-  b.tan_phir = std::tan(14.0 * PI / 180.0);
-  for (const Material *mb : {&a, &b}) {
-    const PairParams full = make_params(a, 0.6, *mb, 0.9, false);
-    const PairParams c = make_contact_params(a, 0.6, *mb, 0.9);
-    EXPECT_EQ(c.kn, full.kn);
-    EXPECT_EQ(c.ks, full.ks);
-    EXPECT_EQ(c.tan_phir, full.tan_phir);
-  }
+  EXPECT_NEAR(normal_mode_dt2(4.0, 2.0, 2.0), 0.25, 4 * EPS);
+  EXPECT_NEAR(normal_mode_dt2(3.0, 1.0, 2.0), 2.0 / 9.0, 4 * EPS);
+  const double m = 3.0, R = 0.5, ks = 2.0;
+  EXPECT_NEAR(shear_mode_dt2(ks, m, R, R, m, R, R), m / (7.0 * ks), 8 * EPS);
+  // lever arms of zero: the centres only, m_t = m_eff
+  EXPECT_NEAR(shear_mode_dt2(ks, m, R, 0.0, m, R, 0.0), 0.5 * m / ks, 8 * EPS);
 }
 
-// contact() and evaluate_bond() (the pair style's fast paths) give the same
-// forces and history, bit for bit, as evaluate() over a sequence of steps
-TEST(Split, FastPathsMatchEvaluate)
+// evaluate_pair() (the pair style's entry point, with its fast paths) gives
+// the same forces, rupture and history, bit for bit, as the law without
+// fast paths over a sequence of steps that unloads a pair through contact into
+// tension and shears it: a never-bonded contact, a broken bond, and an intact
+// bond that breaks in shear; with setup passes (no update) in between.
+TEST(Split, EvaluatePairMatchesFullLawOverASequence)
 {
   const Material m = rock(2.0);
-  const PairParams p = make_params(m, 0.7, m, 0.9, false);
-  const PairParams pc = make_contact_params(m, 0.7, m, 0.9);
-  const double radsum = 1.6;
-  const double n[3] = {0.6, 0.0, 0.8};
+  const double Ra = 0.7, Rb = 0.9;
+  const PairConstants c = pair_constants(m, m);
+  const double wa[3] = {0.3, -0.1, 0.2}, wb[3] = {-0.2, 0.4, 0.1};
+  const double dt = 1e-4;
   for (const double flag : {FLAG_NONE, FLAG_BROKEN, FLAG_BONDED}) {
-    double h1[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0};
-    double h2[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0};
+    double h1[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double h2[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int step = 0; step < 40; step++) {
       const double D = 1.6 - 1e-4 + 4e-6 * step;    // unloading through contact into tension
-      const double dus[3] = {2e-7 * step, 1e-3, -1.5e-7 * step};    // bond breaks in shear
-      const double twist = 1e-5 * (step % 7 - 3);
-      const Result r1 = evaluate(p, h1, D, radsum, n, dus, true, twist);
-      double fn2, fs2[3];
-      if (h2[H_FLAG] == FLAG_BONDED) {
-        const Result r2 = evaluate_bond(p, h2, D, radsum, n, dus, true, twist);
-        EXPECT_EQ(r1.broke, r2.broke);
-        fn2 = r2.fn;
-        for (int k = 0; k < 3; k++) fs2[k] = r2.fs[k];
-      } else if (D < unbonded_reference(h2, radsum)) {
-        fn2 = contact(pc, h2, D, unbonded_reference(h2, radsum), n, dus, twist, true, fs2);
-      } else {
-        const Result r2 = evaluate_unbonded(pc, h2, D, radsum, n, dus, true, twist);
-        fn2 = r2.fn;
-        for (int k = 0; k < 3; k++) fs2[k] = r2.fs[k];
-      }
-      EXPECT_EQ(r1.fn, fn2);
-      for (int k = 0; k < 3; k++) EXPECT_EQ(r1.fs[k], fs2[k]);
-      for (int k = 0; k < H_SIZE; k++) EXPECT_EQ(h1[k], h2[k]);
+      const double th = 0.9273 + 2e-4 * step;         // the line of centres turns (shear)
+      PairInput in;
+      in.d[0] = D * std::sin(th);
+      in.d[2] = D * std::cos(th);
+      in.d[1] = 1e-3 * step * step * 1e-3;
+      in.rsq = dot3(in.d, in.d);
+      in.Ra = Ra;
+      in.Rb = Rb;
+      in.wa = wa;
+      in.wb = wb;
+      const bool update = (step % 5 != 4);
+      const ContactGeometry g1 = contact_geometry(in, dt, h1, update);
+      const PairResult r1 = evaluate_pair(c, g1, h1, update);
+      const ContactGeometry g = contact_geometry(in, dt, h2, update);
+      const Result r2 = evaluate(make_params(c, Ra, Rb, g.inv_radsum), h2, g.dist, g.radsum, g.n,
+                                 g.dus, update, g.twist);
+      EXPECT_EQ(r1.broke, r2.broke) << "step " << step;
+      EXPECT_EQ(r1.fn, r2.fn) << "step " << step;
+      for (int k = 0; k < 3; k++) EXPECT_EQ(r1.fs[k], r2.fs[k]);
+      EXPECT_EQ(r1.fn_pre, r2.fn_pre);
+      EXPECT_EQ(r1.fs_pre, r2.fs_pre);
+      EXPECT_EQ(r1.energy_released, r2.energy_released);
+      EXPECT_EQ(r1.d0_pre, r2.d0_pre);
+      for (int k = 0; k < H_SIZE; k++) EXPECT_EQ(h1[k], h2[k]) << "step " << step << " slot " << k;
     }
-    if (flag == FLAG_BONDED) {
-      EXPECT_EQ(h1[H_FLAG], FLAG_BROKEN);
-    }
+    if (flag == FLAG_BONDED) { EXPECT_EQ(h1[H_FLAG], FLAG_BROKEN); }
   }
 }
 
-// The pair style's per-type-pair table (mix_materials + make_params(PairMix))
+// The same over random states (every flag, compression to beyond rupture,
+// damaged bonds, shear forces up to beyond the strength, spins, new pairs and
+// setup passes): evaluate_pair() equals the law without fast paths bit for bit,
+// and its geometry is that of the branch vector.
+TEST(Split, EvaluatePairMatchesFullLawOnRandomStates)
+{
+  Material a = rock(1.0), b = rock();
+  b.E = 7e9;
+  b.tensile = 3e6;
+  unsigned long long seed = 271828;
+  auto uni = [&seed]() {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double) (seed >> 11) * (1.0 / 9007199254740992.0);
+  };
+  int broken = 0, intact = 0;
+  for (int k = 0; k < 20000; k++) {
+    const PairConstants c = pair_constants(a, (k % 3 == 0) ? b : a);
+    const double Ra = 0.5 + 0.5 * uni(), Rb = 0.5 + 0.5 * uni(), radsum = Ra + Rb;
+    const PairParams p = make_params(c, Ra, Rb, 1.0 / radsum);
+    const double flag = (double) (int) (3.0 * uni());
+    const double d0 = radsum * (0.995 + 0.015 * uni());
+    const double dist = d0 + (2.0 * uni() - 1.0) * 2.0 * p.d_r;
+    const double umax = (uni() < 0.2) ? uni() * p.d_r : 0.0;
+    const double fsmag = uni() * 1.2 * (p.fc + std::fabs(p.kn * (d0 - dist)) * p.tan_phib);
+    const double th = 0.5 + uni(), ph = 6.0 * uni();
+    PairInput in;
+    in.d[0] = dist * std::sin(th) * std::cos(ph);
+    in.d[1] = dist * std::sin(th) * std::sin(ph);
+    in.d[2] = dist * std::cos(th);
+    in.rsq = dot3(in.d, in.d);
+    in.Ra = Ra;
+    in.Rb = Rb;
+    const double wa[3] = {uni() - 0.5, uni() - 0.5, uni() - 0.5};
+    const double wb[3] = {uni() - 0.5, uni() - 0.5, uni() - 0.5};
+    in.wa = wa;
+    in.wb = wb;
+    // the previous branch vector a small step back (none: a new pair)
+    const bool fresh = uni() < 0.1;
+    double h[H_SIZE] = {flag, d0, fsmag * std::cos(th) * std::cos(ph),
+                        fsmag * std::cos(th) * std::sin(ph), -fsmag * std::sin(th), umax};
+    for (int q = 0; q < 3; q++) h[H_DPREV + q] = fresh ? 0.0 : in.d[q] + 1e-6 * (uni() - 0.5);
+    const bool update = uni() < 0.8;
+    double h1[H_SIZE], h2[H_SIZE];
+    for (int q = 0; q < H_SIZE; q++) h1[q] = h2[q] = h[q];
+    const ContactGeometry g1 = contact_geometry(in, 1e-4, h1, update);
+    const PairResult r1 = evaluate_pair(c, g1, h1, update);
+    const ContactGeometry g = contact_geometry(in, 1e-4, h2, update);
+    // the pair's parameters with the loop's 1/(Ra + Rb) (from 1/(r^2 (Ra + Rb)))
+    const PairParams pg = make_params(c, Ra, Rb, g.inv_radsum);
+    const Result r2 = evaluate(pg, h2, g.dist, g.radsum, g.n, g.dus, update, g.twist);
+    ASSERT_EQ(r1.broke, r2.broke) << "state " << k;
+    ASSERT_EQ(r1.fn, r2.fn) << "state " << k;
+    for (int q = 0; q < 3; q++) ASSERT_EQ(r1.fs[q], r2.fs[q]) << "state " << k;
+    ASSERT_EQ(r1.fn_pre, r2.fn_pre);
+    ASSERT_EQ(r1.fs_pre, r2.fs_pre);
+    ASSERT_EQ(r1.energy_released, r2.energy_released);
+    ASSERT_EQ(r1.d0_pre, r2.d0_pre);
+    for (int q = 0; q < H_SIZE; q++) ASSERT_EQ(h1[q], h2[q]) << "state " << k << " slot " << q;
+    ASSERT_EQ(r1.kn, pg.kn);
+    ASSERT_EQ(r1.ks, pg.ks);
+    EXPECT_NEAR(g1.dist, dist, 1e-14 * dist);
+    EXPECT_NEAR(g1.ra + g1.rb, g1.dist, 1e-14 * dist);
+    EXPECT_NEAR(g1.ra / g1.rb, Ra / Rb, 1e-14 * Ra / Rb);
+    for (int q = 0; q < 3; q++) EXPECT_NEAR(g1.n[q] * dist, in.d[q], 1e-14 * dist);
+    if (r1.broke != Break::NONE) broken++;
+    if (flag == FLAG_BONDED && r1.broke == Break::NONE) intact++;
+  }
+  // bonds that stay intact (fast path or full law) and ruptures were sampled
+  EXPECT_GT(broken, 500);
+  EXPECT_GT(intact, 2000);
+}
+
+// The pair style's per-type-pair table (pair_constants + make_params(PairConstants))
 // gives the parameters of make_params(Material): kn within the rounding of the
 // two formulas (2 E Ra Rb/(Ra+Rb) against 2 (E Ra)(E Rb)/(E Ra + E Rb), a few
 // ulp), every other field exactly (the same products in the same order, or
@@ -360,7 +436,8 @@ TEST(Mix, TablePathMatchesMaterials)
     for (const double Rb : {0.3, 0.9, 2.7}) {
       const double Ra = 0.6;
       const PairParams ref = make_params(a, Ra, *mb, Rb);
-      const PairParams p = make_params(mix_materials(a, *mb), Ra, Rb, 1.0 / (Ra + Rb));
+      const PairConstants pc = pair_constants(a, *mb);
+      const PairParams p = make_params(pc, Ra, Rb, 1.0 / (Ra + Rb));
       EXPECT_NEAR(p.kn, ref.kn, 8 * EPS * ref.kn);
       EXPECT_NEAR(p.ks, ref.ks, 8 * EPS * ref.ks);
       EXPECT_NEAR(p.A, ref.A, 2 * EPS * ref.A);
@@ -372,16 +449,16 @@ TEST(Mix, TablePathMatchesMaterials)
       EXPECT_EQ(p.tan_phir, ref.tan_phir);
       EXPECT_EQ(p.zeta, ref.zeta);
       EXPECT_EQ(p.can_bond, ref.can_bond);
-      const PairParams pc = make_contact_params(mix_materials(a, *mb), Ra, Rb, 1.0 / (Ra + Rb));
-      EXPECT_EQ(pc.kn, p.kn);
-      EXPECT_EQ(pc.ks, p.ks);
-      EXPECT_EQ(pc.tan_phir, p.tan_phir);
+      double kn, ks;
+      stiffness(pc, Ra, Rb, 1.0 / (Ra + Rb), kn, ks);
+      EXPECT_EQ(kn, p.kn);
+      EXPECT_EQ(ks, p.ks);
     }
   }
   Material none = rock();
   none.tensile = none.cohesion = 0.0;
-  EXPECT_FALSE(mix_materials(a, none).can_bond);
-  EXPECT_TRUE(mix_materials(a, a).can_bond);
+  EXPECT_FALSE(pair_constants(a, none).can_bond);
+  EXPECT_TRUE(pair_constants(a, a).can_bond);
 }
 
 // Rotation of the stored shear force onto a new contact plane keeps its
@@ -409,8 +486,8 @@ TEST(Split, ElasticFastPathMatchesBondLaw)
 {
   const Material m = rock(1.0);
   const double Ra = 0.7, Rb = 0.9, radsum = Ra + Rb;
-  const PairMix mix = mix_materials(m, m);
-  const PairParams p = make_params(mix, Ra, Rb, 1.0 / radsum);
+  const PairConstants c = pair_constants(m, m);
+  const PairParams p = make_params(c, Ra, Rb, 1.0 / radsum);
   const double r2 = Ra * Ra;
   unsigned long long seed = 12345;
   auto uni = [&seed]() {
@@ -432,9 +509,10 @@ TEST(Split, ElasticFastPathMatchesBondLaw)
     double h1[H_SIZE], h2[H_SIZE];
     for (int q = 0; q < H_SIZE; q++) h1[q] = h2[q] = h[q];
     double fn, fs[3];
-    const bool ok = bond_elastic(p.kn, p.ks, mix.pi_t * r2, mix.pi_c * r2, mix.tan_phib, h1, D,
-                                 n, dus, twist, true, fn, fs);
-    const Result r = bond_law(p, h2, D, radsum, n, dus, twist, true);
+    const ContactGeometry g = geometry(D, radsum, n, dus, twist);
+    const bool ok =
+        bond_elastic(p.kn, p.ks, c.pi_t * r2, c.pi_c * r2, c.tan_phib, h1, g, true, fn, fs);
+    const Result r = bond_law(p, h2, g, true);
     if (ok) {
       accepted++;
       EXPECT_EQ(r.broke, Break::NONE);
@@ -644,4 +722,60 @@ TEST(Kinematics, AffineStrainLoadsTheShearSpring)
   // so its tangential displacement along t = (1,0,-1)/sqrt2 is positive)
   EXPECT_LT(r.fs[0], 0.0);
   EXPECT_GT(r.fs[2], 0.0);
+}
+
+// ------------------------------------------------------------------ bonds
+// A new bond: zero force at its creation distance, the branch vector stored,
+// and its reach: rupture at d0 + d_el (no softening) or d0 + d_r, listed up to
+// that distance but at most an opening of one radius sum.
+TEST(Bonds, CreateBondHistoryAndReach)
+{
+  const PairConstants c = pair_constants(rock(), rock());
+  const double Ra = 0.6, Rb = 0.9, radsum = Ra + Rb;
+  const PairParams p = make_params(c, Ra, Rb, 1.0 / radsum);
+  double h[H_SIZE] = {0};
+  EXPECT_TRUE(can_create_bond(h));
+  const double d[3] = {0.3, -1.2, 0.9};
+  const double dist = std::sqrt(dot3(d, d));
+  const BondReach reach = create_bond(p, h, d, dist, radsum);
+  EXPECT_EQ(h[H_FLAG], FLAG_BONDED);
+  EXPECT_EQ(h[H_D0], dist);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_EQ(h[H_FS + k], 0.0);
+    EXPECT_EQ(h[H_DPREV + k], d[k]);
+  }
+  EXPECT_EQ(h[H_UMAX], 0.0);
+  EXPECT_FALSE(can_create_bond(h));
+  EXPECT_DOUBLE_EQ(reach.rupture, dist + p.ft / p.kn);
+  EXPECT_EQ(reach.listed, reach.rupture);
+  EXPECT_FALSE(reach.capped());
+  // the bond at its creation distance carries no force
+  const double n[3] = {d[0] / dist, d[1] / dist, d[2] / dist}, zero[3] = {0, 0, 0};
+  EXPECT_EQ(evaluate(p, h, dist, radsum, n, zero, true).fn, 0.0);
+  // a bond that can open by more than its radius sum (softening zeta = 1e6): listed
+  // up to an opening of one radius sum
+  const PairParams soft = make_params(pair_constants(rock(1e6), rock(1e6)), Ra, Rb, 1.0 / radsum);
+  double hs[H_SIZE] = {0};
+  const BondReach far = create_bond(soft, hs, d, dist, radsum);
+  EXPECT_DOUBLE_EQ(far.rupture, dist + soft.d_r);
+  EXPECT_EQ(far.listed, dist + radsum);
+  EXPECT_TRUE(far.capped());
+  // a broken bond is not bonded again
+  h[H_FLAG] = FLAG_BROKEN;
+  EXPECT_FALSE(can_create_bond(h));
+}
+
+// A bond lost from the neighbour list breaks in tension with no normal force; it
+// releases the elastic energy of the shear force it held, |Fs|^2/(2 ks).
+TEST(Bonds, LostBondBreaksInTension)
+{
+  const PairParams p = make_params(pair_constants(rock(), rock()), 1.0, 1.0, 0.5);
+  double h[H_SIZE] = {FLAG_BONDED, 2.001, 3.0, 4.0, 0.0, 0.0, 1.0, 1.0, 1.0};
+  const Result r = lose_bond(p, h);
+  EXPECT_EQ(r.broke, Break::TENSILE);
+  EXPECT_EQ(r.fn_pre, 0.0);
+  EXPECT_EQ(r.fs_pre, 5.0);
+  EXPECT_NEAR(r.energy_released, 12.5 / p.ks, 4 * EPS * 12.5 / p.ks);
+  EXPECT_EQ(r.d0_pre, 2.001);
+  EXPECT_EQ(h[H_FLAG], FLAG_BROKEN);
 }
