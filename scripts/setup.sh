@@ -36,12 +36,9 @@ SRCVER="$(dpkg-query -W -f='${source:Version}' liblammps-dev)"
 LIBVER="$(sed -n 's/.*PACKAGE_VERSION "\([0-9]*\)".*/\1/p' \
           /usr/lib/*/cmake/LAMMPS/LAMMPSConfigVersion.cmake | head -1)"
 
-# version.h "29 Sep 2021" -> 20210929
+# version.h "29 Sep 2021" -> 20210929 (the build's own parser, cmake/LammpsVersion.cmake)
 version_h_number() {
-  local f="$1/version.h"
-  [ -f "$f" ] || { echo ""; return; }
-  local s; s="$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$f")"
-  date -d "$s" +%Y%m%d 2>/dev/null || echo ""
+  cmake -D LAMMPS_SOURCE_DIR="$1" -P "$ROOT/cmake/LammpsVersion.cmake" 2>/dev/null || echo ""
 }
 
 if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then

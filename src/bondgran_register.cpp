@@ -28,13 +28,7 @@
 #include "modify.h"
 #include "utils.h"
 
-#include "BONDGRAN/bondgran_create.h"
-#include "BONDGRAN/bondgran_creators.h"
-#include "BONDGRAN/fix_bondgran_fracture.h"
-#include "BONDGRAN/fix_bondgran_history.h"
-#include "BONDGRAN/fix_damping_cundall.h"
-#include "BONDGRAN/fix_wall_bondgran.h"
-#include "BONDGRAN/pair_bondgran.h"
+#include "BONDGRAN/bondgran_styles.h"
 
 #include <dlfcn.h>
 #include <elf.h>
@@ -44,11 +38,11 @@
 
 #include <cstdint>
 #include <cstring>
-#include <set>
 #include <mutex>
+#include <set>
+#include <string>
 
 using namespace LAMMPS_NS;
-using namespace LAMMPS_NS::BondgranCreators;
 
 namespace {
 
@@ -154,29 +148,29 @@ void install_create_hook()
 
 int register_styles(LAMMPS *lmp, bool again)
 {
-  int registered_damping = 0;
-
-  (*lmp->force->pair_map)["bondgran"] = &pair_creator<PairBondgran>;
-  (*lmp->modify->fix_map)["NEIGH_HISTORY/BONDGRAN"] = &fix_creator<FixBondgranHistory>;
-  (*lmp->input->command_map)["bondgran/create"] = &command_creator<BondgranCreate>;
-  (*lmp->modify->fix_map)["bondgran/fracture"] = &fix_creator<FixBondgranFracture>;
-  (*lmp->modify->fix_map)["wall/bondgran"] = &fix_creator<FixWallBondgran>;
-  // a newer LAMMPS ships its own damping/cundall (GRANULAR): keep the host's
-  if (lmp->modify->fix_map->find("damping/cundall") == lmp->modify->fix_map->end()) {
-    (*lmp->modify->fix_map)["damping/cundall"] = &fix_creator<FixDampingCundall>;
-    registered_damping = 1;
+  std::string names, kept;
+  for (const BondgranStyles::Style &style : BondgranStyles::STYLES) {
+    // a style the host LAMMPS ships itself (newer GRANULAR: damping/cundall) is kept
+    if (style.host_may_have && BondgranStyles::host_has(lmp, style)) {
+      kept += fmt::format(" ({}: the host's own)", style.name);
+      continue;
+    }
+    if (style.kind == BondgranStyles::Kind::PAIR)
+      (*lmp->force->pair_map)[style.name] = style.pair;
+    else if (style.kind == BondgranStyles::Kind::FIX)
+      (*lmp->modify->fix_map)[style.name] = style.fix;
+    else
+      (*lmp->input->command_map)[style.name] = style.command;
+    if (!style.internal) names += (names.empty() ? "" : ", ") + BondgranStyles::label(style);
   }
   if (lmp->comm->me == 0) {
     if (again)
       utils::logmesg(lmp, "BONDGRAN styles registered again after clear\n");
     else
-      utils::logmesg(lmp,
-                     "BONDGRAN styles registered: pair bondgran, bondgran/create, "
-                     "fix bondgran/fracture, fix wall/bondgran{}{}\n",
-                     registered_damping ? ", fix damping/cundall"
-                                        : " (damping/cundall: the host's own)",
-                     hook_state == 1 ? "" : "; they do not survive clear (call bondgran_register "
-                                            "again after it)");
+      utils::logmesg(lmp, "BONDGRAN styles registered: {}{}{}\n", names, kept,
+                     hook_state == 1 ? ""
+                                     : "; they do not survive clear (call bondgran_register "
+                                       "again after it)");
   }
   return 0;
 }

@@ -5,17 +5,19 @@
    LAMMPS_VERSION_NUMBER (yyyymmdd) for the version guards of the package.
 
    - Standalone and plugin builds (BONDGRAN's CMakeLists.txt) define it
-     from the version.h of the LAMMPS headers used.
-   - In-tree builds (the package copied into <lammps>/src) have no such
-     macro. The preprocessor cannot take apart the string LAMMPS_VERSION
-     ("4 Feb 2025"), so the number is then derived from core headers that
-     first appeared in a given release: it is the release that introduced
-     the newest such header found, i.e. a lower bound of the real version,
-     exact enough for every API boundary the sources branch on.
-   - Either way it is checked at compile time against LAMMPS_VERSION
-     itself (parsed by a constexpr function): for each API boundary listed
-     below, the macro and version.h must fall on the same side, else the
-     build stops with a message (then pass -DLAMMPS_VERSION_NUMBER=yyyymmdd).
+     from the version.h of the LAMMPS headers used
+     (cmake/LammpsVersion.cmake, the build's one parser of the version).
+   - In-tree builds (the package copied into <lammps>/src, built by LAMMPS's
+     own CMake or make) have no such macro. The preprocessor cannot take
+     apart the string LAMMPS_VERSION ("4 Feb 2025"), so the number is then
+     derived from core headers that first appeared in a given release: it is
+     the release that introduced the newest such header found, i.e. a lower
+     bound of the real version, exact enough for every API boundary the
+     sources branch on. That guess is checked at compile time against
+     LAMMPS_VERSION itself (parsed by a constexpr function): for each API
+     boundary listed below, the macro and version.h must fall on the same
+     side, else the build stops with a message (then pass
+     -DLAMMPS_VERSION_NUMBER=yyyymmdd).
 
    API boundaries used by the sources (release that changed the API):
      20220324  Neighbor::add_request(this, NeighConst::REQ_...) replaces
@@ -48,6 +50,7 @@
 #define BONDGRAN_VERSION_FROM_HEADERS 1
 #endif
 
+#ifdef BONDGRAN_VERSION_FROM_HEADERS
 namespace BondGranVersion {
 
 // "4 Feb 2025" -> 20250204 (0 if the string is not of that form)
@@ -86,5 +89,6 @@ static_assert(consistent(LAMMPS_VERSION_NUMBER, from_header),
               "-DLAMMPS_VERSION_NUMBER=yyyymmdd of the LAMMPS version used");
 
 }    // namespace BondGranVersion
+#endif
 
 #endif

@@ -851,8 +851,8 @@ void PairBondgran::report_dt()
   const double normal = all[0], shear = all[1];
   const double glob = MIN(normal, shear);
   const char *which = (shear < normal) ? "shear-rotation" : "normal";
-  // beyond the estimate a bonded packing blows up (measured: stable to 1.0x,
-  // unstable from 1.2x, bench/stability), often without any non-finite number:
+  // beyond the estimate a bonded packing blows up (bench/stability, results in
+  // bench/results/), often without any non-finite number:
   // bonds break and the packing turns into a hot gas. Refuse it outright.
   if (glob < 1.0e300 && update->dt > glob)
     error->all(FLERR,

@@ -2,11 +2,12 @@
 # Add the BONDGRAN package to a LAMMPS source tree (see doc/modern_lammps.md).
 # SPDX-License-Identifier: GPL-2.0-only
 #
-#   cmake/bondgran-in-tree.sh <lammps>        (<lammps> = the dir with src/ and cmake/)
+#   scripts/bondgran-in-tree.sh <lammps>        (<lammps> = the dir with src/ and cmake/)
 #
-# 1. copies src/BONDGRAN to <lammps>/src/BONDGRAN; fix damping/cundall is left out when
-#    that LAMMPS ships its own (src/GRANULAR/fix_damping_cundall.*: same style, class and
-#    file names), so that -D PKG_GRANULAR=on and -D PKG_BONDGRAN=on link together;
+# 1. copies src/BONDGRAN to <lammps>/src/BONDGRAN, leaving out the files that another
+#    package of that LAMMPS has too (src/BONDGRAN/Install.sh host-files: fix
+#    damping/cundall in GRANULAR of newer versions, same style, class and file names),
+#    so that -D PKG_GRANULAR=on and -D PKG_BONDGRAN=on link together;
 # 2. adds BONDGRAN to the STANDARD_PACKAGES list of <lammps>/cmake/CMakeLists.txt, which
 #    is how LAMMPS's CMake build knows its packages (creates option PKG_BONDGRAN).
 # Idempotent. Afterwards:
@@ -20,22 +21,13 @@ LMP="$(cd "$LMP" && pwd)"
 
 DEST="$LMP/src/BONDGRAN"
 mkdir -p "$DEST"
-for f in "$ROOT"/src/BONDGRAN/*; do
-  name="$(basename "$f")"
-  case "$name" in
-    fix_damping_cundall.*)
-      if [ -e "$LMP/src/GRANULAR/fix_damping_cundall.cpp" ]; then
-        rm -f "$DEST/$name"
-        continue
-      fi
-      ;;
-  esac
-  cp -p "$f" "$DEST/"
+cp -p "$ROOT"/src/BONDGRAN/* "$DEST/"
+# the package's own installer knows which files the host has
+for name in $(cd "$DEST" && sh ./Install.sh host-files); do
+  rm -f "$DEST/$name"
+  echo "  (left out $name: this LAMMPS has its own; enable the package that has it)"
 done
 echo "copied BONDGRAN into $DEST"
-if [ -e "$LMP/src/GRANULAR/fix_damping_cundall.cpp" ]; then
-  echo "  (fix damping/cundall: this LAMMPS has its own in GRANULAR; enable PKG_GRANULAR)"
-fi
 
 CML="$LMP/cmake/CMakeLists.txt"
 if [ -f "$CML" ]; then
