@@ -51,7 +51,7 @@ constexpr const char *CREATE_SYMBOL = "_ZN9LAMMPS_NS6LAMMPS6createEv";    // LAM
 
 std::mutex hook_mutex;
 CreateFn original_create = nullptr;    // liblammps' LAMMPS::create
-int hook_state = 0;                     // 0 not tried, 1 installed, -1 not possible
+int hook_state = 0;                    // 0 not tried, 1 installed, -1 not possible
 // registered instances (a new instance at the address of a deleted one gets
 // the styles too: harmless, the pointer is the live `this` of create)
 std::set<LAMMPS *> instances;

@@ -11,9 +11,9 @@
 #include "input.h"
 #include "lammps.h"
 
-#include <mpi.h>
 #include <cstdio>
 #include <exception>
+#include <mpi.h>
 
 using namespace LAMMPS_NS;
 

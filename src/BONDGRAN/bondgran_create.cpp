@@ -30,7 +30,8 @@ using namespace BondGran;
 
 void BondgranCreate::command(int narg, char **arg)
 {
-  if (narg < 1) error->all(FLERR, "Illegal bondgran/create command: bondgran/create group-ID [gamma value]");
+  if (narg < 1)
+    error->all(FLERR, "Illegal bondgran/create command: bondgran/create group-ID [gamma value]");
   if (domain->box_exist == 0)
     error->all(FLERR, "bondgran/create command before simulation box is defined");
 
@@ -103,8 +104,7 @@ void BondgranCreate::command(int narg, char **arg)
       const double radsum = radius[i] + radius[j];
       const double rlim = gamma * radsum;
       if (rsq >= rlim * rlim) continue;
-      const BondReach reach =
-          create_bond(pair->params(i, j), h, branch, std::sqrt(rsq), radsum);
+      const BondReach reach = create_bond(pair->params(i, j), h, branch, std::sqrt(rsq), radsum);
       touch[jj] = 1;
       pair->note_bond_range(type[i], type[j], reach.listed);
       if (reach.capped()) nlong++;
@@ -135,5 +135,6 @@ void BondgranCreate::command(int narg, char **arg)
                    "bondgran/create: {} bonds created in group {} (gamma {}), {:.4g} new bonds "
                    "per group atom; {} intact bonds in all, {:.4g} per atom\n",
                    nall, arg[0], gamma, ngroup > 0 ? 2.0 * (double) nall / (double) ngroup : 0.0,
-                   nintact, atom->natoms > 0 ? 2.0 * (double) nintact / (double) atom->natoms : 0.0);
+                   nintact,
+                   atom->natoms > 0 ? 2.0 * (double) nintact / (double) atom->natoms : 0.0);
 }

@@ -103,9 +103,9 @@ struct PairParams {
   double ft = 0.0;              // tensile strength force t*A
   double fc = 0.0;              // cohesion force c*A
   double tan_phib = 0.0, tan_phir = 0.0;
-  double d_el = 0.0;    // elastic limit opening t*A/kn
-  double d_r = 0.0;     // rupture opening d_el*(1+zeta)
-  double zeta = 0.0;    // softening factor
+  double d_el = 0.0;        // elastic limit opening t*A/kn
+  double d_r = 0.0;         // rupture opening d_el*(1+zeta)
+  double zeta = 0.0;        // softening factor
   bool can_bond = false;    // tensile or cohesion nonzero
 };
 
@@ -217,8 +217,8 @@ inline double damage(const PairParams &p, double umax)
 
 // The forces of one evaluation on particle a (b gets the opposite) and any rupture.
 struct Result {
-  double fn = 0.0;              // normal force along n (positive = repulsive)
-  double fs[3] = {0, 0, 0};     // tangential force
+  double fn = 0.0;             // normal force along n (positive = repulsive)
+  double fs[3] = {0, 0, 0};    // tangential force
   Break broke = Break::NONE;
   // the bond just before its rupture (set when broke != NONE)
   double fn_pre = 0.0;             // normal force magnitude
@@ -300,8 +300,7 @@ inline void twist_shear(double *fs, const double *n, double twist)
 }
 
 // Incremental shear: stored force carried to the contact plane and twisted, minus ks dUs.
-inline void shear_increment(double *fs, const double *n, double ks, const double *dus,
-                            double twist)
+inline void shear_increment(double *fs, const double *n, double ks, const double *dus, double twist)
 {
   rotate_shear(fs, n);
   twist_shear(fs, n, twist);
@@ -407,14 +406,14 @@ inline void cap_shear(double *fs, double fmax)
 // (contact_geometry() fills every field; no initialisers, since the pieces'
 // pointers into it would keep the compiler from dropping them).
 struct ContactGeometry {
-  double Ra, Rb;          // radii
-  double dist;            // centre distance
-  double radsum;          // Ra + Rb
-  double inv_radsum;      // 1/(Ra + Rb)
-  double n[3];            // unit normal from b to a
-  double ra, rb;          // lever arms: the contact point is at xa - ra n = xb + rb n
-  double dus[3];          // tangential increment of a w.r.t. b at the contact point
-  double twist;           // turn of the contact frame about n (shear_kinematics())
+  double Ra, Rb;        // radii
+  double dist;          // centre distance
+  double radsum;        // Ra + Rb
+  double inv_radsum;    // 1/(Ra + Rb)
+  double n[3];          // unit normal from b to a
+  double ra, rb;        // lever arms: the contact point is at xa - ra n = xb + rb n
+  double dus[3];        // tangential increment of a w.r.t. b at the contact point
+  double twist;         // turn of the contact frame about n (shear_kinematics())
 };
 
 // Unbonded pair closer than its reference distance dref (unbonded_reference(),
@@ -555,9 +554,9 @@ BONDGRAN_INLINE bool bond_elastic(double kn, double ks, double ft, double fc, do
 // --------------------------------------------------------------- one pair
 // What the caller gathers for one pair (a, b).
 struct PairInput {
-  double d[3] = {0, 0, 0};    // branch vector xa - xb
-  double rsq = 0.0;           // d.d
-  double Ra = 0.0, Rb = 0.0;    // radii
+  double d[3] = {0, 0, 0};                      // branch vector xa - xb
+  double rsq = 0.0;                             // d.d
+  double Ra = 0.0, Rb = 0.0;                    // radii
   const double *wa = nullptr, *wb = nullptr;    // spins (the integrator's mid-step values)
 };
 
@@ -621,11 +620,9 @@ BONDGRAN_INLINE PairResult evaluate_pair(const PairConstants &c, const ContactGe
   if (h[H_FLAG] == FLAG_BONDED) {
     const double rmin = (g.Ra < g.Rb) ? g.Ra : g.Rb;
     const double r2 = rmin * rmin;
-    if (!bond_elastic(res.kn, res.ks, c.pi_t * r2, c.pi_c * r2, c.tan_phib, h, g, update, fn,
-                      fs)) {
+    if (!bond_elastic(res.kn, res.ks, c.pi_t * r2, c.pi_c * r2, c.tan_phib, h, g, update, fn, fs)) {
       // the rest (tension beyond the elastic range, damage, rupture): the full law
-      static_cast<Result &>(res) =
-          bond_law(make_params(c, g.Ra, g.Rb, g.inv_radsum), h, g, update);
+      static_cast<Result &>(res) = bond_law(make_params(c, g.Ra, g.Rb, g.inv_radsum), h, g, update);
       return res;
     }
   } else {

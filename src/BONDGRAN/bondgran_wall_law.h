@@ -53,8 +53,8 @@ inline double wall_normal_force(double kn, double R, double d)
 // update = false evaluates the force of the stored displacement without adding
 // the increment (LAMMPS setup). f and t are incremented; returns Fn.
 inline double wall_contact(const WallParams &p, int axis, double sign, double R, double d,
-                           const double *v, const double *omega, double *u, double dt,
-                           bool update, double *f, double *t)
+                           const double *v, const double *omega, double *u, double dt, bool update,
+                           double *f, double *t)
 {
   const double fn = wall_normal_force(p.kn, R, d);
   f[axis] += sign * fn;

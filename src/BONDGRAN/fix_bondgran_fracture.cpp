@@ -103,9 +103,9 @@ bool event_less(const BondgranEvent &a, const BondgranEvent &b)
 
 FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), sync_every(0), fp(nullptr), append_flag(0), header_flag(1),
-    ntotal(0), ntensile(0), nshear(0), ninterval(0), ninterval_shear(0), naccum(0),
-    naccum_shear(0), last_sync_step(-1), run_start_total(0), intact_step(-1), intact_cached(0),
-    time_offset(0.0), restart_time(0.0), offset_pending(0), array(nullptr)
+    ntotal(0), ntensile(0), nshear(0), ninterval(0), ninterval_shear(0), naccum(0), naccum_shear(0),
+    last_sync_step(-1), run_start_total(0), intact_step(-1), intact_cached(0), time_offset(0.0),
+    restart_time(0.0), offset_pending(0), array(nullptr)
 {
   if (narg < 5)
     error->all(FLERR,
@@ -121,7 +121,8 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "append") == 0 || strcmp(arg[iarg], "header") == 0) {
       if (iarg + 2 > narg)
-        error->all(FLERR, "Illegal fix bondgran/fracture command: keyword {} needs a value (yes or no)",
+        error->all(FLERR,
+                   "Illegal fix bondgran/fracture command: keyword {} needs a value (yes or no)",
                    arg[iarg]);
       const bool v = parse_yes_no(arg[iarg], arg[iarg + 1], error);
       if (arg[iarg][0] == 'a')
@@ -181,8 +182,10 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
     // is appended, or the next header would be glued to it
     long cut = append_flag ? drop_partial_last_line(filename) : 0;
     if (cut > 0)
-      utils::logmesg(lmp, "fix bondgran/fracture {}: removed an incomplete last line ({} bytes) "
-                          "from {}\n", id, cut, filename);
+      utils::logmesg(lmp,
+                     "fix bondgran/fracture {}: removed an incomplete last line ({} bytes) "
+                     "from {}\n",
+                     id, cut, filename);
     fp = (cut < 0) ? nullptr : fopen(filename.c_str(), append_flag ? "a" : "w");
     if (fp == nullptr) {
       ok = 0;
@@ -415,8 +418,8 @@ void FixBondgranFracture::write_block(const BondgranEvent *ev, size_t n)
     fmt::format_to(out,
                    "{} {:.12g} {} {} {} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} {:.12g} "
                    "{:.12g} {:.12g} {:.12g}\n",
-                   e.step, e.time, e.id1, e.id2, static_cast<int>(e.mode), e.x[0], e.x[1], e.x[2], e.n[0], e.n[1],
-                   e.n[2], e.fn, e.fs, e.d0, e.energy);
+                   e.step, e.time, e.id1, e.id2, static_cast<int>(e.mode), e.x[0], e.x[1], e.x[2],
+                   e.n[0], e.n[1], e.n[2], e.fn, e.fs, e.d0, e.energy);
   }
   if (fwrite(block.data(), 1, block.size(), fp) != block.size() || fflush(fp) != 0)
     error->one(FLERR, "fix bondgran/fracture: error writing file {}: {}", filename,
@@ -478,10 +481,11 @@ void FixBondgranFracture::write_restart(FILE *fpr)
 {
   sync(false);
   if (comm->me == 0) {
-    double list[NRESTART] = {RESTART_VERSION,       (double) ntotal,       (double) ntensile,
-                             (double) nshear,       (double) ninterval,    (double) ninterval_shear,
-                             (double) naccum,       (double) naccum_shear, (double) last_sync_step,
-                             (double) sync_every,        elapsed_time(time_offset)};
+    double list[NRESTART] = {
+        RESTART_VERSION,     (double) ntotal,          (double) ntensile,
+        (double) nshear,     (double) ninterval,       (double) ninterval_shear,
+        (double) naccum,     (double) naccum_shear,    (double) last_sync_step,
+        (double) sync_every, elapsed_time(time_offset)};
     int size = NRESTART * sizeof(double);
     fwrite(&size, sizeof(int), 1, fpr);
     fwrite(list, sizeof(double), NRESTART, fpr);

@@ -50,31 +50,31 @@ class FixBondgranFracture : public Fix {
 
  private:
   PairBondgran *pair;
-  int sync_every;             // N: write/gather interval in steps
+  int sync_every;    // N: write/gather interval in steps
   std::string filename;
-  FILE *fp;                   // event file (rank 0 only)
+  FILE *fp;    // event file (rank 0 only)
   int append_flag, header_flag;
 
-  std::vector<BondgranEvent> pending;    // this rank's events since the last sync
-  std::vector<BondgranEvent> gathered;   // all ranks' events of one sync (scratch)
-  std::vector<int> recvcounts, displs;   // Allgatherv scratch (bytes)
-  std::string block;                     // formatted lines of one write (rank 0)
+  std::vector<BondgranEvent> pending;     // this rank's events since the last sync
+  std::vector<BondgranEvent> gathered;    // all ranks' events of one sync (scratch)
+  std::vector<int> recvcounts, displs;    // Allgatherv scratch (bytes)
+  std::string block;                      // formatted lines of one write (rank 0)
 
   // global counters (identical on all ranks), events synced so far
   bigint ntotal, ntensile, nshear;
-  bigint ninterval, ninterval_shear;     // the last complete N-step interval
-  bigint naccum, naccum_shear;           // synced in the current interval so far
+  bigint ninterval, ninterval_shear;    // the last complete N-step interval
+  bigint naccum, naccum_shear;          // synced in the current interval so far
   bigint last_sync_step;
   bigint run_start_total;
 
-  bigint intact_step;                    // step of the cached intact-bond count
+  bigint intact_step;    // step of the cached intact-bond count
   bigint intact_cached;
 
-  double time_offset;                    // added to event times after a restart
-  double restart_time;                   // elapsed time stored in the restart file
+  double time_offset;     // added to event times after a restart
+  double restart_time;    // elapsed time stored in the restart file
   int offset_pending;
 
-  double **array;                        // per-atom: intact, tensile, shear, damage
+  double **array;    // per-atom: intact, tensile, shear, damage
   std::vector<double> scratch;
 
   PairBondgran *find_pair() const;

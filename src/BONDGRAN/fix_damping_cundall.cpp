@@ -125,8 +125,7 @@ FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix damping/cundall: {} must be a number (got '{}')", names[k],
                  arg[3 + k]);
     if (gamma[k] < 0.0 || gamma[k] >= 1.0)
-      error->all(FLERR, "Fix damping/cundall: {} must be in [0, 1) (got {})", names[k],
-                 arg[3 + k]);
+      error->all(FLERR, "Fix damping/cundall: {} must be in [0, 1) (got {})", names[k], arg[3 + k]);
   }
   gamma_lin = gamma[0];
   gamma_ang = gamma[1];
@@ -162,7 +161,8 @@ FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
                      varname);
         long itype = 0;
         if (!parse_int(arg[iarg + 1], itype) || itype < 1 || itype > atom->ntypes)
-          error->all(FLERR, "Fix damping/cundall: scale type must be an integer in 1..{} (got '{}')",
+          error->all(FLERR,
+                     "Fix damping/cundall: scale type must be an integer in 1..{} (got '{}')",
                      atom->ntypes, arg[iarg + 1]);
         double ratio = 0.0;
         if (!parse_real(arg[iarg + 2], ratio))

@@ -50,7 +50,7 @@ class FixDampingCundall : public Fix {
   void restart(char *) override;
 
  protected:
-  double gamma_lin, gamma_ang;    // coefficients as given
+  double gamma_lin, gamma_ang;       // coefficients as given
   std::vector<double> type_scale;    // per-type factor, index 1..ntypes
   bool have_type_scale;
   std::string varname;    // atom-style variable for the per-atom factor ("" = none)

@@ -120,8 +120,9 @@ FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
                    "xyz"[face[a].axis], face[a].coord, "xyz"[face[a].axis], face[b].coord);
 
   if (nhist > 0 && (!atom->omega_flag || !atom->torque_flag))
-    error->all(FLERR, "fix wall/bondgran with friction requires atom attributes omega and torque "
-                      "(atom_style sphere)");
+    error->all(FLERR,
+               "fix wall/bondgran with friction requires atom attributes omega and torque "
+               "(atom_style sphere)");
 
   vector_flag = 1;
   size_vector = NVALUES * nface;
@@ -262,8 +263,8 @@ void FixWallBondgran::evaluate(bool update_history)
       if (d < r) {
         double *u = hist[i] + w.hslot;
         touch[i] |= 1 << k;
-        const double fn = BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], omega[i], u,
-                                                 dt, update_history, fi, torque[i]);
+        const double fn = BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], omega[i], u, dt,
+                                                 update_history, fi, torque[i]);
         sum_fn[k] += fn;
         count[k] += 1.0;
         if (r - d > deepest[k]) deepest[k] = r - d;

@@ -4,7 +4,7 @@
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
-FixStyle(wall/bondgran,FixWallBondgran);
+FixStyle(wall / bondgran, FixWallBondgran);
 #else
 
 #ifndef LMP_FIX_WALL_BONDGRAN_H
@@ -47,26 +47,26 @@ class FixWallBondgran : public Fix {
 
  protected:
   struct Face {
-    int axis;                   // 0, 1, 2 = x, y, z
-    double sign;                // +1 lower wall (normal +axis), -1 upper wall
-    double coord;               // current position
-    std::string var;            // equal-style variable giving the position ("" = fixed)
+    int axis;           // 0, 1, 2 = x, y, z
+    double sign;        // +1 lower wall (normal +axis), -1 upper wall
+    double coord;       // current position
+    std::string var;    // equal-style variable giving the position ("" = fixed)
     int ivar;
     BondGran::WallParams law;
-    int hslot;                  // first history column, -1 = frictionless
+    int hslot;    // first history column, -1 = frictionless
   };
   Face face[MAXFACE];
   int nface;
-  int nhist;                    // history values per atom (3 per frictional face)
+  int nhist;    // history values per atom (3 per frictional face)
 
-  double **hist;                // per-atom tangential displacements
-  int *touch;                   // per-atom bit f set: face f's history is non-zero
+  double **hist;    // per-atom tangential displacements
+  int *touch;       // per-atom bit f set: face f's history is non-zero
 
   // per-face sums of this rank's last force evaluation, and the global values
-  double local[MAXFACE][3];     // normal force, contacts, deepest overlap
+  double local[MAXFACE][3];    // normal force, contacts, deepest overlap
   double global[MAXFACE][3];
   bigint reduced_step;
-  std::vector<int> ext;          // storage behind extlist
+  std::vector<int> ext;    // storage behind extlist
 
   void update_positions();
   void evaluate(bool update_history);

@@ -54,8 +54,8 @@ PairBondgran::PairBondgran(LAMMPS *lmp) : Pair(lmp)
   finitecutflag = 1;
   restartinfo = 1;
   writedata = 1;
-  beyond_contact = 1;                  // bonded pairs act beyond contact
-  nondefault_history_transfer = 1;     // only the shear force flips sign
+  beyond_contact = 1;                 // bonded pairs act beyond contact
+  nondefault_history_transfer = 1;    // only the shear force flips sign
   single_extra = 6;
   svector = new double[single_extra];
   comm_reverse = 1;
@@ -155,12 +155,10 @@ Material PairBondgran::parse_material(int narg, char **arg) const
   }
   if (v[0] <= 0.0) error->all(FLERR, "Pair_coeff bondgran: E must be > 0 (got {})", arg[0]);
   if (v[1] < 0.0 || v[1] > RATIO_MAX)
-    error->all(FLERR,
-               "Pair_coeff bondgran: ratio (ks/kn) must be >= 0 and <= {} (got {})", RATIO_MAX,
-               arg[1]);
+    error->all(FLERR, "Pair_coeff bondgran: ratio (ks/kn) must be >= 0 and <= {} (got {})",
+               RATIO_MAX, arg[1]);
   if (v[2] < 0.0) error->all(FLERR, "Pair_coeff bondgran: tensile must be >= 0 (got {})", arg[2]);
-  if (v[3] < 0.0)
-    error->all(FLERR, "Pair_coeff bondgran: cohesion must be >= 0 (got {})", arg[3]);
+  if (v[3] < 0.0) error->all(FLERR, "Pair_coeff bondgran: cohesion must be >= 0 (got {})", arg[3]);
   if (v[4] < 0.0 || v[4] >= 90.0)
     error->all(FLERR, "Pair_coeff bondgran: friction must be in [0, 90) degrees (got {})", arg[4]);
   if (v[5] < 0.0 || v[5] >= 90.0)
@@ -178,7 +176,8 @@ Material PairBondgran::parse_material(int narg, char **arg) const
   int iarg = 6;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "softening") == 0) {
-      if (iarg + 2 > narg) error->all(FLERR, "Pair_coeff bondgran: keyword softening needs a value");
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Pair_coeff bondgran: keyword softening needs a value");
       m.zeta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!std::isfinite(m.zeta) || m.zeta < 0.0)
         error->all(FLERR, "Pair_coeff bondgran: softening zeta must be >= 0 (got {})",
@@ -247,7 +246,8 @@ void PairBondgran::init_style()
 #endif
 
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("NEIGH_HISTORY_BG{} all NEIGH_HISTORY/BONDGRAN {}", instance_me, (int) H_SIZE);
+    auto cmd =
+        fmt::format("NEIGH_HISTORY_BG{} all NEIGH_HISTORY/BONDGRAN {}", instance_me, (int) H_SIZE);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix("NEIGH_HISTORY_BG_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
@@ -287,7 +287,7 @@ void PairBondgran::check_integrators()
 {
   if (comm->me != 0) return;
   static const char *const translation_only[] = {"nve", "nve/limit", "nve/noforce", "nvt",
-                                                 "npt", "nph", "nvk"};
+                                                 "npt", "nph",       "nvk"};
   for (int k = 0; k < modify->nfix; k++) {
     const Fix *fix = modify->fix[k];
     for (const char *style : translation_only)
@@ -389,19 +389,27 @@ void PairBondgran::compute(int eflag, int vflag)
 
   if (update_history) {
     if (evflag) {
-      if (force->newton_pair) eval<1, 1, 1>(eflag);
-      else eval<1, 1, 0>(eflag);
+      if (force->newton_pair)
+        eval<1, 1, 1>(eflag);
+      else
+        eval<1, 1, 0>(eflag);
     } else {
-      if (force->newton_pair) eval<1, 0, 1>(eflag);
-      else eval<1, 0, 0>(eflag);
+      if (force->newton_pair)
+        eval<1, 0, 1>(eflag);
+      else
+        eval<1, 0, 0>(eflag);
     }
   } else {
     if (evflag) {
-      if (force->newton_pair) eval<0, 1, 1>(eflag);
-      else eval<0, 1, 0>(eflag);
+      if (force->newton_pair)
+        eval<0, 1, 1>(eflag);
+      else
+        eval<0, 1, 0>(eflag);
     } else {
-      if (force->newton_pair) eval<0, 0, 1>(eflag);
-      else eval<0, 0, 0>(eflag);
+      if (force->newton_pair)
+        eval<0, 0, 1>(eflag);
+      else
+        eval<0, 0, 0>(eflag);
     }
   }
 
@@ -469,8 +477,8 @@ static BONDGRAN_INLINE bool nothing_to_evaluate(int &touch, double *h, double rs
    fix bondgran/fracture (inlined: the loop's result then stays in registers)
 ------------------------------------------------------------------------- */
 
-BONDGRAN_INLINE void PairBondgran::record_rupture(int i, int j, const ContactGeometry &g, const Result &res,
-                                  bool newton_pair)
+BONDGRAN_INLINE void PairBondgran::record_rupture(int i, int j, const ContactGeometry &g,
+                                                  const Result &res, bool newton_pair)
 {
   const tagint *tag = atom->tag;
   if (!(newton_pair || j < atom->nlocal || tag[i] < tag[j])) return;
@@ -590,8 +598,7 @@ template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int e
 
       if (EVFLAG) {
         const double evdwl = eflag ? elastic_energy(res.kn, res.ks, fn, fs) : 0.0;
-        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, in.d[0], in.d[1],
-                     in.d[2]);
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, in.d[0], in.d[1], in.d[2]);
       }
     };
     int jj = 0;
@@ -613,7 +620,6 @@ template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int e
       nonfinite_force_error(i);
   }
 }
-
 
 /* ----------------------------------------------------------------------
    min over the pairs the pair loop evaluates (intact bonds, touching pairs) of
@@ -842,10 +848,9 @@ void PairBondgran::prune_list(int **firstflag, double **firstvalue)
 void PairBondgran::report_dt()
 {
   dt_report_pending = 0;
-  double loc[2] = {(dtcrit_local > 0.0 && dt2_normal_local < 1.0e300) ? std::sqrt(dt2_normal_local)
-                                                                    : 1.0e300,
-                   (dtcrit_local > 0.0 && dt2_shear_local < 1.0e300) ? std::sqrt(dt2_shear_local)
-                                                                   : 1.0e300};
+  double loc[2] = {
+      (dtcrit_local > 0.0 && dt2_normal_local < 1.0e300) ? std::sqrt(dt2_normal_local) : 1.0e300,
+      (dtcrit_local > 0.0 && dt2_shear_local < 1.0e300) ? std::sqrt(dt2_shear_local) : 1.0e300};
   double all[2];
   MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_MIN, world);
   const double normal = all[0], shear = all[1];
@@ -862,7 +867,8 @@ void PairBondgran::report_dt()
                update->dt, glob, update->dt / glob, which, DT_SAFE_FRACTION);
   if (comm->me != 0) return;
   if (glob >= 1.0e300) {
-    utils::logmesg(lmp, "Pair bondgran: no bonds or contacts yet, no critical time step estimate\n");
+    utils::logmesg(lmp,
+                   "Pair bondgran: no bonds or contacts yet, no critical time step estimate\n");
     return;
   }
   utils::logmesg(lmp,
@@ -887,8 +893,7 @@ void PairBondgran::check_bond_count()
   bigint loc[2] = {count_intact_local(), nbreak_local}, glob[2];
   nbreak_local = 0;
   MPI_Allreduce(loc, glob, 2, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nbond_last >= 0 && update->setupflag != 0 && glob[0] < nbond_last - glob[1] &&
-      comm->me == 0)
+  if (nbond_last >= 0 && update->setupflag != 0 && glob[0] < nbond_last - glob[1] && comm->me == 0)
     error->warning(FLERR,
                    "Pair bondgran: {} intact bonds were lost since the last run (atoms deleted, "
                    "or moved beyond the bond range with no atom map to detect it)",

@@ -53,7 +53,10 @@ class PairBondgran : public Pair {
   // whether a pair of atoms of these types may bond (a strength nonzero)
   bool type_pair_can_bond(int itype, int jtype) const;
   // range used by bondgran/create for the next init (0 = none)
-  void set_create_range(double gamma) { create_gamma = gamma; }
+  void set_create_range(double gamma)
+  {
+    create_gamma = gamma;
+  }
   // register the largest distance a new bond of this type pair can reach
   void note_bond_range(int itype, int jtype, double dmax);
   void finish_bond_creation(bigint ncreated);
@@ -98,9 +101,9 @@ class PairBondgran : public Pair {
   // squared normal-mode (m_eff/kn) and shear-rotation (m_t/ks) estimates of
   // this rank's pairs, from the last min_dt2_evaluated_pairs()
   mutable double dt2_normal_local = 1.0e300, dt2_shear_local = 1.0e300;
-  bigint nbond_last;        // intact bonds at the last check (-1 = unknown)
-  bigint nbreak_local;      // ruptures on this rank since the last check
-  double *nbond_atom;       // per-atom scratch for count_bonds_per_atom
+  bigint nbond_last;      // intact bonds at the last check (-1 = unknown)
+  bigint nbreak_local;    // ruptures on this rank since the last check
+  double *nbond_atom;     // per-atom scratch for count_bonds_per_atom
   int nmax_atom;
 
   void allocate();
@@ -109,15 +112,15 @@ class PairBondgran : public Pair {
     return constants[(size_t) itype * (allocated_types + 1) + jtype];
   }
   template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void eval(int eflag);
-  void record_rupture(int i, int j, const BondGran::ContactGeometry &g,
-                      const BondGran::Result &res, bool newton_pair);
+  void record_rupture(int i, int j, const BondGran::ContactGeometry &g, const BondGran::Result &res,
+                      bool newton_pair);
   double min_dt2_evaluated_pairs() const;
   template <typename F> void for_each_bond(F f) const;
   bigint count_intact_local() const;
   void check_bond_count();
   void report_dt();
   void check_integrators();
-  std::string warned_integrators;    // "ID style;" of the fixes already warned about
+  std::string warned_integrators;       // "ID style;" of the fixes already warned about
   void nonfinite_force_error(int i);    // ends in error->one
   BondGran::Material parse_material(int narg, char **arg) const;
 };

@@ -60,8 +60,7 @@ inline ContactGeometry geometry(double dist, double radsum, const double *n, con
 // Unbonded pair (never bonded or broken): a frictional contact while closer
 // than its reference distance; beyond it, separated.
 inline Result evaluate_unbonded(const PairParams &p, double *h, double dist, double radsum,
-                                const double *n, const double *dus, bool update,
-                                double twist = 0.0)
+                                const double *n, const double *dus, bool update, double twist = 0.0)
 {
   Result r;
   const double dref = unbonded_reference(h, radsum);
@@ -70,8 +69,8 @@ inline Result evaluate_unbonded(const PairParams &p, double *h, double dist, dou
     return r;
   }
   double fs[3];
-  r.fn = contact(p.kn, p.ks, p.tan_phir, h, dref, geometry(dist, radsum, n, dus, twist), update,
-                 fs);
+  r.fn =
+      contact(p.kn, p.ks, p.tan_phir, h, dref, geometry(dist, radsum, n, dus, twist), update, fs);
   set_result_shear(r, fs);
   return r;
 }
@@ -80,8 +79,8 @@ inline Result evaluate_unbonded(const PairParams &p, double *h, double dist, dou
 // (radsum = Ra + Rb), unit normal n from b to a, tangential increment dus and
 // twist (shear_kinematics()); the history advanced only with update. The branch
 // vector slots (H_DPREV) are the caller's.
-inline Result evaluate(const PairParams &p, double *h, double dist, double radsum,
-                       const double *n, const double *dus, bool update, double twist = 0.0)
+inline Result evaluate(const PairParams &p, double *h, double dist, double radsum, const double *n,
+                       const double *dus, bool update, double twist = 0.0)
 {
   if (h[H_FLAG] == FLAG_BONDED)
     return bond_law(p, h, geometry(dist, radsum, n, dus, twist), update);

@@ -235,7 +235,7 @@ TEST(Bonded, DamageScalesCohesion)
   b.at(2.0 + 1.5 * del);    // into softening: w = 0.5
   const double w = damage(b.p, b.h[H_UMAX]);
   EXPECT_NEAR(w, 0.5, 1e-12);
-  b.at(2.0);                 // back to zero opening (on the secant), Fn = 0
+  b.at(2.0);    // back to zero opening (on the secant), Fn = 0
   const double fsmax = b.p.fc * (1 - w);
   const double below[3] = {fsmax / b.p.ks * (1 - 1e-7), 0, 0};
   EXPECT_EQ(b.at(2.0, below).broke, Break::NONE);
@@ -315,7 +315,7 @@ TEST(Split, EvaluatePairMatchesFullLawOverASequence)
     double h2[H_SIZE] = {flag, 1.6005, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int step = 0; step < 40; step++) {
       const double D = 1.6 - 1e-4 + 4e-6 * step;    // unloading through contact into tension
-      const double th = 0.9273 + 2e-4 * step;         // the line of centres turns (shear)
+      const double th = 0.9273 + 2e-4 * step;       // the line of centres turns (shear)
       PairInput in;
       in.d[0] = D * std::sin(th);
       in.d[2] = D * std::cos(th);
@@ -382,8 +382,12 @@ TEST(Split, EvaluatePairMatchesFullLawOnRandomStates)
     in.wb = wb;
     // the previous branch vector a small step back (none: a new pair)
     const bool fresh = uni() < 0.1;
-    double h[H_SIZE] = {flag, d0, fsmag * std::cos(th) * std::cos(ph),
-                        fsmag * std::cos(th) * std::sin(ph), -fsmag * std::sin(th), umax};
+    double h[H_SIZE] = {flag,
+                        d0,
+                        fsmag * std::cos(th) * std::cos(ph),
+                        fsmag * std::cos(th) * std::sin(ph),
+                        -fsmag * std::sin(th),
+                        umax};
     for (int q = 0; q < 3; q++) h[H_DPREV + q] = fresh ? 0.0 : in.d[q] + 1e-6 * (uni() - 0.5);
     const bool update = uni() < 0.8;
     double h1[H_SIZE], h2[H_SIZE];
@@ -635,8 +639,8 @@ TEST(Kinematics, TranslationRotationAndNewPair)
   // translation
   const double u[3] = {1e-6, 2e-6, -3e-6};
   const double dprev[3] = {d[0] - u[0], d[1] - u[1], d[2] - u[2]};
-  ASSERT_TRUE(shear_kinematics(d, dprev, n, ra * D / 1.6, zero, rb * D / 1.6, zero, 1e-3, dus,
-                               twist));
+  ASSERT_TRUE(
+      shear_kinematics(d, dprev, n, ra * D / 1.6, zero, rb * D / 1.6, zero, 1e-3, dus, twist));
   const double un = dot3(u, n);
   for (int k = 0; k < 3; k++) EXPECT_NEAR(dus[k], u[k] - un * n[k], 4 * EPS * D);
   EXPECT_EQ(twist, 0.0);
@@ -700,8 +704,8 @@ TEST(Kinematics, AffineStrainLoadsTheShearSpring)
     const double D = std::sqrt(dot3(d, d));
     for (int q = 0; q < 3; q++) n[q] = d[q] / D;
     double dus[3], twist;
-    ASSERT_TRUE(shear_kinematics(d, dprev, n, 0.5 * D / 1.3, zero, 0.8 * D / 1.3, zero, dt, dus,
-                                 twist));
+    ASSERT_TRUE(
+        shear_kinematics(d, dprev, n, 0.5 * D / 1.3, zero, 0.8 * D / 1.3, zero, dt, dus, twist));
     for (int q = 0; q < 3; q++) dprev[q] = d[q];
     for (int q = 0; q < 3; q++) b.n[q] = n[q];
     r = b.at(D, dus);
