@@ -329,13 +329,19 @@ Outcome run(const std::vector<std::string> &args, const fs::path &errfile)
 // "nan" means "no value" in these documented (file prefix, column) places; `*` = any
 // column. inf is never allowed, nor any non-finite value in the strain outputs.
 const std::map<std::string, std::set<std::string>> kNanAllowed = {
-    {"fractures_per_interval.csv", {"shear_share"}},
-    {"fracture_strain_correlation.csv", {"pearson", "spearman"}},
-    {"peaks.csv", {}},
-    {"shear_grid.", {"*"}},
-    {"faults.csv", {"shear_share", "vol_share", "concentration"}},
-    {"faults_summary.csv", {"peak_share"}},
-    {"fault_fracture_density.csv", {"density", "density_hw", "density_fw"}},
+    // shortening columns: nan without --wall (doc/analysis_fractures_faults.md)
+    {"fractures_per_interval.csv", {"shear_share", "shortening_begin", "shortening_end"}},
+    {"fracture_strain_correlation.csv", {"pearson", "spearman", "shortening_end"}},
+    {"fracture_events.csv", {"shortening"}},
+    {"peaks.csv", {"first_shortening", "last_shortening"}},
+    {"frames.csv", {"shortening", "ref_shortening"}},
+    // throw: nan without layer boundaries (a type column with two or more types)
+    {"faults.csv", {"shortening", "throw", "dip_slip"}},
+    {"fault_tracks.csv",
+     {"birth_shortening", "death_shortening", "peak_shortening", "fracture_peak_shortening",
+      "lag_shortening"}},
+    {"fault_fractures.csv", {"shortening", "since_birth", "median_distance"}},
+    {"fault_fracture_ratio.csv", {"ratio", "ci_lo", "ci_hi"}},
     {"summary.txt", {"*"}},    // free text repeating the documented nan values above
 };
 

@@ -11,7 +11,7 @@ else in steps):
                               the detected peaks (P1, P2, ...) and the study's four
                               peaks; below, the shear share per interval
   fractures_map.png           fracture density on the x-z section (fractures per m2 of
-                              section, 2 x 2 m bins) and the shortening at which each
+                              section, 5 x 5 m bins) and the shortening at which each
                               fracture formed
   fracture_strain_correlation.png  rank correlation between fractures and shear-strain
                               increment per cell, per strain increment (with --strain)
@@ -62,9 +62,9 @@ def main(argv):
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(10, 6.2), sharex=True,
                                   gridspec_kw={"height_ratios": [3, 1.3]},
                                   constrained_layout=True)
-    ax.bar(x0, iv["tensile"], width=w, align="edge", color="#4a7ab0", label="tensile")
+    ax.bar(x0, iv["tensile"], width=w, align="edge", color="#4a7ab0", label="tensile", zorder=2)
     ax.bar(x0, iv["shear"], width=w, bottom=iv["tensile"], align="edge", color="#d0553b",
-           label="shear")
+           label="shear", zorder=2)
     xm = 0.5 * (x0 + x1)
     if has(iv, "baseline"):
         ax.plot(xm, iv["baseline"], "k-", lw=1.2, label="background (running median)")
@@ -77,14 +77,14 @@ def main(argv):
                 a, b = 100 * p["first_shortening"], 100 * p["last_shortening"]
             else:
                 a, b = p["first_step"], p["last_step"]
-            ax.axvspan(a, b, color="#f2b134", alpha=0.35, lw=0)
-            ax.annotate("P%d" % p["peak"], (0.5 * (a + b), top * 1.02), ha="center", va="bottom",
-                        fontsize=8)
+            ax.axvspan(a, b, color="#f2b134", alpha=0.5, lw=0, zorder=0)
+            ax.annotate("P%d" % p["peak"], (0.5 * (a + b), 0.86), xycoords=("data", "axes fraction"),
+                        ha="center", va="bottom", fontsize=8)
     if short:
         for j, (a, b) in enumerate(STUDY_PEAKS):
             ax.axvspan(a, b, ymin=0.93, ymax=1.0, color="0.45", lw=0,
                        label="study's peaks" if j == 0 else None)
-    ax.set_ylim(0, top * 1.15)
+    ax.set_ylim(0, top * 1.25)
     ax.set_ylabel("new fractures per interval")
     ax.set_title("new bond breaks; shaded: peaks above the running median (P1...); grey bars at "
                  "the top: the study's four peaks", fontsize=9)
@@ -110,20 +110,22 @@ def main(argv):
         x, z = ev["x"], ev["z"]
         xlo, xhi = np.min(x), np.max(x)
         zlo, zhi = 0.0, np.max(z) + 2
-        bx = np.arange(np.floor(xlo / 2) * 2, xhi + 2, 2.0)
-        bz = np.arange(0, zhi + 2, 2.0)
+        b = 5.0
+        bx = np.arange(np.floor(xlo / b) * b, xhi + b, b)
+        bz = np.arange(0, zhi + b, b)
         H, _, _ = np.histogram2d(x, z, bins=[bx, bz])
-        H = H / 4.0
+        H = H / (b * b)
         wfig = 12.0
         ph = max(1.4, wfig * 0.85 * (zhi - zlo) / (xhi - xlo))
         fig, axs = plt.subplots(2, 1, figsize=(wfig, 2 * ph + 1.6), sharex=True,
                                 constrained_layout=True)
         Hm = np.ma.masked_where(H <= 0, H)
-        im = axs[0].pcolormesh(bx, bz, Hm.T, cmap="viridis",
-                               norm=mcolors.LogNorm(vmin=max(Hm.min(), 0.25), vmax=Hm.max()))
+        im = axs[0].pcolormesh(bx, bz, Hm.T, cmap="viridis", vmin=0.0,
+                               vmax=float(np.percentile(H[H > 0], 99)) if (H > 0).any() else 1.0)
         cb = fig.colorbar(im, ax=axs[0])
         cb.set_label("fractures per m$^2$\nof section (whole run)")
-        axs[0].set_title("fracture density (2 x 2 m bins)", fontsize=9)
+        axs[0].set_title("fracture density over the whole run (5 x 5 m bins of the x-z section; "
+                         "positions at the break)", fontsize=9)
         tcol = 100 * ev["shortening"] if has(ev, "shortening") else ev["step"]
         order = np.argsort(tcol)
         sc = axs[1].scatter(x[order], z[order], c=tcol[order], s=1.5, cmap="plasma", lw=0)

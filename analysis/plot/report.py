@@ -280,7 +280,8 @@ def main():
               "shortening since the fault's birth and the median distance of its new fractures from "
               "its plane: median %s, positive for %d; pooled over all faults and frames %s. %s\n"
               % (n, fmt(np.nanmedian(rr), 2), (rr > 0).sum(), fmt(pooled, 2),
-                 verdict(np.nanmedian(rr) > 0.3, partial=0 < np.nanmedian(rr) <= 0.3)))
+                 verdict(np.nanmedian(rr) > 0.3 and pooled > 0,
+                         partial=np.nanmedian(rr) > 0 and not (np.nanmedian(rr) > 0.3 and pooled > 0))))
         else:
             w("Too few faults with fractures in three frames (pooled correlation %s). "
               "**inconclusive**\n" % fmt(pooled, 2))
