@@ -229,17 +229,19 @@ def distance_figure(ff, out):
     fig, ax = plt.subplots(figsize=(7, 4.2), constrained_layout=True)
     names = list(dict.fromkeys(ff["fault"]))
     cmap = plt.get_cmap("tab20")
-    for i, name in enumerate(names):
+    drawn = 0
+    for name in names:
         r = ff[(ff["fault"] == name) & (ff["fractures"] > 0)]
         if len(r) < 2:
             continue
         ax.plot(pct(r["since_birth"]), r["median_distance"], "o-", ms=3, lw=1,
-                color=cmap(i % 20), label=name)
+                color=cmap(drawn % 20), label=name)
+        drawn += 1
     ax.set_xlabel("shortening since the fault's birth (%)")
     ax.set_ylabel("median distance of its new\nfractures from the plane (m)")
     ax.set_title("do fractures appear on the fault plane first, then around it?", fontsize=9)
-    if len(names) <= 16:
-        ax.legend(fontsize=7, ncol=2)
+    if 0 < drawn <= 20:
+        ax.legend(fontsize=7, ncol=2, title="fault (seen in 2+ frames)", title_fontsize=7)
     fig.savefig(out, dpi=110)
     plt.close(fig)
 
