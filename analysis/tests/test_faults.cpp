@@ -34,7 +34,10 @@ FaultLine make_line(double x_floor, double z_floor, double dip, int dir, double 
 }
 
 // x of a band's trace at height z
-double x_at(const bga::Band &b, double z) { return b.x_floor + b.ux / b.uz * (z - b.z_floor); }
+double x_at(const bga::Band &b, double z)
+{
+  return b.x_floor + b.ux / b.uz * (z - b.z_floor);
+}
 
 const bga::Band *nearest(const BandFrame &r, double x, double z)
 {
@@ -87,7 +90,8 @@ TEST(BandScan, PlantedBandsRecovered)
 {
   std::mt19937 rng(12345);
   synth::Packing p = synth::packing(rng);
-  std::vector<synth::Band> bands{{150, 30, 6, 0.02, -1}, {380, 40, 6, 0.02, -1}, {540, 35, 6, 0.02, +1}};
+  std::vector<synth::Band> bands{
+      {150, 30, 6, 0.02, -1}, {380, 40, 6, 0.02, -1}, {540, 35, 6, 0.02, +1}};
   ParticleStrainXZ f = synth::field_with_bands(p, bands, rng);
   const double diam = median_diameter(f);
   BandFrame r = detect_bands(f, BandParams{});
@@ -219,8 +223,9 @@ TEST(FaultTrack, BirthDeathAndGaps)
   };
   std::vector<BandFrame> fr;
   fr.push_back(frame(100, {band(60, 30, +1, 0), band(70, 40, -1, 0)}));
-  fr.push_back(frame(200, {band(61, 31, +1, 12), band(82, 41, -1, 12)}));     // B moved 12 with the wall
-  fr.push_back(frame(300, {band(94, 40, -1, 24)}));                           // F skips a frame
+  fr.push_back(
+      frame(200, {band(61, 31, +1, 12), band(82, 41, -1, 12)}));    // B moved 12 with the wall
+  fr.push_back(frame(300, {band(94, 40, -1, 24)}));                 // F skips a frame
   fr.push_back(frame(400, {band(60, 30, +1, 36), band(106, 40, -1, 36)}));    // F back: same track
   fr.push_back(frame(500, {band(118, 40, -1, 48)}));
   fr.push_back(frame(600, {band(119, 39, -1, 60)}));
@@ -255,8 +260,8 @@ TEST(FaultDensity, PoissonInterval)
     double k, lo, hi;
   };
   // chi-square quantiles / 2: lo = chi2(0.025, 2k)/2, hi = chi2(0.975, 2k+2)/2
-  for (Ref r : {Ref{1, 0.025318, 5.571643}, Ref{5, 1.623486, 11.668332}, Ref{10, 4.795389, 18.390356},
-                Ref{100, 81.363991, 121.626794}}) {
+  for (Ref r : {Ref{1, 0.025318, 5.571643}, Ref{5, 1.623486, 11.668332},
+                Ref{10, 4.795389, 18.390356}, Ref{100, 81.363991, 121.626794}}) {
     poisson_interval(r.k, lo, hi);
     EXPECT_NEAR(lo, r.lo, 1e-4 * r.lo + 1e-4) << r.k;
     EXPECT_NEAR(hi, r.hi, 1e-4 * r.hi + 1e-4) << r.k;

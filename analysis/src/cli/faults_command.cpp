@@ -25,7 +25,8 @@
 namespace bga {
 
 const char *const kFaultsUsage =
-    "usage: bondgran-analyze faults --strain DIR [--wall FILE] [--fractures FILE] [options] --out DIR\n"
+    "usage: bondgran-analyze faults --strain DIR [--wall FILE] [--fractures FILE] [options] --out "
+    "DIR\n"
     "\n"
     "Finds the faults of every strain increment on the x-z section: straight shear bands\n"
     "rooted on the detachment (the floor) that carry a clear excess of the shear-strain\n"
@@ -69,45 +70,45 @@ const char *const kFaultsUsage =
 
 namespace {
 
-double positive(ArgReader &args)
-{
-  double d = args.number();
-  if (!(d > 0)) throw UsageError(args.arg() + " must be positive");
-  return d;
-}
-
-double in_range(ArgReader &args, double lo, double hi)
-{
-  double d = args.number();
-  if (!(d >= lo && d <= hi))
-    throw UsageError(args.arg() + " must be in [" + csv_num(lo) + ", " + csv_num(hi) + "]");
-  return d;
-}
-
-std::vector<double> percent_list(ArgReader &args)
-{
-  const std::string opt = args.arg();
-  std::vector<double> out;
-  for (const std::string &t : split_list(args.value())) {
-    double d = option_double(opt, t);
-    if (!(d >= 0 && d <= 100)) throw UsageError(opt + ": " + t + " is not a shortening in %");
-    out.push_back(d / 100.0);
+  double positive(ArgReader &args)
+  {
+    double d = args.number();
+    if (!(d > 0)) throw UsageError(args.arg() + " must be positive");
+    return d;
   }
-  if (out.empty()) throw UsageError(opt + " needs a comma list of shortenings in %");
-  return out;
-}
 
-// The strain directory as an absolute path (the figures read its .vtu files).
-std::string strain_dir(const std::string &pattern)
-{
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::path p(pattern);
-  if (!fs::is_directory(p, ec)) p = p.parent_path();
-  if (p.empty()) p = ".";
-  fs::path a = fs::absolute(p, ec);
-  return ec ? p.string() : a.lexically_normal().string();
-}
+  double in_range(ArgReader &args, double lo, double hi)
+  {
+    double d = args.number();
+    if (!(d >= lo && d <= hi))
+      throw UsageError(args.arg() + " must be in [" + csv_num(lo) + ", " + csv_num(hi) + "]");
+    return d;
+  }
+
+  std::vector<double> percent_list(ArgReader &args)
+  {
+    const std::string opt = args.arg();
+    std::vector<double> out;
+    for (const std::string &t : split_list(args.value())) {
+      double d = option_double(opt, t);
+      if (!(d >= 0 && d <= 100)) throw UsageError(opt + ": " + t + " is not a shortening in %");
+      out.push_back(d / 100.0);
+    }
+    if (out.empty()) throw UsageError(opt + " needs a comma list of shortenings in %");
+    return out;
+  }
+
+  // The strain directory as an absolute path (the figures read its .vtu files).
+  std::string strain_dir(const std::string &pattern)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path p(pattern);
+    if (!fs::is_directory(p, ec)) p = p.parent_path();
+    if (p.empty()) p = ".";
+    fs::path a = fs::absolute(p, ec);
+    return ec ? p.string() : a.lexically_normal().string();
+  }
 
 }    // namespace
 
@@ -120,36 +121,60 @@ FaultsCommandOptions parse_faults_options(int argc, char **argv)
     if (a == "--help" || a == "-h") {
       o.help = true;
       return o;
-    } else if (a == "--out") o.out = args.value();
-    else if (a == "--strain") o.strain = args.value();
-    else if (a == "--fractures") o.fractures = args.value();
-    else if (a == "--wall") o.wall = args.value();
-    else if (a == "--at-shortening") o.at = percent_list(args);
-    else if (a == "--strain-column") o.column = args.value();
-    else if (a == "--cell") o.band.cell = positive(args);
-    else if (a == "--k-sigma") o.band.k_sigma = in_range(args, 0.0, 100.0);
-    else if (a == "--contrast") o.band.contrast = in_range(args, 1.0, 100.0);
-    else if (a == "--flank") o.band.flank = in_range(args, 1.0, 100.0);
-    else if (a == "--min-fraction") o.band.min_fraction = in_range(args, 0.0, 1.0);
-    else if (a == "--min-height") o.band.min_height = in_range(args, 0.0, 1.0);
-    else if (a == "--min-dip") o.band.min_dip = in_range(args, 1.0, 89.0);
-    else if (a == "--max-dip") o.band.max_dip = in_range(args, 1.0, 89.0);
-    else if (a == "--separation") o.band.separation = in_range(args, 0.0, 1000.0);
-    else if (a == "--halfwidth") o.band.halfwidth = in_range(args, 0.25, 100.0);
-    else if (a == "--track-dx") o.track.dx = positive(args);
-    else if (a == "--track-dip") o.track.ddip = positive(args);
-    else if (a == "--max-gap") o.track.max_gap = static_cast<int>(in_range(args, 0.0, 1000.0));
-    else if (a == "--dist-max") o.dist_max = positive(args);
-    else if (a == "--min-area") o.min_area = positive(args);
+    } else if (a == "--out")
+      o.out = args.value();
+    else if (a == "--strain")
+      o.strain = args.value();
+    else if (a == "--fractures")
+      o.fractures = args.value();
+    else if (a == "--wall")
+      o.wall = args.value();
+    else if (a == "--at-shortening")
+      o.at = percent_list(args);
+    else if (a == "--strain-column")
+      o.column = args.value();
+    else if (a == "--cell")
+      o.band.cell = positive(args);
+    else if (a == "--k-sigma")
+      o.band.k_sigma = in_range(args, 0.0, 100.0);
+    else if (a == "--contrast")
+      o.band.contrast = in_range(args, 1.0, 100.0);
+    else if (a == "--flank")
+      o.band.flank = in_range(args, 1.0, 100.0);
+    else if (a == "--min-fraction")
+      o.band.min_fraction = in_range(args, 0.0, 1.0);
+    else if (a == "--min-height")
+      o.band.min_height = in_range(args, 0.0, 1.0);
+    else if (a == "--min-dip")
+      o.band.min_dip = in_range(args, 1.0, 89.0);
+    else if (a == "--max-dip")
+      o.band.max_dip = in_range(args, 1.0, 89.0);
+    else if (a == "--separation")
+      o.band.separation = in_range(args, 0.0, 1000.0);
+    else if (a == "--halfwidth")
+      o.band.halfwidth = in_range(args, 0.25, 100.0);
+    else if (a == "--track-dx")
+      o.track.dx = positive(args);
+    else if (a == "--track-dip")
+      o.track.ddip = positive(args);
+    else if (a == "--max-gap")
+      o.track.max_gap = static_cast<int>(in_range(args, 0.0, 1000.0));
+    else if (a == "--dist-max")
+      o.dist_max = positive(args);
+    else if (a == "--min-area")
+      o.min_area = positive(args);
     else if (a == "--max-cells") {
       o.max_cells = args.integer();
       if (o.max_cells < 1) throw UsageError("--max-cells must be positive");
     } else if (a == "--max-line-bytes") {
       o.max_line = args.integer();
       if (o.max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
-    } else if (a == "--no-plots") o.plots = false;
-    else if (args.is_option()) args.unknown_option();
-    else throw UsageError("unexpected argument " + a);
+    } else if (a == "--no-plots")
+      o.plots = false;
+    else if (args.is_option())
+      args.unknown_option();
+    else
+      throw UsageError("unexpected argument " + a);
   }
   if (o.strain.empty()) throw UsageError("--strain DIR is required");
   if (o.out.empty()) throw UsageError("--out DIR is required");

@@ -11,10 +11,10 @@
 namespace bga {
 
 struct FaultsCommandOptions {
-  bool help = false;            // --help: print kFaultsUsage, nothing else
-  std::string out, strain;      // --out DIR, --strain DIR
-  std::string fractures;        // --fractures FILE, may be empty
-  std::string wall;             // --wall FILE (the deck's wall record), may be empty
+  bool help = false;          // --help: print kFaultsUsage, nothing else
+  std::string out, strain;    // --out DIR, --strain DIR
+  std::string fractures;      // --fractures FILE, may be empty
+  std::string wall;           // --wall FILE (the deck's wall record), may be empty
   std::string column = "shear";
   BandParams band;
   TrackParams track;

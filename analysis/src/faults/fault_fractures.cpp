@@ -10,7 +10,7 @@
 
 namespace bga {
 
-FaultLine trace_line(const Band& b)
+FaultLine trace_line(const Band &b)
 {
   FaultLine L;
   L.x_floor = b.x_floor;
@@ -22,12 +22,12 @@ FaultLine trace_line(const Band& b)
   return L;
 }
 
-int nearest_band(const std::vector<Band>& bands, double x, double z, double dmax, double& d)
+int nearest_band(const std::vector<Band> &bands, double x, double z, double dmax, double &d)
 {
   int best = -1;
   double bd = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < bands.size(); ++i) {
-    const Band& b = bands[i];
+    const Band &b = bands[i];
     double t = b.along(x, z);
     if (t < -dmax || t > b.length + dmax) continue;
     double s = b.distance(x, z);
@@ -42,32 +42,32 @@ int nearest_band(const std::vector<Band>& bands, double x, double z, double dmax
 
 namespace {
 
-// P(X <= k) for X ~ Poisson(mu), k >= 0 an integer (terms summed in log space)
-double poisson_cdf(int64_t k, double mu)
-{
-  if (mu <= 0) return 1.0;
-  double term = -mu, sum = 0.0;    // log of e^-mu mu^j / j!
-  for (int64_t j = 0; j <= k; ++j) {
-    if (j > 0) term += std::log(mu) - std::log(static_cast<double>(j));
-    sum += std::exp(term);
+  // P(X <= k) for X ~ Poisson(mu), k >= 0 an integer (terms summed in log space)
+  double poisson_cdf(int64_t k, double mu)
+  {
+    if (mu <= 0) return 1.0;
+    double term = -mu, sum = 0.0;    // log of e^-mu mu^j / j!
+    for (int64_t j = 0; j <= k; ++j) {
+      if (j > 0) term += std::log(mu) - std::log(static_cast<double>(j));
+      sum += std::exp(term);
+    }
+    return std::min(1.0, sum);
   }
-  return std::min(1.0, sum);
-}
 
-// mu with poisson_cdf(k, mu) = p (decreasing in mu), by bisection
-double poisson_mu(int64_t k, double p)
-{
-  double lo = 0.0, hi = std::max(10.0, 2.0 * static_cast<double>(k) + 20.0);
-  for (int it = 0; it < 200; ++it) {
-    double mid = 0.5 * (lo + hi);
-    (poisson_cdf(k, mid) > p ? lo : hi) = mid;
+  // mu with poisson_cdf(k, mu) = p (decreasing in mu), by bisection
+  double poisson_mu(int64_t k, double p)
+  {
+    double lo = 0.0, hi = std::max(10.0, 2.0 * static_cast<double>(k) + 20.0);
+    for (int it = 0; it < 200; ++it) {
+      double mid = 0.5 * (lo + hi);
+      (poisson_cdf(k, mid) > p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
   }
-  return 0.5 * (lo + hi);
-}
 
 }    // namespace
 
-void poisson_interval(double k, double& lo, double& hi)
+void poisson_interval(double k, double &lo, double &hi)
 {
   // exact (Garwood) for counts up to 1000: lo solves P(X >= k | lo) = 0.025, hi
   // solves P(X <= k | hi) = 0.025; Byar's approximation above (relative error < 1e-3)
@@ -99,14 +99,14 @@ DensityProfile::DensityProfile(double bin, double dmax) : bin_(bin), dmax_(dmax)
   area_fw_.assign(n, 0.0);
 }
 
-void DensityProfile::accumulate(const std::vector<Band>& bands, const MaterialColumns& m,
-                                const std::vector<const FractureEvent*>& ev)
+void DensityProfile::accumulate(const std::vector<Band> &bands, const MaterialColumns &m,
+                                const std::vector<const FractureEvent *> &ev)
 {
   const size_t n = cnt_hw_.size();
   // areas: the strip of each bin beside each band's trace, inside the material
   // (bands of one frame may overlap near their common root; the overlap is
   // counted for each band, as its fractures are counted for their nearest band)
-  for (const Band& b : bands) {
+  for (const Band &b : bands) {
     FaultLine L = trace_line(b);
     for (size_t i = 0; i < n; ++i) {
       double d0 = i * bin_, d1 = std::min(dmax_, (i + 1) * bin_);
@@ -114,7 +114,7 @@ void DensityProfile::accumulate(const std::vector<Band>& bands, const MaterialCo
       area_fw_[i] += strip_area(L, -d1, -d0, m);
     }
   }
-  for (const FractureEvent* e : ev) {
+  for (const FractureEvent *e : ev) {
     // along the trace only (the strips' areas are measured over the trace)
     double d = 0;
     int best = -1;
@@ -169,8 +169,8 @@ std::vector<DensityProfile::Bin> DensityProfile::finish(int side, double min_are
   return out;
 }
 
-void DensityProfile::ratio(double near, double far0, double far1, double& r, double& lo, double& hi,
-                           double& n_near, double& n_far) const
+void DensityProfile::ratio(double near, double far0, double far1, double &r, double &lo, double &hi,
+                           double &n_near, double &n_far) const
 {
   double an = 0, af = 0;
   n_near = n_far = 0;
@@ -191,7 +191,9 @@ void DensityProfile::ratio(double near, double far0, double far1, double& r, dou
   double n = n_near + n_far, p = n_near / n, z = 1.959963984540054;
   double den = 1 + z * z / n, c = (p + z * z / (2 * n)) / den;
   double w = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den;
-  auto odds = [&](double q) { return q >= 1 ? std::numeric_limits<double>::infinity() : q / (1 - q) * af / an; };
+  auto odds = [&](double q) {
+    return q >= 1 ? std::numeric_limits<double>::infinity() : q / (1 - q) * af / an;
+  };
   r = n_far > 0 ? (n_near / an) / (n_far / af) : std::numeric_limits<double>::infinity();
   lo = odds(std::max(0.0, c - w));
   hi = odds(std::min(1.0, c + w));

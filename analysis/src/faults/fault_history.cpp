@@ -37,7 +37,8 @@ FaultHistory fault_history(const std::vector<ParticleStrainXZ> &fields,
       if (!(cells <= static_cast<double>(max_cells)))
         throw InputError(f.where + ": the raster of cell " + csv_num(h) + " m has " +
                          csv_num(cells) + " cells, more than --max-cells " +
-                         std::to_string(max_cells) + " (give a larger --cell, or raise --max-cells)");
+                         std::to_string(max_cells) +
+                         " (give a larger --cell, or raise --max-cells)");
     }
     H.wall_x[k] = wall.empty() ? *mx.first : wall.wall_at(f.step);
     H.frames[k] = detect_bands(f, band);
@@ -46,7 +47,8 @@ FaultHistory fault_history(const std::vector<ParticleStrainXZ> &fields,
   }
   int nfore = 0, nback = 0;
   for (const FaultTrack &t : H.tracks)
-    H.names.push_back(t.polarity > 0 ? "F" + std::to_string(++nfore) : "B" + std::to_string(++nback));
+    H.names.push_back(t.polarity > 0 ? "F" + std::to_string(++nfore)
+                                     : "B" + std::to_string(++nback));
   H.cell = nf ? H.frames[0].cell : 1.0;
   H.halfwidth = band.halfwidth * H.cell;
   H.dist_max = dist_max > 0 ? dist_max : 15.0 * H.cell;
@@ -55,7 +57,9 @@ FaultHistory fault_history(const std::vector<ParticleStrainXZ> &fields,
   // the fractures of each increment (begin, end] against that frame's bands
   H.density = DensityProfile(H.cell, H.dist_max);
   H.fractures.resize(nf);
-  auto by_step = [](const FractureEvent &e, int64_t s) { return e.step <= s; };
+  auto by_step = [](const FractureEvent &e, int64_t s) {
+    return e.step <= s;
+  };
   for (size_t k = 0; k < nf; ++k) {
     const std::vector<Band> &bands = H.frames[k].bands;
     H.fractures[k].assign(bands.size(), BandFractures());
@@ -79,10 +83,11 @@ FaultHistory fault_history(const std::vector<ParticleStrainXZ> &fields,
     }
     for (size_t b = 0; b < bands.size(); ++b) {
       H.fractures[k][b].associated = static_cast<int64_t>(dist[b].size());
-      H.fractures[k][b].median_distance =
-          dist[b].empty() ? std::numeric_limits<double>::quiet_NaN() : median(dist[b]);
+      H.fractures[k][b].median_distance = dist[b].empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                          : median(dist[b]);
     }
-    if (!bands.empty()) H.density.accumulate(bands, material_columns(fields[k], H.cell, max_cells), increment);
+    if (!bands.empty())
+      H.density.accumulate(bands, material_columns(fields[k], H.cell, max_cells), increment);
   }
   H.fracture_peak.assign(H.tracks.size(), -1);
   H.fracture_total.assign(H.tracks.size(), 0);

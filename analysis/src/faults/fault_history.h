@@ -25,15 +25,15 @@ struct BandFractures {
 };
 
 struct FaultHistory {
-  std::vector<int64_t> begin;                    // per frame: the increment's first step
-  std::vector<double> wall_x;                    // per frame: the moving wall [m]
-  std::vector<BandFrame> frames;                 // per frame: the bands, tracked
+  std::vector<int64_t> begin;       // per frame: the increment's first step
+  std::vector<double> wall_x;       // per frame: the moving wall [m]
+  std::vector<BandFrame> frames;    // per frame: the bands, tracked
   std::vector<FaultTrack> tracks;
-  std::vector<std::string> names;                // per track
+  std::vector<std::string> names;    // per track
   // with fractures
   std::vector<std::vector<BandFractures>> fractures;    // per frame, per band
-  std::vector<int> fracture_peak;                // per track: frame of most fractures near it, -1
-  std::vector<int64_t> fracture_total;           // per track: fractures near it, all frames
+  std::vector<int> fracture_peak;         // per track: frame of most fractures near it, -1
+  std::vector<int64_t> fracture_total;    // per track: fractures near it, all frames
   DensityProfile density{1.0, 1.0};
   double cell = 0.0, halfwidth = 0.0, dist_max = 0.0;
 };

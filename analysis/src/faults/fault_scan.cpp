@@ -12,244 +12,244 @@ namespace bga {
 
 namespace {
 
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
-const double kPi = 3.14159265358979323846;
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double kPi = 3.14159265358979323846;
 
-double median_of(std::vector<double> v)
-{
-  if (v.empty()) return kNaN;
-  size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + m, v.end());
-  double hi = v[m];
-  if (v.size() % 2) return hi;
-  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + m));
-}
-
-// The raster: cell means of the shear increment, smoothed, with the top of
-// the material per column.
-struct Raster {
-  double x0 = 0, z0 = 0, h = 1;
-  int nx = 0, nz = 0;
-  std::vector<double> mean;      // nz x nx, NaN = empty
-  std::vector<double> filtered;  // 3 x 3 median of mean
-  std::vector<double> smooth;    // smoothed over the non-empty cells, NaN = empty
-  std::vector<double> top;       // per column: top of the highest occupied cell [m], NaN = empty
-
-  double at(const std::vector<double>& g, double x, double z) const
+  double median_of(std::vector<double> v)
   {
-    int ix = static_cast<int>(std::floor((x - x0) / h));
-    int iz = static_cast<int>(std::floor((z - z0) / h));
-    if (iz < 0 && iz > -3) iz = 0;    // just below the lowest centre: the floor row
-    if (ix < 0 || ix >= nx || iz < 0 || iz >= nz) return kNaN;
-    return g[static_cast<size_t>(iz) * nx + ix];
+    if (v.empty()) return kNaN;
+    size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + m, v.end());
+    double hi = v[m];
+    if (v.size() % 2) return hi;
+    return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + m));
   }
-  int column(double x) const { return static_cast<int>(std::floor((x - x0) / h)); }
-};
 
-Raster make_raster(const ParticleStrainXZ& f, double h, double sigma_cells)
-{
-  Raster g;
-  g.h = h;
-  double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
-  for (size_t i = 0; i < f.x.size(); ++i) {
-    xmin = std::min(xmin, f.x[i]);
-    xmax = std::max(xmax, f.x[i]);
-    zmin = std::min(zmin, f.z[i]);
-    zmax = std::max(zmax, f.z[i]);
-  }
-  g.x0 = xmin;
-  g.z0 = zmin;
-  g.nx = static_cast<int>(std::floor((xmax - xmin) / h)) + 1;
-  g.nz = static_cast<int>(std::floor((zmax - zmin) / h)) + 1;
-  size_t nc = static_cast<size_t>(g.nx) * g.nz;
-  std::vector<double> sum(nc, 0.0);
-  std::vector<int> cnt(nc, 0), occupied(nc, 0);
-  g.top.assign(g.nx, kNaN);
-  for (size_t i = 0; i < f.x.size(); ++i) {
-    int ix = static_cast<int>((f.x[i] - xmin) / h), iz = static_cast<int>((f.z[i] - zmin) / h);
-    ix = std::min(ix, g.nx - 1);
-    iz = std::min(iz, g.nz - 1);
-    size_t c = static_cast<size_t>(iz) * g.nx + ix;
-    occupied[c] = 1;
-    if (!f.valid.empty() && !f.valid[i]) continue;
-    if (!std::isfinite(f.value[i])) continue;
-    sum[c] += f.value[i];
-    cnt[c] += 1;
-  }
-  g.mean.assign(nc, kNaN);
-  for (size_t c = 0; c < nc; ++c)
-    if (cnt[c]) g.mean[c] = sum[c] / cnt[c];
-  for (int ix = 0; ix < g.nx; ++ix)
-    for (int iz = g.nz - 1; iz >= 0; --iz)
-      if (occupied[static_cast<size_t>(iz) * g.nx + ix]) {
-        g.top[ix] = g.z0 + (iz + 1) * h;
-        break;
+  // The raster: cell means of the shear increment, smoothed, with the top of
+  // the material per column.
+  struct Raster {
+    double x0 = 0, z0 = 0, h = 1;
+    int nx = 0, nz = 0;
+    std::vector<double> mean;        // nz x nx, NaN = empty
+    std::vector<double> filtered;    // 3 x 3 median of mean
+    std::vector<double> smooth;      // smoothed over the non-empty cells, NaN = empty
+    std::vector<double> top;    // per column: top of the highest occupied cell [m], NaN = empty
+
+    double at(const std::vector<double> &g, double x, double z) const
+    {
+      int ix = static_cast<int>(std::floor((x - x0) / h));
+      int iz = static_cast<int>(std::floor((z - z0) / h));
+      if (iz < 0 && iz > -3) iz = 0;    // just below the lowest centre: the floor row
+      if (ix < 0 || ix >= nx || iz < 0 || iz >= nz) return kNaN;
+      return g[static_cast<size_t>(iz) * nx + ix];
+    }
+    int column(double x) const { return static_cast<int>(std::floor((x - x0) / h)); }
+  };
+
+  Raster make_raster(const ParticleStrainXZ &f, double h, double sigma_cells)
+  {
+    Raster g;
+    g.h = h;
+    double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
+    for (size_t i = 0; i < f.x.size(); ++i) {
+      xmin = std::min(xmin, f.x[i]);
+      xmax = std::max(xmax, f.x[i]);
+      zmin = std::min(zmin, f.z[i]);
+      zmax = std::max(zmax, f.z[i]);
+    }
+    g.x0 = xmin;
+    g.z0 = zmin;
+    g.nx = static_cast<int>(std::floor((xmax - xmin) / h)) + 1;
+    g.nz = static_cast<int>(std::floor((zmax - zmin) / h)) + 1;
+    size_t nc = static_cast<size_t>(g.nx) * g.nz;
+    std::vector<double> sum(nc, 0.0);
+    std::vector<int> cnt(nc, 0), occupied(nc, 0);
+    g.top.assign(g.nx, kNaN);
+    for (size_t i = 0; i < f.x.size(); ++i) {
+      int ix = static_cast<int>((f.x[i] - xmin) / h), iz = static_cast<int>((f.z[i] - zmin) / h);
+      ix = std::min(ix, g.nx - 1);
+      iz = std::min(iz, g.nz - 1);
+      size_t c = static_cast<size_t>(iz) * g.nx + ix;
+      occupied[c] = 1;
+      if (!f.valid.empty() && !f.valid[i]) continue;
+      if (!std::isfinite(f.value[i])) continue;
+      sum[c] += f.value[i];
+      cnt[c] += 1;
+    }
+    g.mean.assign(nc, kNaN);
+    for (size_t c = 0; c < nc; ++c)
+      if (cnt[c]) g.mean[c] = sum[c] / cnt[c];
+    for (int ix = 0; ix < g.nx; ++ix)
+      for (int iz = g.nz - 1; iz >= 0; --iz)
+        if (occupied[static_cast<size_t>(iz) * g.nx + ix]) {
+          g.top[ix] = g.z0 + (iz + 1) * h;
+          break;
+        }
+    // 3 x 3 median over the non-empty cells: removes isolated high cells (single
+    // particles) and keeps bands two cells wide or more
+    {
+      std::vector<double> med(nc, kNaN), win;
+      for (int iz = 0; iz < g.nz; ++iz)
+        for (int ix = 0; ix < g.nx; ++ix) {
+          size_t c0 = static_cast<size_t>(iz) * g.nx + ix;
+          if (!std::isfinite(g.mean[c0])) continue;
+          win.clear();
+          for (int a = -1; a <= 1; ++a)
+            for (int b = -1; b <= 1; ++b) {
+              int jz = iz + a, jx = ix + b;
+              if (jz < 0 || jz >= g.nz || jx < 0 || jx >= g.nx) continue;
+              double v = g.mean[static_cast<size_t>(jz) * g.nx + jx];
+              if (std::isfinite(v)) win.push_back(v);
+            }
+          med[c0] = median_of(win);
+        }
+      g.filtered = std::move(med);
+    }
+    // then a separable Gaussian over the non-empty cells, normalised by the weight
+    // of the non-empty cells it covers
+    int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_cells)));
+    std::vector<double> k(2 * r + 1);
+    for (int j = -r; j <= r; ++j) k[j + r] = std::exp(-0.5 * (j / sigma_cells) * (j / sigma_cells));
+    std::vector<double> v(nc), w(nc), tv(nc, 0.0), tw(nc, 0.0);
+    for (size_t c = 0; c < nc; ++c) {
+      bool ok = std::isfinite(g.filtered[c]);
+      v[c] = ok ? g.filtered[c] : 0.0;
+      w[c] = ok ? 1.0 : 0.0;
+    }
+    for (int iz = 0; iz < g.nz; ++iz)
+      for (int ix = 0; ix < g.nx; ++ix) {
+        double sv = 0, sw = 0;
+        for (int j = -r; j <= r; ++j) {
+          int jx = ix + j;
+          if (jx < 0 || jx >= g.nx) continue;
+          size_t c = static_cast<size_t>(iz) * g.nx + jx;
+          sv += k[j + r] * v[c];
+          sw += k[j + r] * w[c];
+        }
+        tv[static_cast<size_t>(iz) * g.nx + ix] = sv;
+        tw[static_cast<size_t>(iz) * g.nx + ix] = sw;
       }
-  // 3 x 3 median over the non-empty cells: removes isolated high cells (single
-  // particles) and keeps bands two cells wide or more
-  {
-    std::vector<double> med(nc, kNaN), win;
+    g.smooth.assign(nc, kNaN);
     for (int iz = 0; iz < g.nz; ++iz)
       for (int ix = 0; ix < g.nx; ++ix) {
         size_t c0 = static_cast<size_t>(iz) * g.nx + ix;
         if (!std::isfinite(g.mean[c0])) continue;
-        win.clear();
-        for (int a = -1; a <= 1; ++a)
-          for (int b = -1; b <= 1; ++b) {
-            int jz = iz + a, jx = ix + b;
-            if (jz < 0 || jz >= g.nz || jx < 0 || jx >= g.nx) continue;
-            double v = g.mean[static_cast<size_t>(jz) * g.nx + jx];
-            if (std::isfinite(v)) win.push_back(v);
-          }
-        med[c0] = median_of(win);
+        double sv = 0, sw = 0;
+        for (int j = -r; j <= r; ++j) {
+          int jz = iz + j;
+          if (jz < 0 || jz >= g.nz) continue;
+          size_t c = static_cast<size_t>(jz) * g.nx + ix;
+          sv += k[j + r] * tv[c];
+          sw += k[j + r] * tw[c];
+        }
+        g.smooth[c0] = sw > 0 ? sv / sw : kNaN;
       }
-    g.filtered = std::move(med);
+    return g;
   }
-  // then a separable Gaussian over the non-empty cells, normalised by the weight
-  // of the non-empty cells it covers
-  int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_cells)));
-  std::vector<double> k(2 * r + 1);
-  for (int j = -r; j <= r; ++j) k[j + r] = std::exp(-0.5 * (j / sigma_cells) * (j / sigma_cells));
-  std::vector<double> v(nc), w(nc), tv(nc, 0.0), tw(nc, 0.0);
-  for (size_t c = 0; c < nc; ++c) {
-    bool ok = std::isfinite(g.filtered[c]);
-    v[c] = ok ? g.filtered[c] : 0.0;
-    w[c] = ok ? 1.0 : 0.0;
-  }
-  for (int iz = 0; iz < g.nz; ++iz)
-    for (int ix = 0; ix < g.nx; ++ix) {
-      double sv = 0, sw = 0;
-      for (int j = -r; j <= r; ++j) {
-        int jx = ix + j;
-        if (jx < 0 || jx >= g.nx) continue;
-        size_t c = static_cast<size_t>(iz) * g.nx + jx;
-        sv += k[j + r] * v[c];
-        sw += k[j + r] * w[c];
+
+  struct Candidate {
+    double score = 0, frac = 0;
+    int polarity = 0;
+    double dip = 0, xf = 0, ux = 0, uz = 0, tip = 0;
+    std::vector<int> cells;        // raster cells of the samples up to the tip
+    std::vector<char> flags;       // per sample: ridge test passed (scratch)
+    std::vector<double> excess;    // per sample: excess over the flanks x ds (scratch)
+  };
+
+  // Walks the line from the floor point upward through the material and applies
+  // the ridge test to every sample. Returns false if the line does not qualify.
+  bool scan_line(const Raster &g, double xf, double zf, double ux, double uz, const BandParams &p,
+                 double threshold, double sigma, Candidate &c)
+  {
+    const double h = g.h, ds = 0.5 * h;
+    const double nxv = -uz, nzv = ux;    // unit normal, pointing up-left for ux > 0
+    int n = 0;
+    double top_max = -1e300;
+    c.cells.clear();
+    c.flags.clear();
+    c.excess.clear();
+    for (double t = ds;; t += ds, ++n) {
+      double x = xf + ux * t, z = zf + uz * t;
+      int ix = g.column(x);
+      if (ix < 0 || ix >= g.nx) break;
+      double top = g.top[ix];
+      if (!std::isfinite(top) || z > top) break;
+      top_max = std::max(top_max, top);
+      double s0 = g.at(g.smooth, x, z), s1 = g.at(g.smooth, x + h * nxv, z + h * nzv),
+             s2 = g.at(g.smooth, x - h * nxv, z - h * nzv);
+      double cval = std::fmax(s0, std::fmax(s1, s2));
+      double fa = g.at(g.smooth, x + p.flank * h * nxv, z + p.flank * h * nzv);
+      double fb = g.at(g.smooth, x - p.flank * h * nxv, z - p.flank * h * nzv);
+      bool ridge = std::isfinite(cval) && cval > threshold && std::isfinite(fa) &&
+          std::isfinite(fb) && cval > p.contrast * std::max(fa, fb);
+      c.excess.push_back(std::isfinite(cval) && std::isfinite(fa) && std::isfinite(fb)
+                             ? std::max(0.0, cval - std::max(fa, fb)) * ds
+                             : 0.0);
+      int iz = std::max(0, static_cast<int>(std::floor((z - g.z0) / h)));
+      c.cells.push_back(std::min(iz, g.nz - 1) * g.nx + ix);
+      c.flags.push_back(ridge);
+    }
+    // a band is continuous: only runs of at least min_run ridge samples count
+    // (a line through isolated high values has short runs)
+    int ridges = 0, last = -1, ridges_to_last = 0;
+    for (int i = 0; i < n;) {
+      if (!c.flags[i]) {
+        ++i;
+        continue;
       }
-      tv[static_cast<size_t>(iz) * g.nx + ix] = sv;
-      tw[static_cast<size_t>(iz) * g.nx + ix] = sw;
-    }
-  g.smooth.assign(nc, kNaN);
-  for (int iz = 0; iz < g.nz; ++iz)
-    for (int ix = 0; ix < g.nx; ++ix) {
-      size_t c0 = static_cast<size_t>(iz) * g.nx + ix;
-      if (!std::isfinite(g.mean[c0])) continue;
-      double sv = 0, sw = 0;
-      for (int j = -r; j <= r; ++j) {
-        int jz = iz + j;
-        if (jz < 0 || jz >= g.nz) continue;
-        size_t c = static_cast<size_t>(jz) * g.nx + ix;
-        sv += k[j + r] * tv[c];
-        sw += k[j + r] * tw[c];
+      int j = i;
+      while (j < n && c.flags[j]) ++j;
+      if (j - i >= p.min_run) {
+        ridges += j - i;
+        last = j - 1;
+        ridges_to_last = ridges;
       }
-      g.smooth[c0] = sw > 0 ? sv / sw : kNaN;
+      i = j;
     }
-  return g;
-}
-
-struct Candidate {
-  double score = 0, frac = 0;
-  int polarity = 0;
-  double dip = 0, xf = 0, ux = 0, uz = 0, tip = 0;
-  std::vector<int> cells;    // raster cells of the samples up to the tip
-  std::vector<char> flags;   // per sample: ridge test passed (scratch)
-  std::vector<double> excess;    // per sample: excess over the flanks x ds (scratch)
-};
-
-// Walks the line from the floor point upward through the material and applies
-// the ridge test to every sample. Returns false if the line does not qualify.
-bool scan_line(const Raster& g, double xf, double zf, double ux, double uz, const BandParams& p,
-               double threshold, double sigma, Candidate& c)
-{
-  const double h = g.h, ds = 0.5 * h;
-  const double nxv = -uz, nzv = ux;    // unit normal, pointing up-left for ux > 0
-  int n = 0;
-  double top_max = -1e300;
-  c.cells.clear();
-  c.flags.clear();
-  c.excess.clear();
-  for (double t = ds;; t += ds, ++n) {
-    double x = xf + ux * t, z = zf + uz * t;
-    int ix = g.column(x);
-    if (ix < 0 || ix >= g.nx) break;
-    double top = g.top[ix];
-    if (!std::isfinite(top) || z > top) break;
-    top_max = std::max(top_max, top);
-    double s0 = g.at(g.smooth, x, z), s1 = g.at(g.smooth, x + h * nxv, z + h * nzv),
-           s2 = g.at(g.smooth, x - h * nxv, z - h * nzv);
-    double cval = std::fmax(s0, std::fmax(s1, s2));
-    double fa = g.at(g.smooth, x + p.flank * h * nxv, z + p.flank * h * nzv);
-    double fb = g.at(g.smooth, x - p.flank * h * nxv, z - p.flank * h * nzv);
-    bool ridge = std::isfinite(cval) && cval > threshold && std::isfinite(fa) &&
-        std::isfinite(fb) && cval > p.contrast * std::max(fa, fb);
-    c.excess.push_back(std::isfinite(cval) && std::isfinite(fa) && std::isfinite(fb)
-                           ? std::max(0.0, cval - std::max(fa, fb)) * ds
-                           : 0.0);
-    int iz = std::max(0, static_cast<int>(std::floor((z - g.z0) / h)));
-    c.cells.push_back(std::min(iz, g.nz - 1) * g.nx + ix);
-    c.flags.push_back(ridge);
+    if (last < 3) return false;
+    double excess_to_last = 0;
+    for (int i = 0; i <= last; ++i) excess_to_last += c.excess[i];
+    double tip = (last + 1) * ds;
+    double thickness = top_max - zf;
+    if (!(tip * uz >= p.min_height * thickness)) return false;
+    double frac = static_cast<double>(ridges_to_last) / (last + 1);
+    if (frac < p.min_fraction) return false;
+    if (excess_to_last / tip < p.min_contrast * sigma) return false;
+    c.cells.resize(last + 1);
+    c.frac = frac;
+    c.score = excess_to_last;
+    c.tip = tip;
+    return true;
   }
-  // a band is continuous: only runs of at least min_run ridge samples count
-  // (a line through isolated high values has short runs)
-  int ridges = 0, last = -1, ridges_to_last = 0;
-  for (int i = 0; i < n;) {
-    if (!c.flags[i]) {
-      ++i;
-      continue;
-    }
-    int j = i;
-    while (j < n && c.flags[j]) ++j;
-    if (j - i >= p.min_run) {
-      ridges += j - i;
-      last = j - 1;
-      ridges_to_last = ridges;
-    }
-    i = j;
-  }
-  if (last < 3) return false;
-  double excess_to_last = 0;
-  for (int i = 0; i <= last; ++i) excess_to_last += c.excess[i];
-  double tip = (last + 1) * ds;
-  double thickness = top_max - zf;
-  if (!(tip * uz >= p.min_height * thickness)) return false;
-  double frac = static_cast<double>(ridges_to_last) / (last + 1);
-  if (frac < p.min_fraction) return false;
-  if (excess_to_last / tip < p.min_contrast * sigma) return false;
-  c.cells.resize(last + 1);
-  c.frac = frac;
-  c.score = excess_to_last;
-  c.tip = tip;
-  return true;
-}
 
-// Height that best separates the lower layer from the upper one in `pts`
-// (z, upper), or NaN if the separation is poor.
-double interface_position(std::vector<std::pair<double, bool>>& pts)
-{
-  int nup = 0, nlo = 0;
-  for (auto& q : pts) (q.second ? nup : nlo)++;
-  if (nup < 4 || nlo < 4) return kNaN;
-  std::sort(pts.begin(), pts.end());
-  // errors(i) = uppers before i + lowers from i on; split between i-1 and i
-  int up_before = 0, lo_from = nlo, best = nlo, besti = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
+  // Height that best separates the lower layer from the upper one in `pts`
+  // (z, upper), or NaN if the separation is poor.
+  double interface_position(std::vector<std::pair<double, bool>> &pts)
+  {
+    int nup = 0, nlo = 0;
+    for (auto &q : pts) (q.second ? nup : nlo)++;
+    if (nup < 4 || nlo < 4) return kNaN;
+    std::sort(pts.begin(), pts.end());
+    // errors(i) = uppers before i + lowers from i on; split between i-1 and i
+    int up_before = 0, lo_from = nlo, best = nlo, besti = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (up_before + lo_from < best) {
+        best = up_before + lo_from;
+        besti = static_cast<int>(i);
+      }
+      if (pts[i].second)
+        ++up_before;
+      else
+        --lo_from;
+    }
     if (up_before + lo_from < best) {
       best = up_before + lo_from;
-      besti = static_cast<int>(i);
+      besti = static_cast<int>(pts.size());
     }
-    if (pts[i].second)
-      ++up_before;
-    else
-      --lo_from;
+    if (best > 0.2 * (nup + nlo)) return kNaN;
+    if (besti == 0 || besti == static_cast<int>(pts.size())) return kNaN;
+    return 0.5 * (pts[besti - 1].first + pts[besti].first);
   }
-  if (up_before + lo_from < best) {
-    best = up_before + lo_from;
-    besti = static_cast<int>(pts.size());
-  }
-  if (best > 0.2 * (nup + nlo)) return kNaN;
-  if (besti == 0 || besti == static_cast<int>(pts.size())) return kNaN;
-  return 0.5 * (pts[besti - 1].first + pts[besti].first);
-}
 
 }    // namespace
 
@@ -269,9 +269,9 @@ double Band::along(double x, double z) const
   return (x - x_floor) * ux + (z - z_floor) * uz;
 }
 
-BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
+BandFrame detect_bands(const ParticleStrainXZ &f, const BandParams &p)
 {
-  const std::vector<int>& type = f.type;
+  const std::vector<int> &type = f.type;
   BandFrame out;
   out.step = f.step;
   if (f.x.size() < 10) return out;
@@ -300,8 +300,7 @@ BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
   out.sigma = sigma;
   out.threshold = thr;
   double zf = 1e300;
-  for (size_t i = 0; i < f.z.size(); ++i)
-    zf = std::min(zf, f.z[i] - (f.r.empty() ? 0.0 : f.r[i]));
+  for (size_t i = 0; i < f.z.size(); ++i) zf = std::min(zf, f.z[i] - (f.r.empty() ? 0.0 : f.r[i]));
   out.z_floor = zf;
 
   // 1. scan every line from the detachment
@@ -325,8 +324,9 @@ BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
       }
     }
   out.candidates = static_cast<int>(cands.size());
-  std::sort(cands.begin(), cands.end(),
-            [](const Candidate& l, const Candidate& r) { return l.score > r.score; });
+  std::sort(cands.begin(), cands.end(), [](const Candidate &l, const Candidate &r) {
+    return l.score > r.score;
+  });
 
   // 2. suppression: a band must have its own cells, and be apart from the
   // same-polarity bands already accepted
@@ -342,12 +342,12 @@ BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
   std::sort(layers.begin(), layers.end());
   layers.erase(std::unique(layers.begin(), layers.end()), layers.end());
 
-  for (const Candidate& k : cands) {
+  for (const Candidate &k : cands) {
     size_t own = 0;
     for (int cell : k.cells) own += !claimed[cell];
     if (own < 0.6 * k.cells.size()) continue;
     bool dup = false;
-    for (const Band& b : out.bands) {
+    for (const Band &b : out.bands) {
       if (b.polarity != k.polarity) continue;
       std::vector<double> d;
       for (int j = 0; j <= 10; ++j) {
@@ -402,7 +402,8 @@ BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
         ux = -ux;
         uz = -uz;
       }
-      if (uz < 1e-6 || (ux > 0) != (b.polarity > 0)) break;    // flipped or flat: keep the scan's line
+      if (uz < 1e-6 || (ux > 0) != (b.polarity > 0))
+        break;    // flipped or flat: keep the scan's line
       b.ux = ux;
       b.uz = uz;
       b.x_floor = mx - (mz - zf) * ux / uz;
@@ -475,7 +476,7 @@ BandFrame detect_bands(const ParticleStrainXZ& f, const BandParams& p)
   return out;
 }
 
-void track_bands(std::vector<FaultTrack>& tracks, BandFrame& fr, int frame, const TrackParams& p)
+void track_bands(std::vector<FaultTrack> &tracks, BandFrame &fr, int frame, const TrackParams &p)
 {
   double dx = p.dx > 0 ? p.dx : 8.0 * fr.cell;
   struct Match {
@@ -485,8 +486,8 @@ void track_bands(std::vector<FaultTrack>& tracks, BandFrame& fr, int frame, cons
   std::vector<Match> m;
   for (size_t b = 0; b < fr.bands.size(); ++b)
     for (size_t t = 0; t < tracks.size(); ++t) {
-      const FaultTrack& tr = tracks[t];
-      const Band& B = fr.bands[b];
+      const FaultTrack &tr = tracks[t];
+      const Band &B = fr.bands[b];
       if (tr.polarity != B.polarity || frame - tr.death_frame > p.max_gap + 1 ||
           tr.death_frame >= frame)
         continue;
@@ -496,15 +497,17 @@ void track_bands(std::vector<FaultTrack>& tracks, BandFrame& fr, int frame, cons
       if (d > dx || dd > p.ddip) continue;
       m.push_back({d / dx + dd / p.ddip, b, t});
     }
-  std::sort(m.begin(), m.end(), [](const Match& a, const Match& b) { return a.cost < b.cost; });
+  std::sort(m.begin(), m.end(), [](const Match &a, const Match &b) {
+    return a.cost < b.cost;
+  });
   std::vector<char> bused(fr.bands.size(), 0), tused(tracks.size(), 0);
-  for (const Match& x : m) {
+  for (const Match &x : m) {
     if (bused[x.band] || tused[x.track]) continue;
     bused[x.band] = tused[x.track] = 1;
     fr.bands[x.band].track = tracks[x.track].id;
   }
   for (size_t b = 0; b < fr.bands.size(); ++b) {
-    Band& B = fr.bands[b];
+    Band &B = fr.bands[b];
     if (B.track < 0) {
       FaultTrack t;
       t.id = static_cast<int>(tracks.size());
@@ -515,7 +518,7 @@ void track_bands(std::vector<FaultTrack>& tracks, BandFrame& fr, int frame, cons
       tracks.push_back(t);
       B.track = t.id;
     }
-    FaultTrack& t = tracks[B.track];
+    FaultTrack &t = tracks[B.track];
     t.death_frame = frame;
     t.death_step = fr.step;
     t.frames += 1;

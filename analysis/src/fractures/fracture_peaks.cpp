@@ -8,7 +8,7 @@
 
 namespace bga {
 
-DetrendedPeaks find_peaks_detrended(const std::vector<double>& s, int window, double k, int min_gap)
+DetrendedPeaks find_peaks_detrended(const std::vector<double> &s, int window, double k, int min_gap)
 {
   DetrendedPeaks r;
   r.k = k;

@@ -19,7 +19,7 @@ struct ParticleStrainXZ {
   std::vector<double> x, z, r, value;    // r may be empty (no radius column)
   std::vector<char> valid;
   std::vector<int> type;    // atom types (the layers), empty without a type column
-  std::string where;    // "file F, frame K (step S)" (empty if not read from a file)
+  std::string where;        // "file F, frame K (step S)" (empty if not read from a file)
 };
 
 // Median particle diameter (2 x median radius), or NaN without radii.

@@ -13,20 +13,27 @@ namespace bga {
 
 namespace {
 
-double interp(const WallRecord& w, const std::vector<double>& v, int64_t s)
-{
-  if (w.step.empty()) return 0.0;
-  if (s <= w.step.front()) return v.front();
-  if (s >= w.step.back()) return v.back();
-  size_t j = std::upper_bound(w.step.begin(), w.step.end(), s) - w.step.begin();
-  double a = static_cast<double>(s - w.step[j - 1]) / static_cast<double>(w.step[j] - w.step[j - 1]);
-  return v[j - 1] + a * (v[j] - v[j - 1]);
-}
+  double interp(const WallRecord &w, const std::vector<double> &v, int64_t s)
+  {
+    if (w.step.empty()) return 0.0;
+    if (s <= w.step.front()) return v.front();
+    if (s >= w.step.back()) return v.back();
+    size_t j = std::upper_bound(w.step.begin(), w.step.end(), s) - w.step.begin();
+    double a =
+        static_cast<double>(s - w.step[j - 1]) / static_cast<double>(w.step[j] - w.step[j - 1]);
+    return v[j - 1] + a * (v[j] - v[j - 1]);
+  }
 
 }    // namespace
 
-double WallRecord::shortening_at(int64_t s) const { return interp(*this, shortening, s); }
-double WallRecord::wall_at(int64_t s) const { return interp(*this, wall_x, s); }
+double WallRecord::shortening_at(int64_t s) const
+{
+  return interp(*this, shortening, s);
+}
+double WallRecord::wall_at(int64_t s) const
+{
+  return interp(*this, wall_x, s);
+}
 
 int64_t WallRecord::step_at_shortening(double f) const
 {
@@ -36,7 +43,7 @@ int64_t WallRecord::step_at_shortening(double f) const
   return step.empty() ? 0 : step[best];
 }
 
-WallRecord read_wall_record(const std::string& path, size_t max_line_bytes)
+WallRecord read_wall_record(const std::string &path, size_t max_line_bytes)
 {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read the wall record " + path);
@@ -49,7 +56,8 @@ WallRecord read_wall_record(const std::string& path, size_t max_line_bytes)
     ++lineno;
     std::string where = path + ":" + std::to_string(lineno);
     if (line.size() > max_line_bytes)
-      throw InputError(where + ": line longer than --max-line-bytes " + std::to_string(max_line_bytes));
+      throw InputError(where + ": line longer than --max-line-bytes " +
+                       std::to_string(max_line_bytes));
     std::istringstream ss(line);
     tok.clear();
     for (std::string t; ss >> t;) tok.push_back(t);
@@ -67,7 +75,8 @@ WallRecord read_wall_record(const std::string& path, size_t max_line_bytes)
       }
       ncol = static_cast<int>(tok.size());
       if (cstep < 0 || cwall < 0 || cshort < 0)
-        throw InputError(where + ": the header must name the columns step, wall_x and shortening "
+        throw InputError(where +
+                         ": the header must name the columns step, wall_x and shortening "
                          "(as inputs/sandbox/in.sandbox writes sandbox.txt)");
       continue;
     }
@@ -76,8 +85,8 @@ WallRecord read_wall_record(const std::string& path, size_t max_line_bytes)
     if (static_cast<int>(tok.size()) < ncol)
       throw InputError(where + ": " + std::to_string(tok.size()) + " values, the header names " +
                        std::to_string(ncol));
-    auto num = [&](int c, const char* name) {
-      char* end = nullptr;
+    auto num = [&](int c, const char *name) {
+      char *end = nullptr;
       double v = std::strtod(tok[c].c_str(), &end);
       if (end == tok[c].c_str() || *end != '\0' || !std::isfinite(v))
         throw InputError(where + ": bad " + name + " '" + tok[c] + "'");

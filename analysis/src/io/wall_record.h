@@ -12,9 +12,9 @@
 namespace bga {
 
 struct WallRecord {
-  std::vector<int64_t> step;       // increasing
-  std::vector<double> wall_x;      // moving wall position [m]
-  std::vector<double> shortening;  // fraction of the initial length
+  std::vector<int64_t> step;         // increasing
+  std::vector<double> wall_x;        // moving wall position [m]
+  std::vector<double> shortening;    // fraction of the initial length
   bool empty() const { return step.empty(); }
   // Linear interpolation in step; clamped to the first/last record.
   double shortening_at(int64_t s) const;
@@ -25,6 +25,6 @@ struct WallRecord {
 
 // Reads FILE. InputError naming the file and line on a missing column, a bad
 // number, or steps that do not increase; lines longer than max_line_bytes are refused.
-WallRecord read_wall_record(const std::string& path, size_t max_line_bytes = size_t(1) << 20);
+WallRecord read_wall_record(const std::string &path, size_t max_line_bytes = size_t(1) << 20);
 
 }    // namespace bga

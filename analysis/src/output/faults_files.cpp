@@ -12,12 +12,15 @@ namespace bga {
 
 namespace {
 
-double shortening(const WallRecord &w, int64_t s)
-{
-  return w.empty() ? std::nan("") : w.shortening_at(s);
-}
+  double shortening(const WallRecord &w, int64_t s)
+  {
+    return w.empty() ? std::nan("") : w.shortening_at(s);
+  }
 
-const char *polarity_name(int p) { return p > 0 ? "forethrust" : "backthrust"; }
+  const char *polarity_name(int p)
+  {
+    return p > 0 ? "forethrust" : "backthrust";
+  }
 
 }    // namespace
 
@@ -58,8 +61,8 @@ void write_faults_csv(const std::string &dir, const std::vector<ParticleStrainXZ
         << csv_num(b.x_tip) << ',' << csv_num(b.z_tip) << ',' << csv_num(b.length) << ','
         << (b.interfaces ? csv_num(b.throw_v) : "nan") << ','
         << (b.interfaces ? csv_num(b.dip_slip) : "nan") << ',' << b.interfaces << ','
-        << csv_num(b.activity) << ',' << csv_num(b.ridge_fraction) << ',' << csv_num(b.score)
-        << ',' << csv_num(b.contrast);
+        << csv_num(b.activity) << ',' << csv_num(b.ridge_fraction) << ',' << csv_num(b.score) << ','
+        << csv_num(b.contrast);
       if (fr) {
         const BandFractures &f = H.fractures[k][i];
         o << ',' << f.near << ',' << f.near_tensile << ',' << f.near_shear;
@@ -88,9 +91,9 @@ void write_fault_tracks_csv(const std::string &dir, const std::vector<ParticleSt
     const int64_t pk = fields[tr.peak_frame].step;
     o << H.names[t] << ',' << polarity_name(tr.polarity) << ',' << tr.birth_step << ','
       << csv_num(shortening(wall, tr.birth_step)) << ',' << tr.death_step << ','
-      << csv_num(shortening(wall, tr.death_step)) << ',' << tr.frames << ',' << csv_num(median(dips))
-      << ',' << csv_num(first->x_floor) << ',' << csv_num(first->dist_wall) << ','
-      << csv_num(tr.max_throw) << ',' << csv_num(tr.peak_activity) << ',' << pk << ','
+      << csv_num(shortening(wall, tr.death_step)) << ',' << tr.frames << ','
+      << csv_num(median(dips)) << ',' << csv_num(first->x_floor) << ',' << csv_num(first->dist_wall)
+      << ',' << csv_num(tr.max_throw) << ',' << csv_num(tr.peak_activity) << ',' << pk << ','
       << csv_num(shortening(wall, pk));
     if (!H.fractures.empty() && H.fracture_peak[t] >= 0) {
       const int64_t fs = fields[H.fracture_peak[t]].step;
@@ -113,8 +116,8 @@ void write_fault_fracture_files(const std::string &dir, const std::vector<Partic
       for (size_t i = 0; i < H.frames[k].bands.size(); ++i) {
         const Band &b = H.frames[k].bands[i];
         const BandFractures &f = H.fractures[k][i];
-        double since = shortening(wall, fields[k].step) -
-            shortening(wall, H.tracks[b.track].birth_step);
+        double since =
+            shortening(wall, fields[k].step) - shortening(wall, H.tracks[b.track].birth_step);
         o << fields[k].step << ',' << csv_num(shortening(wall, fields[k].step)) << ','
           << H.names[b.track] << ',' << csv_num(since) << ',' << f.associated << ','
           << csv_num(f.median_distance) << ',' << f.near << '\n';
@@ -129,8 +132,8 @@ void write_fault_fracture_files(const std::string &dir, const std::vector<Partic
         double lo = 0, hi = 0;
         poisson_interval(b.count, lo, hi);
         o << name << ',' << csv_num(b.d_lo) << ',' << csv_num(b.d_hi) << ',' << csv_num(b.count)
-          << ',' << csv_num(b.area) << ',' << csv_num(b.density()) << ','
-          << csv_num(lo / b.area) << ',' << csv_num(hi / b.area) << '\n';
+          << ',' << csv_num(b.area) << ',' << csv_num(b.density()) << ',' << csv_num(lo / b.area)
+          << ',' << csv_num(hi / b.area) << '\n';
       }
     }
   }
@@ -153,13 +156,14 @@ void write_faults_summary_txt(const std::string &dir, const std::string &strain,
   std::ofstream o = open_output(dir + "/summary.txt");
   o << "strain: " << strain << " (" << fields.size() << " frames)\n"
     << "cell " << csv_num(H.cell) << " m, k_sigma " << csv_num(band.k_sigma) << ", contrast "
-    << csv_num(band.contrast) << ", min_fraction " << csv_num(band.min_fraction)
-    << ", min_height " << csv_num(band.min_height) << ", dips " << csv_num(band.min_dip) << "-"
+    << csv_num(band.contrast) << ", min_fraction " << csv_num(band.min_fraction) << ", min_height "
+    << csv_num(band.min_height) << ", dips " << csv_num(band.min_dip) << "-"
     << csv_num(band.max_dip) << " deg\n"
     << H.tracks.size() << " faults tracked\n";
   for (size_t k = 0; k < fields.size(); ++k) {
     o << "step " << fields[k].step;
-    if (!wall.empty()) o << " (" << csv_num(std::round(1000.0 * wall.shortening_at(fields[k].step)) / 10) << " %)";
+    if (!wall.empty())
+      o << " (" << csv_num(std::round(1000.0 * wall.shortening_at(fields[k].step)) / 10) << " %)";
     o << ": " << H.frames[k].bands.size() << " faults";
     for (const Band &b : H.frames[k].bands)
       o << " [" << H.names[b.track] << " " << polarity_name(b.polarity) << ", dip "

@@ -12,10 +12,10 @@ namespace bga {
 
 namespace {
 
-double shortening(const WallRecord &w, int64_t s)
-{
-  return w.empty() ? std::nan("") : w.shortening_at(s);
-}
+  double shortening(const WallRecord &w, int64_t s)
+  {
+    return w.empty() ? std::nan("") : w.shortening_at(s);
+  }
 
 }    // namespace
 
