@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: GPL-2.0-only
-// Tests of fault detection, fitting, tracking and fracture density
-// (analysis/src/faults/faults.{h,cpp}) on synthetic inputs with known answers.
-#include "core/errors.h"
-#include "faults/faults.h"
-#include "test_faults_synth.h"
-
+// Tests of the fault methods on synthetic inputs with known answers: trace
+// geometry and strip areas (faults/fault_geometry), the band scan with its throw
+// and activity (faults/fault_scan), tracking, and fracture density against
+// distance with its Poisson intervals (faults/fault_fractures). The end-to-end
+// check on a kinematic sandbox is tests/analysis/test_fault_sandbox.py.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "core/errors.h"
+#include "faults/fault_fractures.h"
+#include "faults/fault_geometry.h"
+#include "faults/fault_scan.h"
+#include "test_faults_synth.h"
+
 using namespace bga;
-using synth::Band;
+
 using synth::kPi;
 
 namespace {
@@ -28,13 +33,31 @@ FaultLine make_line(double x_floor, double z_floor, double dip, int dir, double 
   return L;
 }
 
-const FaultSegment *nearest(const FrameFaults &r, double x_floor)
+// x of a band's trace at height z
+double x_at(const bga::Band &b, double z)
 {
-  const FaultSegment *best = nullptr;
-  for (const auto &s : r.segments)
-    if (!best || std::abs(s.line.x_floor - x_floor) < std::abs(best->line.x_floor - x_floor))
-      best = &s;
+  return b.x_floor + b.ux / b.uz * (z - b.z_floor);
+}
+
+const bga::Band *nearest(const BandFrame &r, double x, double z)
+{
+  const bga::Band *best = nullptr;
+  for (const auto &b : r.bands)
+    if (!best || std::abs(x_at(b, z) - x) < std::abs(x_at(*best, z) - x)) best = &b;
   return best;
+}
+
+bga::Band make_band(double x_floor, double dip, int polarity, double length)
+{
+  bga::Band b;
+  double a = dip * kPi / 180;
+  b.polarity = polarity;
+  b.dip = dip;
+  b.x_floor = x_floor;
+  b.ux = (polarity > 0 ? 1.0 : -1.0) * std::cos(a);
+  b.uz = std::sin(a);
+  b.length = length;
+  return b;
 }
 
 }    // namespace
@@ -60,132 +83,196 @@ TEST(FaultLine, GeometryConventions)
 // Regressing x on z is exact for a band bounded by horizontal surfaces:
 // points fill a parallelogram x = x_f + z cot(dip) + b, b independent of z.
 // (An orthogonal fit would tilt toward the horizontal by ~(W/L)^2 rad.)
-TEST(FaultFit, ParallelogramBandIsUnbiased)
-{
-  for (double dip : {25.0, 30.0, 40.0}) {
-    std::vector<double> x, z, w;
-    double cot = 1 / std::tan(dip * kPi / 180);
-    for (int iz = 0; iz <= 45; ++iz)
-      for (int ib = -10; ib <= 10; ++ib) {
-        x.push_back(200 + iz * cot + ib * 1.0);
-        z.push_back(iz);
-        w.push_back(1.0 + std::abs(ib) * 0.1);
-      }
-    FaultLine L;
-    ASSERT_TRUE(fit_line(x, z, w, true, 0.0, L));
-    EXPECT_NEAR(L.dip_deg(), dip, 1e-9);
-    EXPECT_EQ(L.dip_dir(), -1);
-    EXPECT_NEAR(L.x_floor, 200, 1e-9);
-  }
-}
-
-// Planted dipping shear bands on a random packing with noise: dip within
-// 2 deg, x at the floor within one particle diameter, length within the
-// resolution of the grid (one cell row at each end: h / sin(dip) each).
-TEST(FaultDetect, PlantedBandsRecovered)
+// Three planted bands (two forethrusts, one backthrust) with noise and isolated
+// noisy particles: exactly three faults, dips within 2 deg, traces within one
+// particle diameter at the floor, polarity right, the traces reach the top.
+TEST(BandScan, PlantedBandsRecovered)
 {
   std::mt19937 rng(12345);
   synth::Packing p = synth::packing(rng);
-  std::vector<Band> bands{{150, 30, 6, 0.02, -1}, {380, 40, 6, 0.02, -1}, {540, 35, 6, 0.02, +1}};
+  std::vector<synth::Band> bands{
+      {150, 30, 6, 0.02, -1}, {380, 40, 6, 0.02, -1}, {540, 35, 6, 0.02, +1}};
   ParticleStrainXZ f = synth::field_with_bands(p, bands, rng);
   const double diam = median_diameter(f);
-  ASSERT_GT(diam, 1.2);
-  ASSERT_LT(diam, 1.5);
-  const double h = 2 * diam;
-  FaultParams prm = resolve_params(FaultParams{}, h);
-  StrainGrid g = rasterise(f, h);
-  FrameFaults r = detect_faults(g, p.zmin, prm);
-  ASSERT_EQ(r.segments.size(), 3u) << "hot cells " << r.hot_cells << " components " << r.components;
+  BandFrame r = detect_bands(f, BandParams{});
+  ASSERT_EQ(r.bands.size(), 3u) << "candidates " << r.candidates;
+  EXPECT_NEAR(r.cell, 1.25 * diam, 1e-12);
   double zmax = *std::max_element(p.z.begin(), p.z.end());
   for (const auto &b : bands) {
-    const FaultSegment *s = nearest(r, b.x_floor);
+    const bga::Band *s = nearest(r, b.x_floor, p.zmin);
     ASSERT_NE(s, nullptr);
-    EXPECT_NEAR(s->line.dip_deg(), b.dip, 2.0) << "band at " << b.x_floor;
-    EXPECT_NEAR(s->line.x_floor, b.x_floor, diam) << "band at " << b.x_floor;
-    EXPECT_EQ(s->line.dip_dir(), b.dir) << "band at " << b.x_floor;
-    double sn = std::sin(b.dip * kPi / 180);
-    double Ltrue = (zmax - p.zmin) / sn;
-    EXPECT_NEAR(s->line.length(), Ltrue, 2 * h / sn) << "band at " << b.x_floor;
+    EXPECT_NEAR(s->dip, b.dip, 2.0) << "band at " << b.x_floor;
+    EXPECT_NEAR(x_at(*s, p.zmin), b.x_floor, diam) << "band at " << b.x_floor;
+    EXPECT_EQ(s->polarity, -b.dir) << "band at " << b.x_floor;
+    // the trace ends where the upper flank leaves the material
+    EXPECT_GT(s->z_tip, zmax - (BandParams{}.flank + 1) * r.cell) << "band at " << b.x_floor;
+    // no layers in this input: no throw
+    EXPECT_EQ(s->interfaces, 0);
   }
-  // isolated noisy particles (1 %) do not make faults: only 3 segments above
-  EXPECT_GT(r.components, 3);
 }
 
-// A ramp rooted in a flat basal detachment (one connected component, an
-// L shape): the detachment is not a fault (dip < min_dip) and the ramp is
-// still fitted within the tolerances.
-TEST(FaultDetect, RampOnDetachment)
+// A ramp rooted in a flat basal shear zone: the flat part is the detachment
+// (below the scanned dips), the ramp is the one fault.
+TEST(BandScan, RampOnDetachment)
 {
   std::mt19937 rng(99);
   synth::Packing p = synth::packing(rng);
-  std::vector<Band> bands{{300, 30, 6, 0.02, -1}};
+  std::vector<synth::Band> bands{{300, 30, 6, 0.02, -1}};
   ParticleStrainXZ f = synth::field_with_bands(p, bands, rng);
   for (size_t i = 0; i < f.x.size(); ++i)
     if (f.z[i] < p.zmin + 3 && f.x[i] < 300) f.value[i] = 0.02;
   const double diam = median_diameter(f);
-  const double h = 2 * diam;
-  FaultParams prm = resolve_params(FaultParams{}, h);
-  FrameFaults r = detect_faults(rasterise(f, h), p.zmin, prm);
-  ASSERT_EQ(r.segments.size(), 1u);
-  EXPECT_GE(r.rejected_flat, 1);
-  EXPECT_NEAR(r.segments[0].line.dip_deg(), 30, 2.0);
-  EXPECT_NEAR(r.segments[0].line.x_floor, 300, diam);
+  BandFrame r = detect_bands(f, BandParams{});
+  ASSERT_EQ(r.bands.size(), 1u);
+  EXPECT_NEAR(r.bands[0].dip, 30, 2.0);
+  EXPECT_NEAR(x_at(r.bands[0], p.zmin), 300, diam);
 }
 
-// Homogeneous noise: no fault.
-TEST(FaultDetect, NoBandNoFault)
+// Homogeneous noise, and a uniformly deformed block: no fault.
+TEST(BandScan, NoBandNoFault)
 {
   std::mt19937 rng(5);
   synth::Packing p = synth::packing(rng);
+  EXPECT_TRUE(detect_bands(synth::field_with_bands(p, {}, rng), BandParams{}).bands.empty());
+  ParticleStrainXZ f = synth::field_with_bands(p, {}, rng, 0.05, 0.0);
+  EXPECT_TRUE(detect_bands(f, BandParams{}).bands.empty());
+}
+
+// A broad zone of high strain (a wedge deforming as a whole) is not a band:
+// a line through it has no contrast with its flanks.
+TEST(BandScan, BroadZoneIsNotABand)
+{
+  std::mt19937 rng(7);
+  synth::Packing p = synth::packing(rng);
   ParticleStrainXZ f = synth::field_with_bands(p, {}, rng);
-  const double h = 2 * median_diameter(f);
-  FrameFaults r = detect_faults(rasterise(f, h), p.zmin, resolve_params(FaultParams{}, h));
-  EXPECT_TRUE(r.segments.empty());
+  for (size_t i = 0; i < f.x.size(); ++i)
+    if (f.x[i] < 120) f.value[i] = 0.02 * (1.0 + 0.1 * std::sin(f.x[i] * 7.1 + f.z[i] * 3.3));
+  EXPECT_TRUE(detect_bands(f, BandParams{}).bands.empty());
 }
 
-TEST(FaultTrack, MatchesByPositionAndDip)
+// Throw from the layering: a layered section whose hanging wall (above a 30 deg
+// forethrust) moved rigidly up-dip by s. Throw = s sin(30), dip slip = s, the
+// band's share of the shear = its particles' share.
+TEST(BandScan, ThrowFromLayers)
 {
-  FaultParams prm = resolve_params(FaultParams{}, 3.0);    // track_dx 15
-  std::vector<TrackState> tracks;
-  auto seg = [](double xf, double dip, int dir) {
-    FaultSegment s;
-    s.line = make_line(xf, 0, dip, dir, 0, 50);
-    return s;
-  };
-  auto id1 = match_tracks(tracks, {seg(150, 30, -1)}, 100, prm);
-  EXPECT_EQ(id1, (std::vector<int>{1}));
-  // same fault moved a bit + a new one farther on + a conjugate at the same place
-  auto id2 = match_tracks(tracks, {seg(156, 32, -1), seg(260, 30, -1), seg(152, 30, +1)}, 200, prm);
-  EXPECT_EQ(id2, (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(tracks[0].last_step, 200);
-  EXPECT_EQ(tracks[1].first_step, 200);
-  // beyond track_dx (15) or track_dip (10): new tracks
-  auto id3 = match_tracks(tracks, {seg(172, 32, -1), seg(260, 41, -1)}, 300, prm);
-  EXPECT_EQ(id3, (std::vector<int>{4, 5}));
-}
-
-TEST(FaultActivity, StripShare)
-{
-  // 1 x 1 lattice on [0,100] x [0,20]; strain 1 (+ background b) in the
-  // strip |d| <= 2, t in [tmin, tmax] of a 45 deg line, b elsewhere.
-  FaultLine L = make_line(30, 0, 45, -1, 0, 20 * std::sqrt(2.0));
-  for (double b : {0.0, 0.1}) {
-    ParticleStrainXZ f;
-    int nin = 0;
-    for (int ix = 0; ix < 100; ++ix)
-      for (int iz = 0; iz < 20; ++iz) {
-        double x = ix + 0.5, z = iz + 0.5, t = L.along(x, z);
-        bool in = std::abs(L.distance(x, z)) <= 2 && t >= L.tmin && t <= L.tmax;
-        nin += in;
-        f.x.push_back(x);
-        f.z.push_back(z);
-        f.value.push_back(b + (in ? 1.0 : 0.0));
-      }
-    ASSERT_GT(nin, 50);
-    auto s = strip_share(f, L, 2.0, 0.0);
-    EXPECT_NEAR(s.share, nin * (1 + b) / (nin * (1 + b) + (2000 - nin) * b), 1e-12);
-    EXPECT_NEAR(s.vol_share, nin / 2000.0, 1e-12);
+  const double s = 4.0, dip = 30.0, a = dip * kPi / 180, x0 = 150.0;
+  std::mt19937 rng(3);
+  synth::Packing p = synth::packing(rng, 300, 45, 1.5);
+  ParticleStrainXZ f;
+  f.r = p.r;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (size_t i = 0; i < p.x.size(); ++i) {
+    double x = p.x[i], z = p.z[i];
+    int layer = std::min(6, 1 + static_cast<int>(6.0 * (z - p.zmin) / 44.0));
+    bool hanging = z - p.zmin > (x - x0) * std::tan(a);
+    if (hanging) {
+      x += s * std::cos(a);
+      z += s * std::sin(a);
+    }
+    f.x.push_back(x);
+    f.z.push_back(z);
+    f.type.push_back(layer);
   }
+  f.valid.assign(f.x.size(), 1);
+  double inband = 0, total = 0;
+  for (size_t i = 0; i < f.x.size(); ++i) {
+    double d = (f.z[i] - p.zmin) * std::cos(a) - (f.x[i] - x0) * std::sin(a);
+    bool on = std::abs(d) < 2.0;
+    f.value.push_back(on ? 0.5 * (1 + 0.1 * u(rng)) : 0.002 * (1 + 0.5 * u(rng)));
+  }
+  BandFrame r = detect_bands(f, BandParams{});
+  ASSERT_EQ(r.bands.size(), 1u);
+  const bga::Band &b = r.bands[0];
+  EXPECT_EQ(b.polarity, +1);
+  EXPECT_NEAR(b.dip, dip, 2.0);
+  ASSERT_GE(b.interfaces, 3);
+  const double diam = median_diameter(f);
+  EXPECT_NEAR(b.throw_v, s * std::sin(a), 0.5 * diam);
+  EXPECT_NEAR(b.dip_slip, s, diam);
+  // activity: the strip's share of the volume-weighted shear
+  const double hw = BandParams{}.halfwidth * r.cell;
+  for (size_t i = 0; i < f.x.size(); ++i) {
+    double w = f.r[i] * f.r[i] * f.r[i] * f.value[i];
+    total += w;
+    double t = b.along(f.x[i], f.z[i]);
+    if (std::abs(b.distance(f.x[i], f.z[i])) <= hw && t >= 0 && t <= b.length) inband += w;
+  }
+  EXPECT_NEAR(b.activity, inband / total, 1e-12);
+  EXPECT_GT(b.activity, 0.5);
+}
+
+// Tracking: a forethrust whose floor point stays in the lab, a backthrust whose
+// floor point rides with the wall (constant distance from it), a fault that
+// skips one frame (max_gap 1) and one that returns after two (a new track).
+TEST(FaultTrack, BirthDeathAndGaps)
+{
+  std::vector<FaultTrack> tracks;
+  TrackParams tp;
+  tp.dx = 10.0;
+  auto frame = [](int64_t step, std::vector<bga::Band> b) {
+    BandFrame f;
+    f.step = step;
+    f.cell = 1.5;
+    f.bands = std::move(b);
+    return f;
+  };
+  auto band = [](double xf, double dip, int pol, double wall) {
+    bga::Band b = make_band(xf, dip, pol, 50);
+    b.dist_wall = xf - wall;
+    return b;
+  };
+  std::vector<BandFrame> fr;
+  fr.push_back(frame(100, {band(60, 30, +1, 0), band(70, 40, -1, 0)}));
+  fr.push_back(
+      frame(200, {band(61, 31, +1, 12), band(82, 41, -1, 12)}));    // B moved 12 with the wall
+  fr.push_back(frame(300, {band(94, 40, -1, 24)}));                 // F skips a frame
+  fr.push_back(frame(400, {band(60, 30, +1, 36), band(106, 40, -1, 36)}));    // F back: same track
+  fr.push_back(frame(500, {band(118, 40, -1, 48)}));
+  fr.push_back(frame(600, {band(119, 39, -1, 60)}));
+  fr.push_back(frame(700, {band(60, 30, +1, 72)}));    // F after two empty frames: new track
+  for (size_t k = 0; k < fr.size(); ++k) track_bands(tracks, fr[k], static_cast<int>(k), tp);
+  ASSERT_EQ(tracks.size(), 3u);
+  EXPECT_EQ(fr[0].bands[0].track, 0);
+  EXPECT_EQ(fr[0].bands[1].track, 1);
+  EXPECT_EQ(fr[1].bands[1].track, 1);
+  EXPECT_EQ(fr[3].bands[0].track, 0);
+  EXPECT_EQ(fr[5].bands[0].track, 1);
+  EXPECT_EQ(fr[6].bands[0].track, 2);
+  EXPECT_EQ(tracks[0].birth_step, 100);
+  EXPECT_EQ(tracks[0].death_step, 400);
+  EXPECT_EQ(tracks[0].frames, 3);
+  EXPECT_EQ(tracks[1].birth_step, 100);
+  EXPECT_EQ(tracks[1].death_step, 600);
+  EXPECT_EQ(tracks[1].frames, 6);
+  EXPECT_EQ(tracks[2].birth_step, 700);
+}
+
+// 95% Poisson intervals: the exact values (Garwood: chi-square quantiles / 2)
+// to 1e-4, the zero-count upper bound -ln(0.025), and the large-count
+// approximation continuous with the exact branch at 1000.
+TEST(FaultDensity, PoissonInterval)
+{
+  double lo, hi;
+  poisson_interval(0, lo, hi);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 3.6889, 1e-4);
+  struct Ref {
+    double k, lo, hi;
+  };
+  // chi-square quantiles / 2: lo = chi2(0.025, 2k)/2, hi = chi2(0.975, 2k+2)/2
+  for (Ref r : {Ref{1, 0.025318, 5.571643}, Ref{5, 1.623486, 11.668332},
+                Ref{10, 4.795389, 18.390356}, Ref{100, 81.363991, 121.626794}}) {
+    poisson_interval(r.k, lo, hi);
+    EXPECT_NEAR(lo, r.lo, 1e-4 * r.lo + 1e-4) << r.k;
+    EXPECT_NEAR(hi, r.hi, 1e-4 * r.hi + 1e-4) << r.k;
+  }
+  double l1, h1, l2, h2;
+  poisson_interval(1000, l1, h1);
+  poisson_interval(1001, l2, h2);
+  // d/dk of k -/+ z sqrt(k): 1 -/+ z / (2 sqrt(k))
+  const double z = 1.959963984540054, dz = z / (2 * std::sqrt(1000.5));
+  EXPECT_NEAR(l2 - l1, 1.0 - dz, 2e-3);
+  EXPECT_NEAR(h2 - h1, 1.0 + dz, 2e-3);
 }
 
 // Strip areas are exact where the strip lies inside the material and where
@@ -213,8 +300,9 @@ TEST(FaultDensity, StripAreaExact)
 
 // A planted fracture-density profile (exponential decay with distance,
 // different on the two sides) is recovered exactly: counts per bin and side,
-// densities = count / strip area; fractures beyond the fault's extent or
-// beyond dmax are not counted.
+// densities = count / strip area (the footwall strips lose the triangle below
+// the floor: cot(dip) (d1^2 - d0^2) / 2); fractures beyond the trace's ends or
+// beyond dmax are not counted; min_area merges bins.
 TEST(FaultDensity, PlantedProfileRecovered)
 {
   ParticleStrainXZ box;
@@ -224,15 +312,15 @@ TEST(FaultDensity, PlantedProfileRecovered)
       box.z.push_back(iz * 0.5);
     }
   MaterialColumns m = material_columns(box, 3.0);
-  FaultLine L = make_line(200, 0, 30, -1, 20, 50);
-  const double bin = 1.5;
+  const double dip = 30, a = dip * kPi / 180, len = 50, bin = 1.5;
+  bga::Band b = make_band(200, dip, +1, len);
   std::vector<FractureEvent> ev;
   std::vector<int64_t> nhw(6), nfw(6);
-  double nx = -L.uz, nz = L.ux;    // hanging-wall normal (ux > 0)
+  double nx = -b.uz, nz = b.ux;    // hanging-wall normal (ux > 0)
   auto put = [&](double t, double d) {
     FractureEvent e;
-    e.x = L.x_floor + t * L.ux + d * nx;
-    e.z = L.z_floor + t * L.uz + d * nz;
+    e.x = b.x_floor + t * b.ux + d * nx;
+    e.z = b.z_floor + t * b.uz + d * nz;
     ev.push_back(e);
   };
   for (int k = 0; k < 6; ++k) {
@@ -248,22 +336,44 @@ TEST(FaultDensity, PlantedProfileRecovered)
       }
     }
   }
-  // distractors: outside the extent, beyond dmax
-  for (int j = 0; j < 50; ++j) {
-    put(10 + 0.1 * j, 1.0);
+  for (int j = 0; j < 50; ++j) {    // distractors: beyond the ends, beyond dmax
+    put(-5 - 0.1 * j, 1.0);
     put(55 + 0.1 * j, -1.0);
     put(30, 9.5 + 0.01 * j);
   }
-  auto bins = density_profile(L, ev, bin, 9.0, m);
-  ASSERT_EQ(bins.size(), 6u);
+  std::vector<const FractureEvent *> ptr;
+  for (const auto &e : ev) ptr.push_back(&e);
+  DensityProfile prof(bin, 9.0);
+  prof.accumulate({b}, m, ptr);
+  auto hw = prof.finish(+1, 1e-9), fw = prof.finish(-1, 1e-9);
+  ASSERT_EQ(hw.size(), 6u);
+  ASSERT_EQ(fw.size(), 6u);
+  const double cot = 1.0 / std::tan(a);
   for (int k = 0; k < 6; ++k) {
-    EXPECT_DOUBLE_EQ(bins[k].d_lo, k * bin);
-    EXPECT_EQ(bins[k].count_hw, nhw[k]) << k;
-    EXPECT_EQ(bins[k].count_fw, nfw[k]) << k;
-    EXPECT_EQ(bins[k].count, nhw[k] + nfw[k]) << k;
-    EXPECT_NEAR(bins[k].area, 90.0, 1e-9);
-    EXPECT_NEAR(bins[k].density_hw(), nhw[k] / 45.0, 1e-12);
-    EXPECT_NEAR(bins[k].density(), (nhw[k] + nfw[k]) / 90.0, 1e-12);
-    if (k > 0) { EXPECT_LT(bins[k].density(), bins[k - 1].density()); }
+    double d0 = k * bin, d1 = (k + 1) * bin;
+    EXPECT_DOUBLE_EQ(hw[k].d_lo, d0);
+    EXPECT_EQ(hw[k].count, nhw[k]) << k;
+    EXPECT_EQ(fw[k].count, nfw[k]) << k;
+    EXPECT_NEAR(hw[k].area, bin * len, 1e-9) << k;
+    EXPECT_NEAR(fw[k].area, bin * len - 0.5 * cot * (d1 * d1 - d0 * d0), 1e-9) << k;
   }
+  // min_area: bins merge until each holds 200 m2 (two and a half bins per side)
+  auto both = prof.finish(0, 200.0);
+  double c = 0;
+  for (const auto &x : both) {
+    EXPECT_GE(x.area, 200.0 - 1e-9);
+    c += x.count;
+  }
+  double nall = 0;
+  for (int k = 0; k < 6; ++k) nall += nhw[k] + nfw[k];
+  EXPECT_EQ(c, nall);
+  // near/far ratio over [0, 1.5] and [6, 9]: exact counts and areas
+  double r, lo, hi, nn, nf;
+  prof.ratio(1.5, 6.0, 9.0, r, lo, hi, nn, nf);
+  EXPECT_EQ(nn, nhw[0] + nfw[0]);
+  EXPECT_EQ(nf, nhw[4] + nfw[4] + nhw[5] + nfw[5]);
+  double an = hw[0].area + fw[0].area, af = hw[4].area + fw[4].area + hw[5].area + fw[5].area;
+  EXPECT_NEAR(r, (nn / an) / (nf / af), 1e-12);
+  EXPECT_LT(lo, r);
+  EXPECT_GT(hi, r);
 }

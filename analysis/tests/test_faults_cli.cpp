@@ -79,52 +79,60 @@ TEST(FaultsCli, DetectsTracksAndMeasures)
   const Scenario &s = scenario();
   std::string out = kWork + "/faults_out";
   int rc = synth::run_cli("faults --strain " + s.strain_dir + " --fractures " + s.frac_file +
-                              " --dist-bin 5 --dist-max 30 --out " + out,
+                              " --dist-max 30 --no-plots --out " + out,
                           kWork + "/faults.err");
   ASSERT_EQ(rc, 0) << synth::slurp(kWork + "/faults.err");
   std::vector<std::string> hd;
   auto rows = synth::read_csv(out + "/faults.csv", &hd);
-  for (const char *c : {"step", "fault", "x_floor", "dip_deg", "dip_dir", "length", "active",
-                        "detected", "fractures"})
+  for (const char *c : {"step", "fault", "polarity", "x_floor", "dip", "length", "activity",
+                        "throw", "fractures_near"})
     ASSERT_GE(synth::col(hd, c), 0) << c;
-  // 3 tracks x 3 frames
-  ASSERT_EQ(rows.size(), 9u);
+  // one fault per frame, each its own track (a new one takes over each time)
+  ASSERT_EQ(rows.size(), 3u);
   const double diam = 2 * 0.675;    // median diameter of radii U(0.6, 0.75)
-  for (const auto &r : rows) {
-    int64_t step = std::stoll(r[synth::col(hd, "step")]);
-    int fault = std::stoi(r[synth::col(hd, "fault")]);
-    size_t k =
-        static_cast<size_t>(std::find(s.steps.begin(), s.steps.end(), step) - s.steps.begin());
-    ASSERT_LT(k, 3u);
-    ASSERT_GE(fault, 1);
-    ASSERT_LE(fault, 3);
-    const Band &b = s.bands[static_cast<size_t>(fault - 1)];
-    // the track keeps the geometry of its band
-    EXPECT_NEAR(std::stod(r[synth::col(hd, "x_floor")]), b.x_floor, diam + 0.2);
-    EXPECT_NEAR(std::stod(r[synth::col(hd, "dip_deg")]), b.dip, 2.0);
-    EXPECT_EQ(std::stoi(r[synth::col(hd, "dip_dir")]), -1);
-    bool mine = static_cast<size_t>(fault - 1) == k;    // faults appear in order 1, 2, 3
-    EXPECT_EQ(std::stoi(r[synth::col(hd, "detected")]), mine ? 1 : 0) << step << " fault " << fault;
-    EXPECT_EQ(std::stoi(r[synth::col(hd, "active")]), mine ? 1 : 0) << step << " fault " << fault;
-    EXPECT_EQ(std::stoi(r[synth::col(hd, "dominant")]), mine ? 1 : 0) << step << " fault " << fault;
-    // the active fault's planted fractures of that interval, nothing else
-    EXPECT_EQ(std::stoi(r[synth::col(hd, "fractures")]), mine ? s.on : 0)
-        << step << " fault " << fault;
+  for (size_t k = 0; k < 3; ++k) {
+    const auto &r = rows[k];
+    const Band &b = s.bands[k];
+    EXPECT_EQ(std::stoll(r[synth::col(hd, "step")]), s.steps[k]);
+    EXPECT_EQ(r[synth::col(hd, "fault")], "F" + std::to_string(k + 1));
+    EXPECT_EQ(r[synth::col(hd, "polarity")], "forethrust");
+    double xf = std::stod(r[synth::col(hd, "x_floor")]);
+    double zf = std::stod(r[synth::col(hd, "z_floor")]);
+    double dip = std::stod(r[synth::col(hd, "dip")]);
+    // the trace at the packing's lowest centre
+    double x = xf + (s.zmin - zf) / std::tan(dip * synth::kPi / 180);
+    EXPECT_NEAR(x, b.x_floor, diam);
+    EXPECT_NEAR(dip, b.dip, 2.0);
+    // the planted fractures on the active fault (|d| <= 1, t in [20, 60]), nothing else
+    EXPECT_EQ(std::stoi(r[synth::col(hd, "fractures_near")]), s.on) << k;
+    EXPECT_EQ(r[synth::col(hd, "throw")], "nan");    // type 1 everywhere: no layering
   }
-  // density against distance: each fault's own 40 fractures lie within
-  // 1 + (1 diameter) sin(dip) + 60 sin(2 deg) < 5 of the fitted plane
+  auto tr = synth::read_csv(out + "/fault_tracks.csv", &hd);
+  ASSERT_EQ(tr.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(std::stoll(tr[k][synth::col(hd, "birth_step")]), s.steps[k]);
+    EXPECT_EQ(std::stoll(tr[k][synth::col(hd, "death_step")]), s.steps[k]);
+    EXPECT_EQ(std::stoll(tr[k][synth::col(hd, "fracture_peak_step")]), s.steps[k]);
+    EXPECT_EQ(std::stoi(tr[k][synth::col(hd, "fractures_near")]), s.on);
+  }
+  // density: the 3 x 40 planted fractures lie within 1 + (1 diameter) sin(dip)
+  // of the planes; the 30 far ones are beyond --dist-max
   auto dens = synth::read_csv(out + "/fault_fracture_density.csv", &hd);
-  ASSERT_EQ(dens.size(), 3u * 6u);
-  for (const auto &r : dens) {
-    double dlo = std::stod(r[synth::col(hd, "d_lo")]);
-    int count = std::stoi(r[synth::col(hd, "count")]);
-    double area = std::stod(r[synth::col(hd, "area")]);
-    EXPECT_EQ(count, dlo == 0 ? s.on : 0) << "fault " << r[0] << " bin " << dlo;
-    EXPECT_GT(area, 0);
-    if (dlo == 0) { EXPECT_NEAR(std::stod(r[synth::col(hd, "density")]), s.on / area, 1e-9); }
-  }
-  EXPECT_TRUE(fs::exists(out + "/faults_summary.csv"));
-  EXPECT_TRUE(fs::exists(out + "/shear_grid.400000.csv"));
+  double n = 0;
+  for (const auto &r : dens)
+    if (r[0] == "both") {
+      double c = std::stod(r[synth::col(hd, "count")]);
+      n += c;
+      if (c > 0) { EXPECT_LE(std::stod(r[synth::col(hd, "d_lo")]), 2.5); }
+      double lo = std::stod(r[synth::col(hd, "ci_lo")]), hi = std::stod(r[synth::col(hd, "ci_hi")]);
+      double d = std::stod(r[synth::col(hd, "density")]);
+      EXPECT_LE(lo, d);
+      EXPECT_GE(hi, d);
+    }
+  EXPECT_EQ(n, 3.0 * s.on);
+  EXPECT_TRUE(fs::exists(out + "/frames.csv"));
+  EXPECT_TRUE(fs::exists(out + "/fault_fracture_ratio.csv"));
+  EXPECT_TRUE(fs::exists(out + "/summary.txt"));
 }
 
 TEST(FracturesCli, IntervalsFromStrainAndCorrelation)

@@ -5,7 +5,7 @@
 
 #include "core/format.h"
 #include "core/statistics.h"
-#include "faults/faults.h"
+#include "faults/fault_geometry.h"
 #include "fractures/fractures.h"
 
 #include <algorithm>

@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "core/format.h"
 #include "core/statistics.h"
+#include "fractures/fracture_peaks.h"
 #include "fractures/fractures.h"
 #include "test_faults_synth.h"
 
@@ -191,47 +192,52 @@ TEST(Intervals, PlantedClustersCountsSharesPeaks)
   auto c2 = count_per_interval(ev, iv);
   for (int k = 0; k < nint; ++k) EXPECT_EQ(c2[k].total, tot[k]) << k;
 
-  PeakResult pk = find_peaks(series, 3.0, 2);
+  DetrendedPeaks pk = find_peaks_detrended(series, 9, 2.5, 1);
   ASSERT_EQ(pk.peaks.size(), 3u);
   EXPECT_EQ(pk.peaks[0].index, 3);
   EXPECT_EQ(pk.peaks[1].index, 15);
   EXPECT_EQ(pk.peaks[2].index, 27);
-  EXPECT_EQ(pk.peaks[0].first, 3);
-  EXPECT_EQ(pk.peaks[0].last, 3);
-  // background 5..8 ten times each (+1 at k=0, +2 at k=33), three clusters:
-  // median 7, MAD 1, so the threshold is 7 + 3 x 1.4826
-  EXPECT_DOUBLE_EQ(pk.median, 7.0);
-  EXPECT_DOUBLE_EQ(pk.sigma, 1.4826);
-  EXPECT_DOUBLE_EQ(pk.threshold, 7.0 + 3.0 * 1.4826);
+  for (const auto &p : pk.peaks) {
+    EXPECT_EQ(p.first, p.index);
+    EXPECT_EQ(p.last, p.index);
+    // the background is the median of the 9 intervals around the peak
+    std::vector<double> w(series.begin() + (p.index - 4), series.begin() + (p.index + 5));
+    EXPECT_DOUBLE_EQ(p.baseline, median(w));
+    EXPECT_DOUBLE_EQ(p.excess, series[p.index] - p.baseline);
+  }
+  // background 5..8 (+1 at k=0, +2 at k=33): sigma is the Poisson floor
+  // sqrt(baseline), above the residuals' robust scatter
+  EXPECT_LT(pk.residual_sigma, 2.0);
+  EXPECT_DOUBLE_EQ(pk.sigma[33], std::sqrt(pk.baseline[33]));
   // shear share is highest at the peaks (as planted)
   for (const auto &p : pk.peaks)
     for (int k = 0; k < nint; ++k)
       if (k != 3 && k != 15 && k != 27) { EXPECT_GT(c[p.index].shear_share, c[k].shear_share); }
 }
 
-TEST(Peaks, SeparationPlateauExtentAndZeroMad)
+// A decaying background (exponential, time constant 20 intervals) with two
+// bursts: exactly the bursts are peaks, with their extents (the second spans
+// two intervals around one just below the threshold: --peak-gap 1 joins them),
+// and the high start of the decay is not a peak. A constant series has none.
+TEST(Peaks, DecayingBackground)
 {
-  // two candidates 2 apart: with separation 3 only the higher survives
-  std::vector<double> s(30, 1.0);
-  s[10] = 20;
-  s[12] = 25;
-  s[20] = 15;
-  s[21] = 15;    // plateau -> one peak at 20, extent 20..21
-  s[22] = 12;    // above the threshold (1 + 3 x 1.2533 x 82/30 = 11.28) but not a maximum
-  auto r = find_peaks(s, 3.0, 3);
-  // MAD is 0 here (most values equal): sigma = 1.2533 x mean |s - median|
-  double mabs = (19 + 24 + 14 + 14 + 11) / 30.0;
-  EXPECT_DOUBLE_EQ(r.sigma, 1.2533 * mabs);
+  std::vector<double> s;
+  for (int k = 0; k < 60; ++k) s.push_back(std::round(300.0 * std::exp(-k / 20.0) + 20.0));
+  s[25] += 60;
+  s[44] += 40;
+  s[45] += 5;
+  s[46] += 40;
+  auto r = find_peaks_detrended(s, 9, 2.5, 1);
   ASSERT_EQ(r.peaks.size(), 2u);
-  EXPECT_EQ(r.peaks[0].index, 12);
-  EXPECT_EQ(r.peaks[1].index, 20);
-  EXPECT_EQ(r.peaks[1].first, 20);
-  EXPECT_EQ(r.peaks[1].last, 22);
-  auto r1 = find_peaks(s, 3.0, 1);
-  ASSERT_EQ(r1.peaks.size(), 3u);
-  EXPECT_EQ(r1.peaks[0].index, 10);
-  // a constant series has no peak
-  EXPECT_TRUE(find_peaks(std::vector<double>(10, 4.0), 3.0, 1).peaks.empty());
+  EXPECT_EQ(r.peaks[0].first, 25);
+  EXPECT_EQ(r.peaks[0].last, 25);
+  EXPECT_EQ(r.peaks[1].first, 44);
+  EXPECT_EQ(r.peaks[1].last, 46);
+  auto r0 = find_peaks_detrended(s, 9, 2.5, 0);
+  ASSERT_EQ(r0.peaks.size(), 3u);
+  EXPECT_EQ(r0.peaks[1].last, 44);
+  EXPECT_EQ(r0.peaks[2].first, 46);
+  EXPECT_TRUE(find_peaks_detrended(std::vector<double>(10, 4.0), 9, 2.5, 1).peaks.empty());
   // MAD-based sigma of a simple series
   std::vector<double> v{1, 2, 3, 4, 100};
   EXPECT_DOUBLE_EQ(median(v), 3.0);

@@ -1,20 +1,23 @@
 // SPDX-License-Identifier: GPL-2.0-only
-// bondgran-analyze faults: options, then detection and tracking per frame, activity of
-// every fault in every frame, fracture density, and the files.
-// Methods and outputs: doc/analysis_fractures_faults.md.
+// bondgran-analyze faults: options, then the faults of every frame
+// (faults/fault_history.h) and the files. Methods and outputs:
+// doc/analysis_fractures_faults.md.
 #include "cli/faults_command.h"
 
-#include <cstdio>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "cli/args.h"
 #include "core/errors.h"
-#include "faults/fault_series.h"
-#include "faults/faults.h"
+#include "core/format.h"
+#include "faults/fault_history.h"
 #include "io/fracture_log.h"
 #include "io/strain_dumps.h"
+#include "io/wall_record.h"
 #include "output/faults_files.h"
 #include "output/files.h"
 #include "output/plot.h"
@@ -22,33 +25,48 @@
 namespace bga {
 
 const char *const kFaultsUsage =
-    "usage: bondgran-analyze faults --strain DIR [--fractures FILE] [options] --out DIR\n"
+    "usage: bondgran-analyze faults --strain DIR [--wall FILE] [--fractures FILE] [options] --out "
+    "DIR\n"
     "\n"
-    "Detects localised shear bands (faults) on the x-z section of each strain increment,\n"
-    "tracks them through the frames, and (with --fractures) measures fracture density\n"
-    "against distance from each fault.\n"
-    "  --strain DIR        strain dumps of 'bondgran-analyze strain' (DIR/particles.*.dump,\n"
-    "                      or a file / '*' pattern)\n"
-    "  --fractures FILE    bondgran/fracture event file\n"
-    "  --out DIR           output directory (created)\n"
-    "  --strain-column C   per-particle measure (default shear)\n"
-    "  --cell H            grid cell (default 2 x median particle diameter; x extent/200\n"
-    "                      without a radius column)\n"
-    "  --k K               hot cells: mean > median + K * robust sigma (default 3)\n"
-    "  --min-cells N       minimum cells per fault (default 6)\n"
-    "  --min-length L      minimum fault length (default 5 cells)\n"
-    "  --min-dip DEG       flatter bands are not reported (default 10)\n"
-    "  --halfwidth W       half-width of a fault strip (default 2 cells)\n"
-    "  --track-dx D        tracking: max change of x_floor (default 5 cells)\n"
-    "  --track-dip DEG     tracking: max change of dip (default 10)\n"
-    "  --active-ratio R    active: shear share >= R x volume share of the strip (default 2)\n"
-    "  --dist-bin B        distance bin of the density profile (default 1 cell)\n"
-    "  --dist-max D        largest distance of the profile (default 15 cells)\n"
-    "  --max-cells N       largest grid (cells) accepted (default 4000000)\n"
-    "  --max-line-bytes N  longest accepted text line (default 1048576)\n"
-    "  --no-plots          CSV only\n"
-    "outputs: faults.csv faults_summary.csv shear_grid.<step>.csv summary.txt\n"
-    "         fault_fracture_density.csv (with --fractures), PNGs\n";
+    "Finds the faults of every strain increment on the x-z section: straight shear bands\n"
+    "rooted on the detachment (the floor) that carry a clear excess of the shear-strain\n"
+    "increment over both flanks along most of their length. Gives each its polarity\n"
+    "(forethrust: dips toward the moving wall at low x; backthrust), dip, trace from the\n"
+    "detachment to its tip, distance from the moving wall, throw measured on the layer\n"
+    "boundaries (atom types) and activity (share of the frame's shear); tracks them\n"
+    "through the frames (birth, death) and relates the fractures to them.\n"
+    "  --strain DIR          strain dumps of 'bondgran-analyze strain --increment'\n"
+    "                        (DIR/particles.*.dump, or a file / '*' pattern); the figures\n"
+    "                        use DIR/strain.<step>.vtu\n"
+    "  --wall FILE           the deck's wall record (sandbox.txt: columns step, wall_x,\n"
+    "                        shortening): time as shortening, distances from the wall\n"
+    "                        (default: the wall at the smallest particle x, time in steps)\n"
+    "  --fractures FILE      bondgran/fracture event file\n"
+    "  --out DIR             output directory (created)\n"
+    "  --at-shortening LIST  frames for the section figures, in % shortening (comma list,\n"
+    "                        nearest frame; needs --wall; default: four frames evenly spread)\n"
+    "  --strain-column C     per-particle measure (default shear = sqrt(J2))\n"
+    "  --cell H              raster cell [m] (default 1.25 x the median particle diameter)\n"
+    "  --k-sigma K           ridge: value > median + K robust sigma (default 2)\n"
+    "  --contrast C          ridge: value > C x both flanks (default 1.2)\n"
+    "  --flank F             flank offset [cells] (default 3)\n"
+    "  --min-fraction F      ridge share of the trace (default 0.6)\n"
+    "  --min-height F        tip height / local layer thickness (default 0.4)\n"
+    "  --min-dip, --max-dip  dips scanned [deg] (default 15, 75)\n"
+    "  --separation S        same-polarity bands closer than S cells are one (default 4)\n"
+    "  --halfwidth W         band half-width for activity and fractures [cells] (default 2)\n"
+    "  --track-dx D          tracking: floor-point move [m] (default 8 cells)\n"
+    "  --track-dip DEG       tracking: dip change (default 10)\n"
+    "  --max-gap N           tracking: frames a fault may go undetected (default 1)\n"
+    "  --dist-max D          fractures within D of a plane belong to it; density profile\n"
+    "                        range [m] (default 15 cells)\n"
+    "  --min-area A          density bins hold at least A m2 of section (default 50 cells)\n"
+    "  --max-cells N         largest raster accepted (cells, default 4000000)\n"
+    "  --max-line-bytes N    longest accepted text line (default 1048576)\n"
+    "  --no-plots            CSV only\n"
+    "outputs: frames.csv faults.csv fault_tracks.csv summary.txt; with --fractures also\n"
+    "         fault_fractures.csv fault_fracture_density.csv; PNGs (section.<pct>.png,\n"
+    "         faults_timeline.png, fault_fracture_*.png)\n";
 
 namespace {
 
@@ -59,66 +77,110 @@ namespace {
     return d;
   }
 
+  double in_range(ArgReader &args, double lo, double hi)
+  {
+    double d = args.number();
+    if (!(d >= lo && d <= hi))
+      throw UsageError(args.arg() + " must be in [" + csv_num(lo) + ", " + csv_num(hi) + "]");
+    return d;
+  }
+
+  std::vector<double> percent_list(ArgReader &args)
+  {
+    const std::string opt = args.arg();
+    std::vector<double> out;
+    for (const std::string &t : split_list(args.value())) {
+      double d = option_double(opt, t);
+      if (!(d >= 0 && d <= 100)) throw UsageError(opt + ": " + t + " is not a shortening in %");
+      out.push_back(d / 100.0);
+    }
+    if (out.empty()) throw UsageError(opt + " needs a comma list of shortenings in %");
+    return out;
+  }
+
+  // The strain directory as an absolute path (the figures read its .vtu files).
+  std::string strain_dir(const std::string &pattern)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path p(pattern);
+    if (!fs::is_directory(p, ec)) p = p.parent_path();
+    if (p.empty()) p = ".";
+    fs::path a = fs::absolute(p, ec);
+    return ec ? p.string() : a.lexically_normal().string();
+  }
+
 }    // namespace
 
 FaultsCommandOptions parse_faults_options(int argc, char **argv)
 {
-  FaultsCommandOptions opt;
-  FaultParams &prm = opt.params;
+  FaultsCommandOptions o;
   ArgReader args(argc, argv);
   while (args.next()) {
     const std::string &a = args.arg();
     if (a == "--help" || a == "-h") {
-      opt.help = true;
-      return opt;
+      o.help = true;
+      return o;
     } else if (a == "--out")
-      opt.out = args.value();
+      o.out = args.value();
     else if (a == "--strain")
-      opt.strain = args.value();
+      o.strain = args.value();
     else if (a == "--fractures")
-      opt.fractures = args.value();
+      o.fractures = args.value();
+    else if (a == "--wall")
+      o.wall = args.value();
+    else if (a == "--at-shortening")
+      o.at = percent_list(args);
     else if (a == "--strain-column")
-      opt.column = args.value();
+      o.column = args.value();
     else if (a == "--cell")
-      prm.cell = positive(args);
-    else if (a == "--k") {
-      prm.k = args.number();
-      if (!(prm.k >= 0)) throw UsageError("--k must be >= 0");
-    } else if (a == "--min-cells") {
-      int64_t n = args.integer();
-      if (n < 2 || n > 1000000) throw UsageError("--min-cells must be in 2..1000000");
-      prm.min_cells = static_cast<int>(n);
-    } else if (a == "--min-length")
-      prm.min_length = positive(args);
-    else if (a == "--min-dip") {
-      prm.min_dip = args.number();
-      if (!(prm.min_dip >= 0 && prm.min_dip < 90)) throw UsageError("--min-dip must be in [0, 90)");
-    } else if (a == "--halfwidth")
-      prm.halfwidth = positive(args);
+      o.band.cell = positive(args);
+    else if (a == "--k-sigma")
+      o.band.k_sigma = in_range(args, 0.0, 100.0);
+    else if (a == "--contrast")
+      o.band.contrast = in_range(args, 1.0, 100.0);
+    else if (a == "--flank")
+      o.band.flank = in_range(args, 1.0, 100.0);
+    else if (a == "--min-fraction")
+      o.band.min_fraction = in_range(args, 0.0, 1.0);
+    else if (a == "--min-height")
+      o.band.min_height = in_range(args, 0.0, 1.0);
+    else if (a == "--min-dip")
+      o.band.min_dip = in_range(args, 1.0, 89.0);
+    else if (a == "--max-dip")
+      o.band.max_dip = in_range(args, 1.0, 89.0);
+    else if (a == "--separation")
+      o.band.separation = in_range(args, 0.0, 1000.0);
+    else if (a == "--halfwidth")
+      o.band.halfwidth = in_range(args, 0.25, 100.0);
     else if (a == "--track-dx")
-      prm.track_dx = positive(args);
+      o.track.dx = positive(args);
     else if (a == "--track-dip")
-      prm.track_dip = positive(args);
-    else if (a == "--active-ratio")
-      prm.active_ratio = positive(args);
-    else if (a == "--dist-bin")
-      opt.dist_bin = positive(args);
+      o.track.ddip = positive(args);
+    else if (a == "--max-gap")
+      o.track.max_gap = static_cast<int>(in_range(args, 0.0, 1000.0));
     else if (a == "--dist-max")
-      opt.dist_max = positive(args);
+      o.dist_max = positive(args);
+    else if (a == "--min-area")
+      o.min_area = positive(args);
     else if (a == "--max-cells") {
-      opt.max_cells = args.integer();
-      if (opt.max_cells < 1) throw UsageError("--max-cells must be positive");
+      o.max_cells = args.integer();
+      if (o.max_cells < 1) throw UsageError("--max-cells must be positive");
     } else if (a == "--max-line-bytes") {
-      opt.max_line = args.integer();
-      if (opt.max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
-    } else if (args.is_option())
+      o.max_line = args.integer();
+      if (o.max_line < 64) throw UsageError("--max-line-bytes must be >= 64");
+    } else if (a == "--no-plots")
+      o.plots = false;
+    else if (args.is_option())
       args.unknown_option();
     else
       throw UsageError("unexpected argument " + a);
   }
-  if (opt.strain.empty()) throw UsageError("--strain DIR is required");
-  if (opt.out.empty()) throw UsageError("--out DIR is required");
-  return opt;
+  if (o.strain.empty()) throw UsageError("--strain DIR is required");
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  if (!(o.band.min_dip < o.band.max_dip)) throw UsageError("--min-dip must be below --max-dip");
+  if (!o.at.empty() && o.wall.empty()) throw UsageError("--at-shortening needs --wall FILE");
+  return o;
 }
 
 int run_faults(const FaultsCommandOptions &opt)
@@ -126,38 +188,42 @@ int run_faults(const FaultsCommandOptions &opt)
   std::vector<FractureEvent> ev;
   if (!opt.fractures.empty())
     ev = read_fractures(opt.fractures, nullptr, static_cast<size_t>(opt.max_line));
-  std::vector<ParticleStrainXZ> frames =
+  WallRecord wall;
+  if (!opt.wall.empty()) wall = read_wall_record(opt.wall, static_cast<size_t>(opt.max_line));
+  const std::vector<ParticleStrainXZ> fields =
       read_strain_dumps(opt.strain, opt.column, static_cast<size_t>(opt.max_line));
+  const FaultHistory H =
+      fault_history(fields, ev, wall, opt.band, opt.track, opt.dist_max, opt.max_cells);
+  const size_t nf = fields.size();
 
-  const double h = opt.params.cell > 0 ? opt.params.cell : default_fault_cell(frames.front());
-  const FaultParams p = resolve_params(opt.params, h);
-  const double dist_bin = opt.dist_bin > 0 ? opt.dist_bin : h;
-  const double dist_max = opt.dist_max > 0 ? opt.dist_max : 15.0 * h;
-  if (!(dist_max / dist_bin <= 1e6))
-    throw UsageError("--dist-max / --dist-bin must be at most 1e6 bins");
+  // frames for the section figures: nearest to the requested shortenings, or four
+  // evenly spread
+  std::vector<char> selected(nf, 0);
+  if (!opt.at.empty()) {
+    for (double a : opt.at) {
+      size_t best = 0;
+      for (size_t k = 1; k < nf; ++k)
+        if (std::abs(wall.shortening_at(fields[k].step) - a) <
+            std::abs(wall.shortening_at(fields[best].step) - a))
+          best = k;
+      selected[best] = 1;
+    }
+  } else if (nf) {
+    const size_t want = std::min<size_t>(4, nf);
+    for (size_t j = 1; j <= want; ++j) selected[(nf - 1) * j / want] = 1;
+  }
 
   make_output_dir(opt.out);
-  const std::vector<int64_t> begin = increment_begins(frames);
-  // pass 1: detection and tracking (each frame's grid written as it is made)
-  const FaultSeries series = detect_fault_series(
-      frames, p, opt.max_cells,
-      [&](const ParticleStrainXZ &f, const StrainGrid &g, const FrameFaults &ff) {
-        write_shear_grid(opt.out, f, g, ff);
-      });
-  // pass 2: activity of every fault in every frame
-  const auto activity = fault_activity(series, frames, ev, begin, p);
-  const bool with_fractures = !opt.fractures.empty();
-  write_faults_csv(opt.out, frames, activity, with_fractures);
-  const std::vector<size_t> ref = reference_frames(activity, series.tracks.size());
-  write_faults_summary_csv(opt.out, frames, activity, ref, with_fractures);
-  if (with_fractures)
-    write_fault_density_csv(
-        opt.out, frames, ref,
-        fault_density_profiles(frames, activity, ref, ev, dist_bin, dist_max, p, opt.max_cells));
-  write_faults_summary_txt(opt.out, opt.strain, opt.column, p, frames, series, activity);
-  std::cout << "faults: " << frames.size() << " frames, " << series.tracks.size()
-            << " faults tracked -> " << opt.out << "\n";
-  run_plot("faults.py", {opt.out});
+  write_fault_frames_csv(opt.out, fields, H, wall, selected, strain_dir(opt.strain));
+  write_faults_csv(opt.out, fields, H, wall);
+  write_fault_tracks_csv(opt.out, fields, H, wall);
+  if (!ev.empty())
+    write_fault_fracture_files(opt.out, fields, H, wall,
+                               opt.min_area > 0 ? opt.min_area : 50.0 * H.cell * H.cell);
+  write_faults_summary_txt(opt.out, opt.strain, fields, H, wall, opt.band);
+  std::cout << "faults: " << nf << " frames, " << H.tracks.size() << " faults tracked -> "
+            << opt.out << "\n";
+  if (opt.plots) run_plot("faults.py", {opt.out});
   return 0;
 }
 

@@ -12,9 +12,11 @@
 #include "cli/args.h"
 #include "core/errors.h"
 #include "core/format.h"
+#include "fractures/fracture_peaks.h"
 #include "fractures/fractures.h"
 #include "io/fracture_log.h"
 #include "io/strain_dumps.h"
+#include "io/wall_record.h"
 #include "output/files.h"
 #include "output/fractures_files.h"
 #include "output/plot.h"
@@ -33,8 +35,14 @@ const char *const kFracturesUsage =
     "  --strain-column C    per-particle strain measure to correlate (default shear)\n"
     "  --cell H             x-z cell size of the correlation grid (default 4 x the median\n"
     "                       particle diameter, or 1/100 of the x extent without radii)\n"
-    "  --peak-k K           peak threshold median + K * robust sigma (default 3)\n"
-    "  --peak-sep N         minimum separation of peaks in intervals (default 2)\n"
+    "  --wall FILE          the deck's wall record (sandbox.txt: step, wall_x, shortening):\n"
+    "                       shortening columns in the CSV files, figures in % shortening\n"
+    "  --peak-window N      peaks: running median of N intervals is the background (odd,\n"
+    "                       default 9)\n"
+    "  --peak-k K           peaks: count > background + K x max(robust sigma of the\n"
+    "                       residuals, sqrt(background)) (default 2.5)\n"
+    "  --peak-gap N         peaks: up to N intervals below the threshold inside one peak\n"
+    "                       (default 1)\n"
     "  --max-intervals N    largest number of intervals accepted (default 1000000)\n"
     "  --max-cells N        largest correlation grid (cells) accepted (default 4000000)\n"
     "  --max-line-bytes N   longest accepted text line (default 1048576)\n"
@@ -66,9 +74,15 @@ FracturesCommandOptions parse_fractures_options(int argc, char **argv)
     } else if (a == "--peak-k") {
       opt.peak_k = args.number();
       if (!(opt.peak_k >= 0)) throw UsageError("--peak-k must be >= 0");
-    } else if (a == "--peak-sep") {
-      opt.peak_sep = args.integer();
-      if (opt.peak_sep < 1) throw UsageError("--peak-sep must be >= 1");
+    } else if (a == "--peak-window") {
+      opt.peak_window = args.integer();
+      if (opt.peak_window < 3 || opt.peak_window % 2 == 0 || opt.peak_window > 100001)
+        throw UsageError("--peak-window must be an odd number of intervals, 3 to 100001");
+    } else if (a == "--peak-gap") {
+      opt.peak_gap = args.integer();
+      if (opt.peak_gap < 0 || opt.peak_gap > 1000000) throw UsageError("--peak-gap must be >= 0");
+    } else if (a == "--wall") {
+      opt.wall = args.value();
     } else if (a == "--max-intervals") {
       opt.max_intervals = args.integer();
       if (opt.max_intervals < 1) throw UsageError("--max-intervals must be positive");
@@ -96,7 +110,10 @@ int run_fractures(const FracturesCommandOptions &opt)
   summary.file = opt.file;
   summary.column = opt.column;
   summary.peak_k = opt.peak_k;
-  summary.peak_sep = opt.peak_sep;
+  summary.peak_window = opt.peak_window;
+  summary.peak_gap = opt.peak_gap;
+  WallRecord wall;
+  if (!opt.wall.empty()) wall = read_wall_record(opt.wall, static_cast<size_t>(opt.max_line));
   const std::vector<FractureEvent> ev =
       read_fractures(opt.file, &summary.info, static_cast<size_t>(opt.max_line));
   if (summary.info.superseded > 0)
@@ -121,15 +138,16 @@ int run_fractures(const FracturesCommandOptions &opt)
   const std::vector<IntervalCount> counts = count_per_interval(ev, grid);
   std::vector<double> series;
   for (const auto &c : counts) series.push_back(static_cast<double>(c.total));
-  const PeakResult peaks = find_peaks(series, opt.peak_k, opt.peak_sep);
+  const DetrendedPeaks peaks = find_peaks_detrended(series, static_cast<int>(opt.peak_window),
+                                                    opt.peak_k, static_cast<int>(opt.peak_gap));
 
   make_output_dir(opt.out);
-  write_fracture_counts(opt.out, counts, peaks);
-  write_fracture_peaks(opt.out, counts, peaks);
-  write_fracture_events(opt.out, ev, grid);
+  write_fracture_counts(opt.out, counts, peaks, wall);
+  write_fracture_peaks(opt.out, counts, peaks, wall);
+  write_fracture_events(opt.out, ev, grid, wall);
   const StrainCorrelation corr =
       correlate_increments(dumps, ev, grid.interval, opt.cell, opt.max_cells);
-  if (!dumps.empty()) write_fracture_strain_correlation(opt.out, corr);
+  if (!dumps.empty()) write_fracture_strain_correlation(opt.out, corr, wall);
   write_fractures_summary(opt.out, summary, ev, counts, peaks, corr);
 
   std::cout << "fractures: " << ev.size() << " events, " << counts.size() << " intervals of "

@@ -144,67 +144,6 @@ std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent> &
   finish(out);
   return out;
 }
-PeakResult find_peaks(const std::vector<double> &s, double k, int64_t min_separation)
-{
-  PeakResult r;
-  const int64_t n = static_cast<int64_t>(s.size());
-  if (n == 0) return r;
-  r.median = median(s);
-  r.sigma = mad_sigma(s);
-  if (!(r.sigma > 0.0)) {
-    double sum = 0.0;
-    for (double v : s) sum += std::abs(v - r.median);
-    r.sigma = 1.2533 * sum / static_cast<double>(n);
-  }
-  r.threshold = r.median + k * r.sigma;
-  std::vector<Peak> cand;
-  for (int64_t i = 0; i < n; ++i) {
-    double v = s[static_cast<size_t>(i)];
-    if (!(v > r.threshold)) continue;
-    bool left_ok = (i == 0) || v >= s[static_cast<size_t>(i - 1)];
-    // plateau: look right past equal values
-    int64_t j = i + 1;
-    while (j < n && s[static_cast<size_t>(j)] == v) ++j;
-    bool right_ok = (j == n) || v > s[static_cast<size_t>(j)];
-    bool plateau_first = (i == 0) || s[static_cast<size_t>(i - 1)] != v;
-    if (left_ok && right_ok && plateau_first) {
-      Peak p;
-      p.index = i;
-      p.value = v;
-      cand.push_back(p);
-    }
-  }
-  // enforce minimum separation: greedily accept highest first
-  std::vector<size_t> order(cand.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return cand[a].value > cand[b].value;
-  });
-  std::vector<Peak> acc;
-  std::set<int64_t> taken;    // accepted indices: the nearest ones decide (O(n log n))
-  for (size_t o : order) {
-    const int64_t i = cand[o].index;
-    auto it = taken.lower_bound(i);
-    bool ok = (it == taken.end() || *it - i >= min_separation) &&
-        (it == taken.begin() || i - *std::prev(it) >= min_separation);
-    if (ok) {
-      acc.push_back(cand[o]);
-      taken.insert(i);
-    }
-  }
-  std::sort(acc.begin(), acc.end(), [](const Peak &a, const Peak &b) {
-    return a.index < b.index;
-  });
-  for (auto &p : acc) {
-    p.first = p.index;
-    while (p.first > 0 && s[static_cast<size_t>(p.first - 1)] > r.threshold) --p.first;
-    p.last = p.index;
-    while (p.last + 1 < n && s[static_cast<size_t>(p.last + 1)] > r.threshold) ++p.last;
-  }
-  r.peaks = std::move(acc);
-  return r;
-}
-
 CellCorrelation correlate_cells(const ParticleStrainXZ &f, const std::vector<FractureEvent> &ev,
                                 double cell, double x0, double z0, int64_t max_cells)
 {

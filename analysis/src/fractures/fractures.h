@@ -72,25 +72,6 @@ std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent> &
 std::vector<IntervalCount> count_per_interval(const std::vector<FractureEvent> &ev,
                                               const std::vector<std::pair<int64_t, int64_t>> &iv);
 
-// Peak detection on a count series (see doc): a peak is an interval whose
-// value is a local maximum (>= left neighbour, > right neighbour; plateaus
-// are represented by their first interval) and exceeds threshold
-// = median + k * sigma, sigma = 1.4826 MAD, or, when MAD is 0, 1.2533 x the
-// mean absolute deviation from the median. Among peaks closer than
-// `min_separation` intervals only the highest is kept (earlier wins ties).
-// Each peak's extent is the maximal run of intervals above the threshold
-// around it.
-struct Peak {
-  int64_t index = 0;    // interval index of the maximum
-  double value = 0.0;
-  int64_t first = 0, last = 0;    // extent (interval indices, inclusive)
-};
-struct PeakResult {
-  double median = 0, sigma = 0, threshold = 0;
-  std::vector<Peak> peaks;
-};
-PeakResult find_peaks(const std::vector<double> &series, double k, int64_t min_separation);
-
 // Per-cell comparison of fracture counts and mean strain on an x-z grid.
 struct CellCorrelation {
   int64_t n_cells = 0;        // cells with at least one valid particle

@@ -16,7 +16,8 @@ struct FractureEvent {
   int64_t step = 0;
   double time = 0.0;
   int64_t id1 = 0, id2 = 0;
-  int mode = 0;    // 1 tensile, 2 shear
+  static constexpr int kTensile = 1, kShear = 2;
+  int mode = 0;    // kTensile or kShear
   double x = 0, y = 0, z = 0;
   double nx = 0, ny = 0, nz = 0;
   double fn = 0, fs = 0, d0 = 0, energy = 0;

@@ -18,7 +18,8 @@ struct ParticleStrainXZ {
   int64_t step = 0;                      // step of the later frame (end of the increment)
   std::vector<double> x, z, r, value;    // r may be empty (no radius column)
   std::vector<char> valid;
-  std::string where;    // "file F, frame K (step S)" (empty if not read from a file)
+  std::vector<int> type;    // atom types (the layers), empty without a type column
+  std::string where;        // "file F, frame K (step S)" (empty if not read from a file)
 };
 
 // Median particle diameter (2 x median radius), or NaN without radii.
