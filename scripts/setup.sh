@@ -10,7 +10,8 @@ CACHE="${BONDGRAN_CACHE:-$ROOT/.cache}"
 
 PKGS=(build-essential cmake lammps liblammps-dev python3-lammps python3-numpy
       python3-matplotlib libopenmpi-dev openmpi-bin libeigen3-dev libcgal-dev
-      libgtest-dev googletest zlib1g-dev dpkg-dev xz-utils libtbb-dev)
+      libgtest-dev googletest zlib1g-dev dpkg-dev xz-utils libtbb-dev
+      python3-vtk9)    # python3-vtk9: the section figures read the .vtu cells; VTK reader test
 # YADE (the study's own code) for the same-state comparison test
 # (lammps_yade_triaxial, skipped without it); BONDGRAN_NO_YADE=1 leaves it out
 if [ "${BONDGRAN_NO_YADE:-0}" != 1 ]; then PKGS+=(yade); fi
