@@ -242,20 +242,21 @@ def sandbox_metrics(d, vwall, L):
     front = np.array([np.median(fr[k == i, 2] - xw[k == i]) if np.any(k == i) else np.nan
                       for i in range(15)])
     faults = []
-    fs = os.path.join(d, "faults", "faults_summary.csv")
+    fs = os.path.join(d, "faults", "fault_tracks.csv")
     if os.path.exists(fs):
         with open(fs) as f:
             for r in csv.DictReader(f):
-                # persistent faults only: active in 3 or more intervals, rooted on the
-                # floor inside the box (the tool also reports short-lived segments)
-                if int(r["n_active"]) >= 3 and 0.0 < float(r["x_floor"]) < L:
-                    faults.append((float(r["x_floor"]), float(r["dip_deg"]), int(r["dip_dir"])))
+                # persistent faults only: detected in 3 or more frames (dip_dir as before:
+                # -1 for a forethrust, which dips toward -x, the moving wall)
+                if int(r["frames"]) >= 3 and 0.0 < float(r["x_floor_birth"]) < L:
+                    faults.append((float(r["x_floor_birth"]), float(r["dip"]),
+                                   -1 if r["polarity"] == "forethrust" else 1))
     return dict(counts=counts, front=front, tensile=float(np.mean(fr[:, 1] == 1)),
                 n=len(fr), faults=faults)
 
 
 def analyse_sandbox(d):
-    if os.path.exists(os.path.join(d, "faults", "faults_summary.csv")):
+    if os.path.exists(os.path.join(d, "faults", "fault_tracks.csv")):
         return
     dumps = sorted((f for f in os.listdir(d) if f.startswith("dump.sandbox.")),
                    key=lambda f: int(f.split(".")[-1]))
@@ -263,7 +264,7 @@ def analyse_sandbox(d):
     subprocess.run([paths.analyze(), "strain", "--increment", "--2d", "--out", os.path.join(d, "strain")] + dumps,
                    check=True, capture_output=True)
     subprocess.run([paths.analyze(), "faults", "--strain", os.path.join(d, "strain"), "--fractures",
-                    os.path.join(d, "fractures.txt"), "--out", os.path.join(d, "faults")],
+                    os.path.join(d, "fractures.txt"), "--no-plots", "--out", os.path.join(d, "faults")],
                    check=True, capture_output=True)
 
 
