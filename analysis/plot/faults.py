@@ -74,7 +74,7 @@ def fault_style(pol):
     return ("#0044cc", "F") if pol == "forethrust" else ("#cc2200", "B")
 
 
-def draw_faults(ax, rows, alive, step, label=True):
+def draw_faults(ax, rows, alive, step, label=True, xlim=None):
     """Traces of the faults living at `step`: solid if detected in this frame,
     dotted (last known trace) if alive but not detected."""
     placed = []
@@ -94,6 +94,8 @@ def draw_faults(ax, rows, alive, step, label=True):
         if not label:
             continue
         x, z = row["x_tip"], row["z_tip"] + 3.0
+        if xlim is not None:    # keep the label inside the panel, clear of the wall
+            x = min(max(x, xlim[0] + 8.0), xlim[1] - 8.0)
         for (px, pz) in placed:
             if abs(px - x) < 14.0 and abs(pz - z) < 7.0:
                 z = pz + 7.0
@@ -131,7 +133,7 @@ def section_figure(d, fr, rows, tracks, out):
         cb.set_label("layer (atom type)")
     axs[0].set_title("layers and faults (F forethrust, B backthrust; dotted: alive, not active)",
                      fontsize=9)
-    draw_faults(axs[0], rows, alive, step)
+    draw_faults(axs[0], rows, alive, step, xlim=(xlo, xhi))
     # deviatoric strain increment: the particles' values (volume-weighted means of
     # their cells) interpolated linearly over the cells
     sh = points.get("shear")
