@@ -31,7 +31,7 @@ FaultHistory fault_history(const std::vector<ParticleStrainXZ> &fields,
     if (f.x.empty()) throw InputError(f.where + ": no particles");
     auto mx = std::minmax_element(f.x.begin(), f.x.end());
     auto mz = std::minmax_element(f.z.begin(), f.z.end());
-    double h = band.cell > 0 ? band.cell : 1.25 * median_diameter(f);
+    double h = band_cell(f, band);
     if (std::isfinite(h) && h > 0) {
       double cells = ((*mx.second - *mx.first) / h + 1) * ((*mz.second - *mz.first) / h + 1);
       if (!(cells <= static_cast<double>(max_cells)))

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-only
 #include "faults/fault_scan.h"
 
+#include "core/statistics.h"
 #include "io/strain_dumps.h"
 
 #include <algorithm>
@@ -14,16 +15,6 @@ namespace {
 
   const double kNaN = std::numeric_limits<double>::quiet_NaN();
   const double kPi = 3.14159265358979323846;
-
-  double median_of(std::vector<double> v)
-  {
-    if (v.empty()) return kNaN;
-    size_t m = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + m, v.end());
-    double hi = v[m];
-    if (v.size() % 2) return hi;
-    return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + m));
-  }
 
   // The raster: cell means of the shear increment, smoothed, with the top of
   // the material per column.
@@ -101,7 +92,7 @@ namespace {
               double v = g.mean[static_cast<size_t>(jz) * g.nx + jx];
               if (std::isfinite(v)) win.push_back(v);
             }
-          med[c0] = median_of(win);
+          med[c0] = median(win);
         }
       g.filtered = std::move(med);
     }
@@ -269,16 +260,19 @@ double Band::along(double x, double z) const
   return (x - x_floor) * ux + (z - z_floor) * uz;
 }
 
+double band_cell(const ParticleStrainXZ &f, const BandParams &p)
+{
+  return p.cell > 0 ? p.cell : 1.25 * median_diameter(f);
+}
+
 BandFrame detect_bands(const ParticleStrainXZ &f, const BandParams &p)
 {
   const std::vector<int> &type = f.type;
   BandFrame out;
   out.step = f.step;
   if (f.x.size() < 10) return out;
-  double h = p.cell;
-  if (!(h > 0)) {
-    std::vector<double> r(f.r);
-    h = r.empty() ? 0.0 : 1.25 * 2.0 * median_of(r);
+  double h = band_cell(f, p);
+  {
     if (!(h > 0)) {
       double xmin = *std::min_element(f.x.begin(), f.x.end());
       double xmax = *std::max_element(f.x.begin(), f.x.end());
@@ -291,10 +285,10 @@ BandFrame detect_bands(const ParticleStrainXZ &f, const BandParams &p)
   for (double v : g.mean)
     if (std::isfinite(v)) vals.push_back(v);
   if (vals.size() < 10) return out;
-  double med = median_of(vals);
+  double med = median(vals);
   std::vector<double> dev(vals.size());
   for (size_t i = 0; i < vals.size(); ++i) dev[i] = std::abs(vals[i] - med);
-  double sigma = 1.4826 * median_of(dev);
+  double sigma = 1.4826 * median(dev);
   double thr = med + p.k_sigma * sigma;
   out.median = med;
   out.sigma = sigma;
@@ -354,7 +348,7 @@ BandFrame detect_bands(const ParticleStrainXZ &f, const BandParams &p)
         double t = k.tip * j / 10.0;
         d.push_back(std::abs(b.distance(k.xf + k.ux * t, zf + k.uz * t)));
       }
-      if (median_of(d) < p.separation * h) {
+      if (median(d) < p.separation * h) {
         dup = true;
         break;
       }
@@ -452,7 +446,7 @@ BandFrame detect_bands(const ParticleStrainXZ &f, const BandParams &p)
         if (std::isfinite(zh) && std::isfinite(zw)) offsets.push_back(zh - zw);
       }
       if (!offsets.empty()) {
-        b.throw_v = median_of(offsets);
+        b.throw_v = median(offsets);
         b.dip_slip = b.throw_v / b.uz;
         b.interfaces = static_cast<int>(offsets.size());
       }

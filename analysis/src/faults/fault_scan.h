@@ -66,6 +66,10 @@ struct BandFrame {
   std::vector<Band> bands;    // by decreasing score
 };
 
+// The raster cell of a frame: p.cell, else 1.25 x its median particle diameter
+// (NaN without a radius column: detect_bands then uses 1/200 of the x extent).
+double band_cell(const ParticleStrainXZ &f, const BandParams &p);
+
 // Detects the faults of one frame. f.type (may be empty: no throw) holds the
 // particles' layers (atom types, increasing upward).
 BandFrame detect_bands(const ParticleStrainXZ &f, const BandParams &p);

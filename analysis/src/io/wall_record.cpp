@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace bga {
@@ -15,7 +16,7 @@ namespace {
 
   double interp(const WallRecord &w, const std::vector<double> &v, int64_t s)
   {
-    if (w.step.empty()) return 0.0;
+    if (w.step.empty()) return std::numeric_limits<double>::quiet_NaN();
     if (s <= w.step.front()) return v.front();
     if (s >= w.step.back()) return v.back();
     size_t j = std::upper_bound(w.step.begin(), w.step.end(), s) - w.step.begin();

@@ -16,7 +16,8 @@ struct WallRecord {
   std::vector<double> wall_x;        // moving wall position [m]
   std::vector<double> shortening;    // fraction of the initial length
   bool empty() const { return step.empty(); }
-  // Linear interpolation in step; clamped to the first/last record.
+  // Linear interpolation in step; clamped to the first/last record; NaN for an
+  // empty record (no --wall: the shortening columns hold nan).
   double shortening_at(int64_t s) const;
   double wall_at(int64_t s) const;
   // Step of the record nearest to shortening `f` (fraction).

@@ -12,11 +12,6 @@ namespace bga {
 
 namespace {
 
-  double shortening(const WallRecord &w, int64_t s)
-  {
-    return w.empty() ? std::nan("") : w.shortening_at(s);
-  }
-
   const char *polarity_name(int p)
   {
     return p > 0 ? "forethrust" : "backthrust";
@@ -35,8 +30,8 @@ void write_fault_frames_csv(const std::string &dir, const std::vector<ParticleSt
     std::string vtu = strain_dir + "/strain." + std::to_string(fields[k].step) + ".vtu";
     std::ifstream probe(vtu);
     const BandFrame &f = H.frames[k];
-    o << fields[k].step << ',' << H.begin[k] << ',' << csv_num(shortening(wall, fields[k].step))
-      << ',' << csv_num(shortening(wall, H.begin[k])) << ',' << csv_num(H.wall_x[k]) << ','
+    o << fields[k].step << ',' << H.begin[k] << ',' << csv_num(wall.shortening_at(fields[k].step))
+      << ',' << csv_num(wall.shortening_at(H.begin[k])) << ',' << csv_num(H.wall_x[k]) << ','
       << f.bands.size() << ',' << csv_num(f.median) << ',' << csv_num(f.sigma) << ','
       << csv_num(f.threshold) << ',' << csv_num(f.cell) << ',' << int(selected[k]) << ','
       << (probe ? vtu : "") << '\n';
@@ -55,7 +50,7 @@ void write_faults_csv(const std::string &dir, const std::vector<ParticleStrainXZ
   for (size_t k = 0; k < fields.size(); ++k)
     for (size_t i = 0; i < H.frames[k].bands.size(); ++i) {
       const Band &b = H.frames[k].bands[i];
-      o << fields[k].step << ',' << csv_num(shortening(wall, fields[k].step)) << ','
+      o << fields[k].step << ',' << csv_num(wall.shortening_at(fields[k].step)) << ','
         << H.names[b.track] << ',' << polarity_name(b.polarity) << ',' << csv_num(b.dip) << ','
         << csv_num(b.x_floor) << ',' << csv_num(b.z_floor) << ',' << csv_num(b.dist_wall) << ','
         << csv_num(b.x_tip) << ',' << csv_num(b.z_tip) << ',' << csv_num(b.length) << ','
@@ -90,15 +85,15 @@ void write_fault_tracks_csv(const std::string &dir, const std::vector<ParticleSt
         }
     const int64_t pk = fields[tr.peak_frame].step;
     o << H.names[t] << ',' << polarity_name(tr.polarity) << ',' << tr.birth_step << ','
-      << csv_num(shortening(wall, tr.birth_step)) << ',' << tr.death_step << ','
-      << csv_num(shortening(wall, tr.death_step)) << ',' << tr.frames << ','
+      << csv_num(wall.shortening_at(tr.birth_step)) << ',' << tr.death_step << ','
+      << csv_num(wall.shortening_at(tr.death_step)) << ',' << tr.frames << ','
       << csv_num(median(dips)) << ',' << csv_num(first->x_floor) << ',' << csv_num(first->dist_wall)
       << ',' << csv_num(tr.max_throw) << ',' << csv_num(tr.peak_activity) << ',' << pk << ','
-      << csv_num(shortening(wall, pk));
+      << csv_num(wall.shortening_at(pk));
     if (!H.fractures.empty() && H.fracture_peak[t] >= 0) {
       const int64_t fs = fields[H.fracture_peak[t]].step;
-      o << ',' << H.fracture_total[t] << ',' << fs << ',' << csv_num(shortening(wall, fs)) << ','
-        << csv_num(shortening(wall, pk) - shortening(wall, fs));
+      o << ',' << H.fracture_total[t] << ',' << fs << ',' << csv_num(wall.shortening_at(fs)) << ','
+        << csv_num(wall.shortening_at(pk) - wall.shortening_at(fs));
     } else {
       o << ",0,,nan,nan";
     }
@@ -117,8 +112,8 @@ void write_fault_fracture_files(const std::string &dir, const std::vector<Partic
         const Band &b = H.frames[k].bands[i];
         const BandFractures &f = H.fractures[k][i];
         double since =
-            shortening(wall, fields[k].step) - shortening(wall, H.tracks[b.track].birth_step);
-        o << fields[k].step << ',' << csv_num(shortening(wall, fields[k].step)) << ','
+            wall.shortening_at(fields[k].step) - wall.shortening_at(H.tracks[b.track].birth_step);
+        o << fields[k].step << ',' << csv_num(wall.shortening_at(fields[k].step)) << ','
           << H.names[b.track] << ',' << csv_num(since) << ',' << f.associated << ','
           << csv_num(f.median_distance) << ',' << f.near << '\n';
       }

@@ -10,15 +10,6 @@
 
 namespace bga {
 
-namespace {
-
-  double shortening(const WallRecord &w, int64_t s)
-  {
-    return w.empty() ? std::nan("") : w.shortening_at(s);
-  }
-
-}    // namespace
-
 void write_fracture_counts(const std::string &dir, const std::vector<IntervalCount> &counts,
                            const DetrendedPeaks &peaks, const WallRecord &wall)
 {
@@ -37,7 +28,7 @@ void write_fracture_counts(const std::string &dir, const std::vector<IntervalCou
       << ',' << csv_num(c.shear_share) << ',' << csv_num(c.energy) << ',' << cum << ','
       << peak_of[k] << ',' << csv_num(peaks.baseline[k]) << ','
       << csv_num(peaks.baseline[k] + peaks.k * peaks.sigma[k]) << ','
-      << csv_num(shortening(wall, c.step_begin)) << ',' << csv_num(shortening(wall, c.step_end))
+      << csv_num(wall.shortening_at(c.step_begin)) << ',' << csv_num(wall.shortening_at(c.step_end))
       << '\n';
   }
 }
@@ -57,8 +48,8 @@ void write_fracture_peaks(const std::string &dir, const std::vector<IntervalCoun
     }
     const int64_t s0 = counts[static_cast<size_t>(q.first)].step_begin;
     const int64_t s1 = counts[static_cast<size_t>(q.last)].step_end;
-    o << p + 1 << ',' << s0 << ',' << s1 << ',' << csv_num(shortening(wall, s0)) << ','
-      << csv_num(shortening(wall, s1)) << ',' << counts[static_cast<size_t>(q.index)].step_end
+    o << p + 1 << ',' << s0 << ',' << s1 << ',' << csv_num(wall.shortening_at(s0)) << ','
+      << csv_num(wall.shortening_at(s1)) << ',' << counts[static_cast<size_t>(q.index)].step_end
       << ',' << csv_num(q.value) << ',' << csv_num(q.baseline) << ',' << csv_num(q.excess) << ','
       << csv_num(q.significance) << ',' << tot << ','
       << csv_num(tot ? static_cast<double>(sh) / tot : std::nan("")) << '\n';
@@ -73,7 +64,7 @@ void write_fracture_events(const std::string &dir, const std::vector<FractureEve
   for (const auto &e : ev)
     o << e.step << ',' << grid.index(e.step) << ',' << e.mode << ',' << csv_num(e.x) << ','
       << csv_num(e.y) << ',' << csv_num(e.z) << ',' << csv_num(e.energy) << ','
-      << csv_num(shortening(wall, e.step)) << '\n';
+      << csv_num(wall.shortening_at(e.step)) << '\n';
 }
 
 void write_fracture_strain_correlation(const std::string &dir, const StrainCorrelation &corr,
@@ -87,7 +78,7 @@ void write_fracture_strain_correlation(const std::string &dir, const StrainCorre
     const CellCorrelation &cc = inc.cells;
     o << inc.begin << ',' << inc.end << ',' << cc.n_cells << ',' << cc.n_fractures << ','
       << csv_num(cc.pearson) << ',' << csv_num(cc.spearman) << ','
-      << csv_num(shortening(wall, inc.end)) << '\n';
+      << csv_num(wall.shortening_at(inc.end)) << '\n';
     for (size_t j = 0; j < cc.counts.size(); ++j)
       oc << inc.end << ',' << csv_num(cc.counts[j]) << ',' << csv_num(cc.mean_strain[j]) << '\n';
   }
