@@ -22,6 +22,8 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
+#include "timer.h"
 #include "update.h"
 #include "utils.h"
 #include "variable.h"
@@ -102,7 +104,7 @@ inline double cundall_factor(double gamma, double a, double b)
 
 FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gamma_lin(0.0), gamma_ang(0.0), have_type_scale(false), ivar(-1),
-    var_scale(nullptr), maxatom(0), vseen(nullptr), seen_step(-1)
+    var_scale(nullptr), maxatom(0), vseen(nullptr), seen_step(-1), record_every_step(true)
 {
   dynamic_group_allow = 1;
 
@@ -279,8 +281,11 @@ void FixDampingCundall::check_later_fixes()
    half kick comes before the forces): damping with v(n) would give other
    forces for the first half kick of the next run than an uninterrupted run
    (`run N; run M` and restarts would depart from it). So every run step
-   records, per atom, the velocities it damps with and the forces before the
-   damping, and a setup pass at that same step damps with those velocities;
+   after which a run can start again (the last one, a step that writes a
+   restart file, the steps fix halt checks, every step under a wall-clock
+   timeout) records, per atom, the velocities it damps with and the forces
+   before the damping, and a setup pass at that same step damps with those
+   velocities (the other steps skip the record: 96 bytes per atom-step);
    where the recomputed force agrees with the recorded one to round-off it
    takes the recorded one (the pair's setup pass and a new summation order
    differ from the run's forces in the last bits), so the damped forces are
@@ -291,6 +296,15 @@ void FixDampingCundall::check_later_fixes()
 
 void FixDampingCundall::setup(int /*vflag*/)
 {
+  // the record is needed only at a step after which a run can start again:
+  // without a wall-clock timeout and fix halt that is the last step of the run
+  // or a step with a restart file; a timeout may end the run at any step
+  record_every_step = timer->get_timeout_remain() != 0.0;
+  halt_every.clear();
+  for (int i = 0; i < modify->nfix; i++)
+    if (utils::strmatch(modify->fix[i]->style, "^halt"))
+      halt_every.push_back(modify->fix[i]->nevery);
+
   if (seen_step == update->ntimestep)
     apply<APPLY_SEEN>();
   else
@@ -304,8 +318,22 @@ void FixDampingCundall::min_setup(int /*vflag*/)
 
 void FixDampingCundall::post_force(int /*vflag*/)
 {
-  apply<APPLY_RECORD>();
-  seen_step = update->ntimestep;
+  if (run_may_end_here()) {
+    apply<APPLY_RECORD>();
+    seen_step = update->ntimestep;
+  } else {
+    apply<APPLY_CURRENT>();
+  }
+}
+
+bool FixDampingCundall::run_may_end_here() const
+{
+  const bigint n = update->ntimestep;
+  if (record_every_step || n == update->laststep) return true;
+  if (output->restart_flag && n == output->next_restart) return true;
+  for (int every : halt_every)
+    if (every > 0 && n % every == 0) return true;
+  return false;
 }
 
 void FixDampingCundall::min_post_force(int /*vflag*/)

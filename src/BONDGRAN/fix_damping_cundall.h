@@ -61,6 +61,12 @@ class FixDampingCundall : public Fix {
   // per atom: v and omega seen by the damping at step seen_step (NaN: none)
   double **vseen;
   bigint seen_step;
+  // steps that can end a run: a wall-clock timeout (any step), fix halt (the
+  // multiples of its interval); the end of the run and a restart step are known
+  bool record_every_step;
+  std::vector<int> halt_every;
+
+  bool run_may_end_here() const;
 
   void check_later_fixes();
   template <int MODE> void apply();

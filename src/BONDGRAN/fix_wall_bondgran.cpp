@@ -22,6 +22,7 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "utils.h"
 #include "variable.h"
@@ -47,7 +48,8 @@ int face_index(const char *s)
 /* ---------------------------------------------------------------------- */
 
 FixWallBondgran::FixWallBondgran(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), nface(0), nhist(0), hist(nullptr), touch(nullptr), reduced_step(-1)
+    Fix(lmp, narg, arg), nface(0), nhist(0), hist(nullptr), touch(nullptr), reduced_step(-1),
+    use_lists(false), margin(0.0)
 {
   if (narg < 8)
     error->all(FLERR,
@@ -167,7 +169,7 @@ FixWallBondgran::~FixWallBondgran()
 
 int FixWallBondgran::setmask()
 {
-  return POST_FORCE;
+  return POST_FORCE | POST_NEIGHBOR;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -194,7 +196,50 @@ void FixWallBondgran::init()
 // setup: the force of the stored displacements, no increment (as wall/gran)
 void FixWallBondgran::setup(int /*vflag*/)
 {
+  bool radii_change = false;
+  for (int i = 0; i < modify->nfix; i++)
+    if (utils::strmatch(modify->fix[i]->style, "^adapt")) radii_change = true;
+  use_lists =
+      neighbor->every == 1 && neighbor->delay == 0 && neighbor->dist_check == 1 && !radii_change;
+  margin = neighbor->skin;
+  // the setup pass follows a neighbour build: list the atoms here
+  if (use_lists) {
+    update_positions();
+    for (int k = 0; k < nface; k++) list_face(k);
+  }
   evaluate(false);
+}
+
+void FixWallBondgran::post_neighbor()
+{
+  if (!use_lists) return;
+  update_positions();
+  for (int k = 0; k < nface; k++) list_face(k);
+}
+
+// the atoms that can reach face k before the next neighbour build; a
+// frictional face's stored displacement of any other atom is cleared (it is
+// out of contact now)
+void FixWallBondgran::list_face(int k)
+{
+  const Face &w = face[k];
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  std::vector<int> &list = reach[k];
+  list.clear();
+  for (int i = 0; i < nlocal; i++) {
+    const double d = w.sign * (x[i][w.axis] - w.coord);
+    if (d < radius[i] + margin) {
+      list.push_back(i);
+    } else if (w.hslot >= 0 && (mask[i] & groupbit) && (touch[i] & (1 << k))) {
+      double *u = hist[i] + w.hslot;
+      u[0] = u[1] = u[2] = 0.0;
+      touch[i] &= ~(1 << k);
+    }
+  }
+  coord_listed[k] = w.coord;
 }
 
 void FixWallBondgran::post_force(int /*vflag*/)
@@ -228,7 +273,21 @@ void FixWallBondgran::update_positions()
 void FixWallBondgran::evaluate(bool update_history)
 {
   update_positions();
+  // faces in their order, atoms in index order within a face: the same sums,
+  // in the same order, as one pass over the atoms visiting every face
+  for (int k = 0; k < nface; k++) {
+    if (use_lists) {
+      if (std::fabs(face[k].coord - coord_listed[k]) > 0.5 * margin) list_face(k);
+      evaluate_face<true>(k, update_history);
+    } else {
+      evaluate_face<false>(k, update_history);
+    }
+  }
+  reduced_step = -1;
+}
 
+template <bool LISTED> void FixWallBondgran::evaluate_face(int k, bool update_history)
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -236,52 +295,43 @@ void FixWallBondgran::evaluate(bool update_history)
   double **torque = atom->torque;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  const int nf = nface;
+  const Face &w = face[k];
+  const int *list = LISTED ? reach[k].data() : nullptr;
+  const int n = LISTED ? static_cast<int>(reach[k].size()) : atom->nlocal;
 
-  double sum_fn[MAXFACE], count[MAXFACE], deepest[MAXFACE];
-  for (int k = 0; k < nf; k++) sum_fn[k] = count[k] = deepest[k] = 0.0;
-
-  for (int i = 0; i < nlocal; i++) {
+  double sum_fn = 0.0, count = 0.0, deepest = 0.0;
+  for (int m = 0; m < n; m++) {
+    const int i = LISTED ? list[m] : m;
     if (!(mask[i] & groupbit)) continue;
     const double r = radius[i];
-    const double *xi = x[i];
-    double *fi = f[i];
-    for (int k = 0; k < nf; k++) {
-      const Face &w = face[k];
-      const double d = w.sign * (xi[w.axis] - w.coord);
-      if (w.hslot < 0) {
-        // frictionless: the normal force only, without a branch on the contact
-        const double fn = BondGran::wall_normal_force(w.law.kn, r, d);
-        fi[w.axis] += w.sign * fn;
-        sum_fn[k] += fn;
-        count[k] += (d < r) ? 1.0 : 0.0;
-        deepest[k] = (r - d > deepest[k]) ? r - d : deepest[k];
-        continue;
-      }
-      if (d < r) {
-        double *u = hist[i] + w.hslot;
-        touch[i] |= 1 << k;
-        const double fn = BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], omega[i], u, dt,
-                                                 update_history, fi, torque[i]);
-        sum_fn[k] += fn;
-        count[k] += 1.0;
-        if (r - d > deepest[k]) deepest[k] = r - d;
-      } else if (touch[i] & (1 << k)) {
-        double *u = hist[i] + w.hslot;
-        u[0] = u[1] = u[2] = 0.0;
-        touch[i] &= ~(1 << k);
-      }
+    const double d = w.sign * (x[i][w.axis] - w.coord);
+    if (w.hslot < 0) {
+      // frictionless: the normal force only, without a branch on the contact
+      const double fn = BondGran::wall_normal_force(w.law.kn, r, d);
+      f[i][w.axis] += w.sign * fn;
+      sum_fn += fn;
+      count += (d < r) ? 1.0 : 0.0;
+      deepest = (r - d > deepest) ? r - d : deepest;
+      continue;
+    }
+    if (d < r) {
+      double *u = hist[i] + w.hslot;
+      touch[i] |= 1 << k;
+      const double fn = BondGran::wall_contact(w.law, w.axis, w.sign, r, d, v[i], omega[i], u, dt,
+                                               update_history, f[i], torque[i]);
+      sum_fn += fn;
+      count += 1.0;
+      if (r - d > deepest) deepest = r - d;
+    } else if (touch[i] & (1 << k)) {
+      double *u = hist[i] + w.hslot;
+      u[0] = u[1] = u[2] = 0.0;
+      touch[i] &= ~(1 << k);
     }
   }
-
-  for (int k = 0; k < nf; k++) {
-    local[k][0] = sum_fn[k];
-    local[k][1] = count[k];
-    local[k][2] = deepest[k];
-  }
-  reduced_step = -1;
+  local[k][0] = sum_fn;
+  local[k][1] = count;
+  local[k][2] = deepest;
 }
 
 /* ---------------------------------------------------------------------- */

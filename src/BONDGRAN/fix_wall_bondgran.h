@@ -26,6 +26,7 @@ class FixWallBondgran : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void post_neighbor() override;
   void post_force(int) override;
   double compute_vector(int) override;
 
@@ -68,8 +69,21 @@ class FixWallBondgran : public Fix {
   bigint reduced_step;
   std::vector<int> ext;    // storage behind extlist
 
+  // Per face, the local atoms that can touch it before the next neighbour
+  // build: those within R + skin of it at the build. Between builds no atom
+  // moves more than skin/2 (the neighbour trigger) and the list is rebuilt when
+  // the face has moved more than skin/2, so the others cannot reach it. Used
+  // only when the neighbour settings guarantee the trigger (every 1 delay 0
+  // check yes) and no fix changes radii; otherwise every atom is visited.
+  bool use_lists;
+  double margin;
+  std::vector<int> reach[MAXFACE];
+  double coord_listed[MAXFACE];
+
   void update_positions();
+  void list_face(int k);
   void evaluate(bool update_history);
+  template <bool LISTED> void evaluate_face(int k, bool update_history);
   void set_touch(int i);
   std::string frictional_faces() const;
 };

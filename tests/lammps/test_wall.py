@@ -305,6 +305,22 @@ class TestParallelAndRestart(Base):
                                                      "omegay", "omegaz")), 0.0,
                                  f"newton {newton}, grid {grid}")
 
+    def test_reach_lists_bitwise(self):
+        """With `neigh_modify every 1 delay 0 check yes` the walls visit only the
+        spheres that were within R + skin of a face at the last neighbour build
+        (the list of a face is rebuilt when it has moved skin/2); with `check no`
+        they visit every sphere. A skin of 2 mm, crossed many times by the
+        spheres and by the moving wall: the same dumps to the bit, on 1 and 2
+        ranks."""
+        listed = "neighbor 0.002 bin\nneigh_modify every 1 delay 0 check yes\n"
+        every = "neighbor 0.002 bin\nneigh_modify every 1 delay 0 check no\n"
+        for np, grid in ((1, None), (2, "1 2 1")):
+            a = self.run_ok(scene(tail=listed, np_grid=grid), np=np)
+            b = self.run_ok(scene(tail=every, np_grid=grid), np=np)
+            self.assertEqual(max_diff(frames(a, "out.dump"), frames(b, "out.dump"),
+                                      ("x", "y", "z", "vx", "vy", "vz", "omegax", "omegay",
+                                       "omegaz")), 0.0, f"np {np}")
+
     def test_restart_bitwise(self):
         """run 1500 / write_restart / run 1500 against read_restart, the same
         fix again and run 1500: the tangential displacements come back, so

@@ -127,6 +127,30 @@ class RestartExact(unittest.TestCase):
                                  rd.event_lines(os.path.join(r1.cwd, "events.txt")))
                 cleanup(r1.cwd)
 
+    def test_restart_file_during_run(self):
+        """A restart file written during the uninterrupted run (`restart N`), read
+        in a new process, and the rest of the run: the uninterrupted run's dumps
+        and fracture log, to the bit (the damping records the seen velocities only
+        on the steps after which a run can resume: this is one of them)."""
+        for np, newton in CONFIGS[::3]:
+            with self.subTest(np=np, newton=newton):
+                frames0, events0 = self.reference(np, newton)
+                r1 = run_ok(self, rd.deck(newton=newton, extra=f"restart {SPLIT} prst.*.bin\n"),
+                            np, f"rx-prst{np}{newton}")
+                self.assertTrue(os.path.exists(os.path.join(r1.cwd, f"prst.{SPLIT}.bin")))
+                run_ok(self, rd.deck(newton=newton, restart=f"prst.{SPLIT}.bin", append=True,
+                                     runs=(rd.STEPS - SPLIT,), dumpfile="pos2.dump",
+                                     fracfile="events2.txt"), np, None, cwd=r1.cwd)
+                frames = rd.dump_text(os.path.join(r1.cwd, "pos.dump"))
+                frames = {s: a for s, a in frames.items() if s <= SPLIT}
+                frames.update(rd.dump_text(os.path.join(r1.cwd, "pos2.dump")))
+                events = [e for e in rd.event_lines(os.path.join(r1.cwd, "events.txt"))
+                          if int(e.split()[0]) <= SPLIT]
+                events += rd.event_lines(os.path.join(r1.cwd, "events2.txt"))
+                self.assert_same(f"restart file at step {SPLIT} of the run (np {np}, newton "
+                                 f"{newton})", frames0, events0, frames, events)
+                cleanup(r1.cwd)
+
     def test_rank_and_newton_statistics(self):
         """Across rank counts the runs are the same up to round-off (a different
         summation order of the forces) until the sign of F.v in the damping law
