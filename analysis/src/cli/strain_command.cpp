@@ -158,6 +158,7 @@ int run_strain(const StrainCommandOptions &opt)
   const bool need_types = !opt.params.exclude_types.empty();
 
   // the first frame (or the requested reference)
+  PhaseClock pc;
   auto ref = std::make_unique<StrainFrame>();
   auto cur = std::make_unique<StrainFrame>();
   bool got = false;
@@ -171,6 +172,7 @@ int run_strain(const StrainCommandOptions &opt)
     throw InputError("no frame in the dumps");
   }
   load_strain_frame(*ref, need_types);
+  profile("read: first frame", pc);
 
   auto tessellate = [&](const StrainFrame &s) {
     return opt.two_d ? delaunay_2d_xz(s.pos.data(), s.frame.natoms())
@@ -204,9 +206,11 @@ int run_strain(const StrainCommandOptions &opt)
   // computed and written. A reference is tessellated only once a later frame is known
   // to exist (except the first: its tessellation overlaps the first read).
   Prefetch<StrainFrame> ahead([&](StrainFrame &s) {
+    PhaseClock rc;
     for (int k = 0; k < opt.every; ++k)
       if (!reader.next(s.frame)) return false;
     load_strain_frame(s, need_types);
+    profile("read: next frame (thread)", rc);
     return true;
   });
   Tessellation tess;
@@ -225,11 +229,13 @@ int run_strain(const StrainCommandOptions &opt)
         throw;
       }
       t_tess = now_s() - t0;
+      profile("tessellation (all)", pc);
       have_tess = true;
       if (first && !ahead.take(cur)) break;
     } else if (!ahead.take(cur)) {
       break;
     }
+    profile("wait for the next frame", pc);
     ahead.start();    // the frame after cur, read while this pair is computed and written
     check_tessellation(*ref, tess);
     check_same_ids(ref->frame, cur->frame);
@@ -238,13 +244,16 @@ int run_strain(const StrainCommandOptions &opt)
         compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
                        ref->radius.empty() ? nullptr : ref->radius.data(),
                        ref->type.empty() ? nullptr : ref->type.data(), params);
+    profile("strain", pc);
     check_valid_cells(strain, tess, *ref, *cur);
+    profile("check cells", pc);
     double t2 = now_s();
     const std::string tag = std::to_string(cur->frame.step);
     write_strain_files(files, *ref, *cur, tess, strain, tag);
     double t3 = now_s();
     ++pairs;
     summary.add(cur->frame, ref->frame, strain);
+    profile("output (all) + summary", pc);
     if (!opt.quiet)
       std::fprintf(stderr,
                    "strain: step %lld vs %lld: %zu cells, %zu valid; excluded %zu open (alpha), "

@@ -81,7 +81,7 @@ void write_strain_files(const StrainFileOptions &opt, const StrainFrame &ref,
   const Frame &f = cur.frame;
   const size_t n = f.natoms();
   const bool gl = opt.green_lagrange;
-  double tp = now_s();
+  PhaseClock tp;
   // ---- per-particle scalars (contiguous arrays: evol j2 shear valid glvol glj2 glshear)
   std::vector<double> scalars(7 * n);
   double *evol = &scalars[0], *j2 = &scalars[n], *shear = &scalars[2 * n], *valid = &scalars[3 * n];
@@ -137,7 +137,7 @@ void write_strain_files(const StrainFileOptions &opt, const StrainFrame &ref,
   std::exception_ptr dump_error;
   std::thread dump_thread([&] {
     try {
-      double td = now_s();
+      PhaseClock td;
       write_text_dump(dump_path, f.step, f.box, f.id, cols, opt.threads);
       profile("output: text dump (thread)", td);
     } catch (...) {

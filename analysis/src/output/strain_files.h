@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/clock.h"
 #include "core/file_ptr.h"
 #include "strain/strain.h"
 #include "strain/strain_frame.h"
@@ -43,7 +44,7 @@ void write_strain_files(const StrainFileOptions &opt, const StrainFrame &ref,
 // evol and shear: the per-particle values (n each). t: the BGA_PROFILE phase clock.
 void write_strain_vtu(const StrainFileOptions &opt, const StrainFrame &ref, const StrainFrame &cur,
                       const Tessellation &tess, const DelaunayStrain &s, const double *evol,
-                      const double *shear, const std::string &path, double &t);
+                      const double *shear, const std::string &path, PhaseClock &t);
 
 // DIR/strain.pvd, the ParaView collection of the .vtu files: rewritten after each pair.
 class StrainCollection {

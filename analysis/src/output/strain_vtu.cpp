@@ -28,7 +28,7 @@ namespace {
 
 void write_strain_vtu(const StrainFileOptions &opt, const StrainFrame &ref, const StrainFrame &cur,
                       const Tessellation &tess, const DelaunayStrain &s, const double *evol,
-                      const double *shear, const std::string &path, double &tp)
+                      const double *shear, const std::string &path, PhaseClock &tp)
 {
   const Frame &f = cur.frame;
   const size_t n = f.natoms();

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/big_buffer.h"
+#include "core/parallel.h"
 
 namespace bga {
 
@@ -152,24 +153,6 @@ double mean_nearest_neighbour_distance(const Tessellation &tess, const double *x
     }
   return m ? s / m : 0.0;
 }
-
-namespace {
-  // Runs f(begin, end) on nt contiguous slices of [0, n) (nt threads, the calling one
-  // included); serial below `min_per_thread` items per thread.
-  template <class F> void parallel_slices(int nt, size_t n, size_t min_per_thread, const F &f)
-  {
-    if (nt > 1 && n / static_cast<size_t>(nt) < min_per_thread)
-      nt = std::max<size_t>(1, n / min_per_thread);
-    if (nt <= 1) {
-      f(size_t(0), n);
-      return;
-    }
-    std::vector<std::thread> th;
-    for (int k = 1; k < nt; ++k) th.emplace_back(f, n * k / nt, n * (k + 1) / nt);
-    f(size_t(0), n / nt);
-    for (auto &t : th) t.join();
-  }
-}    // namespace
 
 DelaunayStrain compute_strain(const Tessellation &tess, const double *ref, const double *cur,
                               size_t n, const double *radius, const int32_t *type,
@@ -316,7 +299,7 @@ DelaunayStrain compute_strain(const Tessellation &tess, const double *ref, const
   };
   std::atomic<size_t> valid_particles{0};
   // unsorted cells (2D) are evaluated by one thread
-  parallel_slices(sorted_first ? nt : 1, n, 50000, [&](size_t p0, size_t p1) {
+  parallel_slices(sorted_first ? nt : 1, n, 50000, [&](int, size_t p0, size_t p1) {
     valid_particles += particle_range(p0, p1);
   });
   sf.particles_valid = valid_particles;

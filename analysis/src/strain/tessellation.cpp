@@ -2,6 +2,136 @@
 // CGAL Delaunay triangulations with vertex info = particle row index.
 #include "strain/tessellation.h"
 
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <mutex>
+#include <new>
+#include <vector>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+// ---- Memory of the triangulations. First touches of fresh pages dominate the CGAL
+// construction on small VMs (bench/analysis/README.md): the cell and vertex blocks of
+// the triangulation containers come from an arena of 64 MB chunks with transparent huge
+// pages, released as a whole when the tessellation is done. The serial containers get
+// it through CGAL_ALLOCATOR (this is the only translation unit that includes CGAL); the
+// concurrent ones name tbb::scalable_allocator, specialised below for our vertex and
+// cell types.
+namespace bga::tess_memory {
+
+class Arena {
+ public:
+  Arena() = default;
+  Arena(const Arena &) = delete;
+  Arena &operator=(const Arena &) = delete;
+  ~Arena()
+  {
+    for (const Chunk &c : chunks_) release(c);
+  }
+  void *allocate(size_t bytes)
+  {
+    bytes = (bytes + 63) & ~size_t(63);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (chunks_.empty() || chunks_.back().used + bytes > chunks_.back().size) add_chunk(bytes);
+    Chunk &c = chunks_.back();
+    void *p = c.base + c.used;
+    c.used += bytes;
+    return p;
+  }
+  bool owns(const void *p)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const char *q = static_cast<const char *>(p);
+    for (const Chunk &c : chunks_)
+      if (q >= c.base && q < c.base + c.size) return true;
+    return false;
+  }
+
+ private:
+  struct Chunk {
+    char *base = nullptr;
+    size_t size = 0, used = 0, mapped = 0;
+    char *map = nullptr;
+  };
+  static constexpr size_t kHuge = size_t(2) << 20, kChunk = size_t(64) << 20;
+  void add_chunk(size_t bytes)
+  {
+    Chunk c;
+    c.size = (std::max(bytes, kChunk) + kHuge - 1) & ~(kHuge - 1);
+#ifdef __linux__
+    // 2 MB aligned (a huge page can only back an aligned 2 MB range)
+    c.mapped = c.size + kHuge;
+    void *m = mmap(nullptr, c.mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) throw std::bad_alloc();
+    c.map = static_cast<char *>(m);
+    c.base = reinterpret_cast<char *>((reinterpret_cast<uintptr_t>(c.map) + kHuge - 1) &
+                                      ~(kHuge - 1));
+    madvise(c.base, c.size, MADV_HUGEPAGE);
+#else
+    c.map = c.base = static_cast<char *>(::operator new(c.size));
+#endif
+    try {
+      chunks_.push_back(c);
+    } catch (...) {
+      release(c);
+      throw;
+    }
+  }
+  static void release(const Chunk &c)
+  {
+#ifdef __linux__
+    munmap(c.map, c.mapped);
+#else
+    ::operator delete(c.map);
+#endif
+  }
+  std::mutex mutex_;
+  std::vector<Chunk> chunks_;
+};
+
+// The arena of the tessellation being built (null: plain operator new).
+inline std::atomic<Arena *> current_arena{nullptr};
+
+// Stateless allocator: from the current arena if there is one.
+template <class T> struct Allocator {
+  using value_type = T;
+  Allocator() noexcept = default;
+  template <class U> Allocator(const Allocator<U> &) noexcept {}
+  T *allocate(size_t n)
+  {
+    if (Arena *a = current_arena.load(std::memory_order_acquire))
+      return static_cast<T *>(a->allocate(n * sizeof(T)));
+    return static_cast<T *>(::operator new(n * sizeof(T)));
+  }
+  void deallocate(T *p, size_t) noexcept
+  {
+    Arena *a = current_arena.load(std::memory_order_acquire);
+    if (a && a->owns(p)) return;    // freed with the arena
+    ::operator delete(p);
+  }
+  template <class U> bool operator==(const Allocator<U> &) const noexcept { return true; }
+  template <class U> bool operator!=(const Allocator<U> &) const noexcept { return false; }
+};
+
+// Installs an arena for the lifetime of one construction (the triangulation must be
+// destroyed before it).
+class ArenaScope {
+ public:
+  ArenaScope() { current_arena.store(&arena_, std::memory_order_release); }
+  ~ArenaScope() { current_arena.store(nullptr, std::memory_order_release); }
+  ArenaScope(const ArenaScope &) = delete;
+  ArenaScope &operator=(const ArenaScope &) = delete;
+
+ private:
+  Arena arena_;
+};
+
+}    // namespace bga::tess_memory
+
+#define CGAL_ALLOCATOR(T) bga::tess_memory::Allocator<T>
+
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -23,13 +153,67 @@
 #include <utility>
 
 #include "core/big_buffer.h"
+#include "core/clock.h"
+#include "core/parallel.h"
+
+namespace bga::tess_memory {
+
+// Vertex and cell bases of the 3D triangulations: CGAL's, under our own names so that
+// tbb::scalable_allocator can be specialised for them (below).
+template <class GT, class Vb = CGAL::Triangulation_vertex_base_with_info_3<int32_t, GT>>
+class Vertex : public Vb {
+ public:
+  using Vb::Vb;
+  template <class TDS2> struct Rebind_TDS {
+    using Vb2 = typename Vb::template Rebind_TDS<TDS2>::Other;
+    using Other = Vertex<GT, Vb2>;
+  };
+};
+template <class GT, class Cb = CGAL::Delaunay_triangulation_cell_base_3<GT>>
+class Cell : public Cb {
+ public:
+  using Cb::Cb;
+  template <class TDS2> struct Rebind_TDS {
+    using Cb2 = typename Cb::template Rebind_TDS<TDS2>::Other;
+    using Other = Cell<GT, Cb2>;
+  };
+};
+
+}    // namespace bga::tess_memory
+
+#ifdef BGA_HAVE_TBB
+// CGAL's concurrent triangulation containers allocate through tbb::scalable_allocator;
+// for our vertex and cell types it is the arena allocator.
+namespace tbb::detail::d1 {
+template <class GT, class B>
+class scalable_allocator<bga::tess_memory::Vertex<GT, B>>
+    : public bga::tess_memory::Allocator<bga::tess_memory::Vertex<GT, B>> {
+ public:
+  scalable_allocator() noexcept = default;
+  template <class U> scalable_allocator(const scalable_allocator<U> &) noexcept {}
+  template <class U> struct rebind {
+    using other = scalable_allocator<U>;
+  };
+};
+template <class GT, class B>
+class scalable_allocator<bga::tess_memory::Cell<GT, B>>
+    : public bga::tess_memory::Allocator<bga::tess_memory::Cell<GT, B>> {
+ public:
+  scalable_allocator() noexcept = default;
+  template <class U> scalable_allocator(const scalable_allocator<U> &) noexcept {}
+  template <class U> struct rebind {
+    using other = scalable_allocator<U>;
+  };
+};
+}    // namespace tbb::detail::d1
+#endif
 
 namespace bga {
 
 namespace {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Vb3 = CGAL::Triangulation_vertex_base_with_info_3<int32_t, K>;
-  using Cb3 = CGAL::Delaunay_triangulation_cell_base_3<K>;
+  using Vb3 = tess_memory::Vertex<K>;
+  using Cb3 = tess_memory::Cell<K>;
   using Tds3 = CGAL::Triangulation_data_structure_3<Vb3, Cb3>;
   using DT3 = CGAL::Delaunay_triangulation_3<K, Tds3>;
 #ifdef BGA_HAVE_TBB
@@ -44,17 +228,6 @@ namespace {
   using DT2 = CGAL::Delaunay_triangulation_2<K, Tds2>;
 
   using Pt3 = std::pair<K::Point_3, int32_t>;
-
-  // BGA_PROFILE=1: wall time of the phases on stderr (benchmarking aid)
-  void profile(const char *what, std::chrono::steady_clock::time_point &t)
-  {
-    static const bool on = std::getenv("BGA_PROFILE") != nullptr;
-    auto t1 = std::chrono::steady_clock::now();
-    if (on)
-      std::fprintf(stderr, "[profile] %-28s %7.3f s\n", what,
-                   std::chrono::duration<double>(t1 - t).count());
-    t = t1;
-  }
 
   struct Tet {
     int32_t v[4];
@@ -98,34 +271,58 @@ namespace {
     return p.v[3] < q.v[3];
   }
 
-  // Finite cells of dt, canonicalised and sorted (counting sort by the first index,
-  // then lexicographic within a bucket).
-  template <class DT> void extract_cells(const DT &dt, size_t n, Tessellation &t)
+  // Finite cells of dt, canonicalised and sorted: one walk through CGAL's cell container
+  // collects the row indices, then `threads` threads canonicalise their slices, count
+  // the first indices, place their cells (counting sort by the first index; slot ranges
+  // per thread from the counts) and sort buckets (lexicographic). Output independent of
+  // the thread count.
+  template <class DT> void extract_cells(const DT &dt, size_t n, int threads, Tessellation &t)
   {
-    auto t0 = std::chrono::steady_clock::now();
+    PhaseClock t0;
     const size_t nc = dt.number_of_finite_cells();
-    std::vector<Tet> tmp;
-    reserve_big(tmp, nc);
+    std::vector<Tet> raw;
+    reserve_big(raw, nc);
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+      raw.push_back(Tet{{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+                         c->vertex(3)->info()}});
+    profile("tessellation: extract (walk)", t0);
+    const int nt = std::max(1, std::min(threads, 8));
+    std::vector<std::vector<size_t>> count(static_cast<size_t>(nt));
+    const int used = parallel_slices(nt, nc, 100000, [&](int k, size_t c0, size_t c1) {
+      std::vector<size_t> &cnt = count[static_cast<size_t>(k)];
+      cnt.assign(n, 0);
+      for (size_t c = c0; c < c1; ++c) {
+        const Tet &q = raw[c];
+        raw[c] = canonical_tet(q.v[0], q.v[1], q.v[2], q.v[3]);
+        ++cnt[static_cast<size_t>(raw[c].v[0])];
+      }
+    });
+    // start[i]: first slot of bucket i; slot ranges of the slices within a bucket follow
+    // the slice order (count[k][i] becomes slice k's next slot in bucket i)
     std::vector<size_t> start(n + 1, 0);
-    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-      Tet q = canonical_tet(c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
-                            c->vertex(3)->info());
-      ++start[static_cast<size_t>(q.v[0]) + 1];
-      tmp.push_back(q);
+    for (size_t i = 0; i < n; ++i) {
+      size_t s = start[i];
+      for (int k = 0; k < used; ++k) {
+        size_t m = count[static_cast<size_t>(k)][i];
+        count[static_cast<size_t>(k)][i] = s;
+        s += m;
+      }
+      start[i + 1] = s;
     }
-    for (size_t i = 0; i < n; ++i) start[i + 1] += start[i];
     t.cells.clear();
-    reserve_big(t.cells, 4 * tmp.size());
-    t.cells.resize(4 * tmp.size());
+    reserve_big(t.cells, 4 * nc);
+    t.cells.resize(4 * nc);
     Tet *out = reinterpret_cast<Tet *>(t.cells.data());
-    {
-      std::vector<size_t> pos(start.begin(), start.end() - 1);
-      for (const Tet &q : tmp) out[pos[q.v[0]]++] = q;
-    }
-    std::vector<Tet>().swap(tmp);
-    for (size_t i = 0; i < n; ++i)
-      if (start[i + 1] - start[i] > 1) std::sort(out + start[i], out + start[i + 1], tet_less);
-    profile("tessellation: extract, sort", t0);
+    parallel_slices(used, nc, 100000, [&](int k, size_t c0, size_t c1) {
+      std::vector<size_t> &slot = count[static_cast<size_t>(k)];
+      for (size_t c = c0; c < c1; ++c) out[slot[static_cast<size_t>(raw[c].v[0])]++] = raw[c];
+    });
+    std::vector<Tet>().swap(raw);
+    parallel_slices(used, n, 10000, [&](int, size_t i0, size_t i1) {
+      for (size_t i = i0; i < i1; ++i)
+        if (start[i + 1] - start[i] > 1) std::sort(out + start[i], out + start[i + 1], tet_less);
+    });
+    profile("tessellation: canonical sort", t0);
   }
 
   std::vector<Pt3> make_points(const double *xyz, size_t n)
@@ -138,20 +335,21 @@ namespace {
     return pts;
   }
 
-  Tessellation delaunay_3d_serial(const double *xyz, size_t n)
+  Tessellation delaunay_3d_serial(const double *xyz, size_t n, int threads)
   {
     Tessellation t;
     t.dim = 3;
+    tess_memory::ArenaScope arena;    // (declared before dt: outlives it)
     DT3 dt;
     {
+      PhaseClock t0;
       std::vector<Pt3> pts = make_points(xyz, n);
-      auto t0 = std::chrono::steady_clock::now();
       dt.insert(pts.begin(), pts.end());
       profile("tessellation: CGAL insert", t0);    // spatially sorted insertion
     }
     t.duplicates = n - dt.number_of_vertices();
     if (dt.dimension() < 3) return t;
-    extract_cells(dt, n, t);
+    extract_cells(dt, n, threads, t);
     return t;
   }
 
@@ -161,18 +359,16 @@ namespace {
   {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism,
                            static_cast<size_t>(threads));
-    // CGAL's concurrent containers allocate through tbbmalloc: huge pages (when the
-    // system offers them) save most of the page faults of the ~0.6 GB of cells
-    scalable_allocation_mode(TBBMALLOC_USE_HUGE_PAGES, 1);
     CGAL::Bbox_3 bb;
     for (size_t i = 0; i < n; ++i)
       bb += CGAL::Bbox_3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], xyz[3 * i], xyz[3 * i + 1],
                          xyz[3 * i + 2]);
     Lock3 lock(bb, 50);
+    tess_memory::ArenaScope arena;    // (declared before dt: outlives it)
     DT3p dt(&lock);
     {
+      PhaseClock t0;
       std::vector<Pt3> pts = make_points(xyz, n);
-      auto t0 = std::chrono::steady_clock::now();
       dt.insert(pts.begin(), pts.end());
       profile("tessellation: CGAL insert", t0);
     }
@@ -180,7 +376,7 @@ namespace {
     t.dim = 3;
     t.duplicates = 0;
     if (dt.dimension() < 3) return true;
-    extract_cells(dt, n, t);
+    extract_cells(dt, n, threads, t);
     return true;
   }
 #endif
@@ -205,7 +401,7 @@ Tessellation delaunay_3d(const double *xyz, size_t n, int threads)
     if (delaunay_3d_parallel(xyz, n, threads, t)) return t;
   }
 #endif
-  return delaunay_3d_serial(xyz, n);
+  return delaunay_3d_serial(xyz, n, threads);
 }
 
 Tessellation delaunay_2d_xz(const double *xyz, size_t n)
