@@ -433,3 +433,80 @@ TEST(DumpStreaming, ManyFramesOneAtATime)
   EXPECT_EQ(n, 500);
   EXPECT_FALSE(r.next(f));
 }
+
+// Large text frames are parsed by several threads (set_parse_threads): the frames must
+// be the same as with one thread, and a bad row must give the same error (the parallel
+// parse gives up and the serial one names the line).
+TEST(DumpText, ParallelParseSameFramesAndErrors)
+{
+  std::string d = workdir("parallel_parse");
+  // 70,000 rows per frame (above the parallel threshold): shuffled ids, CRLF line ends
+  // in the second frame, '12.0'-style ids, exponents, '+' signs, tabs, leading blanks;
+  // a small frame between
+  const size_t n = 70000;
+  auto big_frame = [&](int fr, size_t rows, size_t bad_row) {
+    std::string s = "ITEM: TIMESTEP\n" + std::to_string(100 * fr) + "\nITEM: NUMBER OF ATOMS\n" +
+        std::to_string(n) + "\nITEM: BOX BOUNDS pp pp ff\n0 10\n0 10\n0 10\n" +
+        "ITEM: ATOMS id type x y z\n";
+    for (size_t i = 0; i < rows; ++i) {
+      size_t id = (i * 7919) % n + 1;    // a permutation of 1..n (7919 prime, n not a multiple)
+      char row[160];
+      std::snprintf(row, sizeof row, "%s%zu%s %d\t%.17g +%.6e %s%s\n", fr == 2 ? "  " : "", id,
+                    i % 1000 == 0 ? ".0" : "", static_cast<int>(id % 3 + 1),
+                    0.1 * static_cast<double>(i) + fr, 1e-3 * static_cast<double>(id),
+                    i == bad_row ? "1.5x" : std::to_string(-static_cast<double>(i % 97) / 7).c_str(),
+                    fr == 1 ? "\r" : "");
+      s += row;
+    }
+    return s;
+  };
+  auto read_with = [&](const std::string &path, int threads, std::string &err) {
+    std::vector<Frame> out;
+    try {
+      DumpReader r({path});
+      r.set_parse_threads(threads);
+      Frame f;
+      while (r.next(f)) out.push_back(f);
+    } catch (const InputError &e) {
+      err = e.what();
+    }
+    return out;
+  };
+  write_file(d + "/big.txt", big_frame(0, n, n) + text_frame(50, kRows) + big_frame(1, n, n) +
+                                 big_frame(2, n, n));
+  std::string e1, e2, e3;
+  std::vector<Frame> one = read_with(d + "/big.txt", 1, e1),
+                     two = read_with(d + "/big.txt", 2, e2),
+                     three = read_with(d + "/big.txt", 3, e3);
+  EXPECT_EQ(e1, "");
+  EXPECT_EQ(e2, "");
+  EXPECT_EQ(e3, "");
+  ASSERT_EQ(one.size(), 4u);
+  ASSERT_EQ(two.size(), 4u);
+  ASSERT_EQ(three.size(), 4u);
+  for (size_t k = 0; k < one.size(); ++k) {
+    expect_same(one[k], two[k], "2 threads, frame " + std::to_string(k));
+    expect_same(one[k], three[k], "3 threads, frame " + std::to_string(k));
+    EXPECT_EQ(one[k].row_index, two[k].row_index);
+    EXPECT_EQ(one[k].first_row_line, two[k].first_row_line);
+  }
+  EXPECT_EQ(one[0].id.back(), static_cast<int64_t>(n));
+  EXPECT_EQ(one[2].get(0, 2), 1.0 + 0.1 * static_cast<double>(one[2].row_index[0]));
+  // errors: a bad number late in the frame (line 9 + 60001 + 1 of the file), a frame with
+  // fewer rows than announced followed by another frame, and one cut at the end of the file
+  struct Bad {
+    std::string name, text, fragment;
+  } bad[] = {
+      {"number", big_frame(0, n, 60000), "line 60010"},
+      {"short", big_frame(0, n - 10, n) + text_frame(50, kRows), "line 70000"},
+      {"cut", big_frame(0, n - 10, n), "truncated frame"},
+  };
+  for (const Bad &b : bad) {
+    write_file(d + "/" + b.name + ".txt", b.text);
+    std::string a1, a2;
+    read_with(d + "/" + b.name + ".txt", 1, a1);
+    read_with(d + "/" + b.name + ".txt", 2, a2);
+    EXPECT_NE(a1.find(b.fragment), std::string::npos) << b.name << ": " << a1;
+    EXPECT_EQ(a1, a2) << b.name;
+  }
+}

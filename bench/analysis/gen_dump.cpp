@@ -3,7 +3,8 @@
 //   bga_bench_gen gen N FRAMES OUT.dump   N particles (jittered cubic packing, radius 0.5,
 //                                         spacing 1), FRAMES frames each deformed by a small
 //                                         shear plus noise; text dump, columns id type x y z radius
-//   bga_bench_gen read FILE...            parse with DumpReader, print MB/s and frames
+//   bga_bench_gen read [--threads T] FILE...  parse with DumpReader (T parse threads, default
+//                                         1), print MB/s and frames
 //   bga_bench_gen tess N THREADS [REPS]   time delaunay_3d of N jittered-cubic points (the
 //                                         packing of `gen`) with THREADS threads: wall and CPU
 #include <chrono>
@@ -110,11 +111,17 @@ int main(int argc, char **argv)
       return 0;
     }
     if (mode == "read" && argc >= 3) {
-      std::vector<std::string> files(argv + 2, argv + argc);
+      int threads = 1, first = 2;
+      if (std::string(argv[2]) == "--threads" && argc >= 5) {
+        threads = std::atoi(argv[3]);
+        first = 4;
+      }
+      std::vector<std::string> files(argv + first, argv + argc);
       uint64_t bytes = 0;
       for (const auto &f : files) bytes += std::filesystem::file_size(f);
       double t0 = now_s();
       bga::DumpReader r(files);
+      r.set_parse_threads(threads);
       bga::Frame f;
       size_t frames = 0, atoms = 0;
       while (r.next(f)) {
@@ -132,6 +139,7 @@ int main(int argc, char **argv)
   }
   std::fprintf(
       stderr,
-      "usage: bga_bench_gen gen N FRAMES OUT.dump | read FILE... | tess N THREADS [REPS]\n");
+      "usage: bga_bench_gen gen N FRAMES OUT.dump | read [--threads T] FILE... | tess N THREADS "
+      "[REPS]\n");
   return 2;
 }

@@ -17,6 +17,7 @@
 #include "cli/args.h"
 #include "core/clock.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "io/dump_reader.h"
 #include "io/prefetch.h"
 #include "output/files.h"
@@ -156,6 +157,10 @@ int run_strain(const StrainCommandOptions &opt)
     reader.set_require_increasing_steps(true);
   }
   const bool need_types = !opt.params.exclude_types.empty();
+  const int threads = thread_count(opt.threads);
+  // the first frame is on the critical path: parsed by all threads; the later ones are
+  // read by one thread while the previous pair is computed
+  reader.set_parse_threads(threads);
 
   // the first frame (or the requested reference)
   PhaseClock pc;
@@ -172,6 +177,7 @@ int run_strain(const StrainCommandOptions &opt)
     throw InputError("no frame in the dumps");
   }
   load_strain_frame(*ref, need_types);
+  reader.set_parse_threads(1);
   profile("read: first frame", pc);
 
   auto tessellate = [&](const StrainFrame &s) {
@@ -191,9 +197,7 @@ int run_strain(const StrainCommandOptions &opt)
   files.all_cells = opt.all_cells;
   files.two_d = opt.two_d;
   files.green_lagrange = opt.green_lagrange;
-  files.threads = opt.threads > 0
-      ? opt.threads
-      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  files.threads = threads;
   StrainCollection collection(opt.out);
   StrainSummaryCsv summary(opt.out);
   std::vector<std::string> dumps_out;

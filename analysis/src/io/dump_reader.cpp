@@ -89,6 +89,12 @@ DumpReader::DumpReader(const std::vector<std::string> &paths, bool quiet) : quie
 
 DumpReader::~DumpReader() = default;
 
+void DumpReader::set_parse_threads(int n)
+{
+  parse_threads_ = std::max(1, n);
+  if (src_) src_->parse_threads = parse_threads_;
+}
+
 bool DumpReader::open_next_file()
 {
   if (src_) {
@@ -97,6 +103,7 @@ bool DumpReader::open_next_file()
   }
   if (file_idx_ >= files_.size()) return false;
   src_ = std::make_unique<Source>(files_[file_idx_], max_line_);
+  src_->parse_threads = parse_threads_;
   ++file_idx_;
   return true;
 }

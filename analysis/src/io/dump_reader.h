@@ -31,6 +31,9 @@ class DumpReader {
   void set_binary_columns(std::vector<std::string> cols) { bin_columns_ = std::move(cols); }
   // Longest accepted text line (default kDefaultMaxLineBytes).
   void set_max_line_bytes(size_t n) { max_line_ = n; }
+  // Threads parsing the atom rows of large text frames (default 1; the frames read are
+  // the same for any number).
+  void set_parse_threads(int n);
   // Orders the files by the TIMESTEP of their first frame (stable; a file whose first
   // step cannot be read keeps the order given, and its error comes when it is read).
   void sort_files_by_first_step();
@@ -54,6 +57,7 @@ class DumpReader {
   bool quiet_ = true;
   size_t frames_read_ = 0;
   size_t max_line_ = kDefaultMaxLineBytes;
+  int parse_threads_ = 1;
   bool increasing_ = false;
   bool have_prev_ = false;
   int64_t prev_step_ = 0;

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/big_buffer.h"
+#include "core/parallel.h"
 #include "io/text_scan.h"
 
 namespace bga {
@@ -47,6 +48,43 @@ namespace {
   inline bool is_int32_value(double v)
   {
     return v == std::floor(v) && v >= -2147483648.0 && v <= 2147483647.0;
+  }
+
+  // One atom row (without its newline) as read_text_rows accepts it: the same checks,
+  // the same values; false on anything read_text_rows would reject (it then reparses the
+  // rows and names the error).
+  bool parse_row_fast(const char *p, const char *e, size_t nc, int cid, const char *kind,
+                      double *out, int64_t &id)
+  {
+    if (e > p && e[-1] == '\r') --e;
+    for (size_t c = 0; c < nc; ++c) {
+      while (p < e && is_space(*p)) ++p;
+      if (p == e) return false;
+      const char *q;
+      if (static_cast<int>(c) == cid) {
+        int64_t v;
+        auto res = std::from_chars(p, e, v);
+        q = res.ec == std::errc() ? res.ptr : nullptr;
+        if (q && q < e && !is_space(*q)) {
+          double d;
+          q = parse_double(p, e, d);
+          if (q && d == std::floor(d) && std::fabs(d) < 9e15)
+            v = static_cast<int64_t>(d);
+          else
+            q = nullptr;
+        }
+        id = v;
+        out[c] = static_cast<double>(v);
+      } else {
+        q = parse_double(p, e, out[c]);
+        if (q && kind[c] == 1 && !std::isfinite(out[c])) return false;
+        if (q && kind[c] == 2 && !is_int32_value(out[c])) return false;
+      }
+      if (!q || (q < e && !is_space(*q))) return false;
+      p = q;
+    }
+    while (p < e && is_space(*p)) ++p;
+    return p == e;
   }
 
   bool is_coord_name(const std::string &c)
@@ -298,19 +336,105 @@ void DumpReader::Source::read_text_box(Frame &f, std::string_view flags_text)
 // n atom rows of f.columns.size() values each, checked as they are parsed; the id
 // column (cid) must hold integers ("12.0" accepted), the columns of kind 1 finite
 // values, those of kind 2 int32 integers.
+// Rows parsed by parse_threads threads, one buffer at a time: the complete lines in
+// the buffer are cut into slices at line ends, parsed into ids_raw / scratch and
+// consumed. Returns the number of rows done (ids_raw / scratch hold them); it stops
+// before a buffer with a row that does not parse (or a line longer than max_line), and
+// at a line that does not fit the buffer or ends the file without a newline:
+// read_text_rows reads the rest one by one and names any error.
+size_t DumpReader::Source::read_text_rows_parallel(Frame &f, size_t n, const ColumnKinds &kind,
+                                                   int cid)
+{
+  const size_t nc = f.columns.size();
+  const size_t nt = static_cast<size_t>(std::max(1, parse_threads));
+  if (n > max_rows(nc)) return 0;    // (a corrupt row count: no big reservation)
+  ids_raw.clear();
+  scratch.clear();
+  reserve_big(ids_raw, n);
+  reserve_big(scratch, n * nc);
+  ids_raw.resize(n);
+  scratch.resize(n * nc);
+  std::vector<size_t> cut(nt + 1), first(nt + 1);
+  std::vector<char> ok(nt);
+  size_t done = 0;
+  while (done < n) {
+    if (!eof && end - pos < buf.size() / 2) {    // (fill moves the unread bytes to the front)
+      fill();
+      while (!eof && end < buf.size())
+        if (fill() == 0) break;
+    }
+    const char *b = buf.data() + pos;
+    size_t len = end - pos;
+    while (len > 0 && b[len - 1] != '\n') --len;    // up to the last complete line
+    if (len == 0) break;
+    // slices of about len/nt bytes ending at line ends, their first rows
+    auto slice_cuts = [&](size_t total) {
+      cut[0] = 0;
+      for (size_t k = 1; k < nt; ++k) {
+        size_t c = std::max(cut[k - 1], total * k / nt);
+        const void *nl = c < total ? std::memchr(b + c, '\n', total - c) : nullptr;
+        cut[k] = nl ? static_cast<size_t>(static_cast<const char *>(nl) - b) + 1 : total;
+      }
+      cut[nt] = total;
+      first[0] = done;
+      for (size_t k = 0; k < nt; ++k)
+        first[k + 1] = first[k] + static_cast<size_t>(std::count(b + cut[k], b + cut[k + 1], '\n'));
+    };
+    slice_cuts(len);
+    if (first[nt] > n) {    // the buffer goes past this frame: up to its n-th row
+      len = 0;
+      for (size_t i = done; i < n; ++i) {
+        const void *nl = std::memchr(b + len, '\n', end - pos - len);
+        len = static_cast<size_t>(static_cast<const char *>(nl) - b) + 1;
+      }
+      slice_cuts(len);
+    }
+    std::fill(ok.begin(), ok.end(), 1);
+    parallel_slices(static_cast<int>(nt), nt, 1, [&](int, size_t k0, size_t k1) {
+      for (size_t k = k0; k < k1; ++k) {
+        const char *p = b + cut[k], *stop = b + cut[k + 1];
+        for (size_t r = first[k]; p < stop; ++r) {
+          const char *e = static_cast<const char *>(std::memchr(p, '\n', stop - p));
+          if (static_cast<size_t>(e - p) > max_line ||
+              !parse_row_fast(p, e, nc, cid, kind.data(), &scratch[r * nc], ids_raw[r])) {
+            ok[k] = 0;
+            break;
+          }
+          p = e + 1;
+        }
+      }
+    });
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) break;
+    last_start = pos;
+    pos += len;
+    line += first[nt] - done;
+    done = first[nt];
+  }
+  ids_raw.resize(done);
+  scratch.resize(done * nc);
+  return done;
+}
+
 void DumpReader::Source::read_text_rows(Frame &f, size_t n, int cid, const ColumnKinds &coord)
 {
   const size_t nc = f.columns.size();
+  size_t r0 = 0;    // rows already parsed (by read_text_rows_parallel)
+  if (parse_threads > 1 && n >= kParallelRows) {
+    r0 = read_text_rows_parallel(f, n, coord, cid);
+    if (r0 == n) return;
+  }
   std::string_view ln;
   // rows are appended to reserved storage: no zero-filling of the big arrays
-  ids_raw.clear();
-  scratch.clear();
-  const size_t cap = std::min(n, max_rows(nc));
-  reserve_big(ids_raw, cap);
-  reserve_big(scratch, cap * nc);
+  if (r0 == 0) {
+    ids_raw.clear();
+    scratch.clear();
+    const size_t cap = std::min(n, max_rows(nc));
+    reserve_big(ids_raw, cap);
+    reserve_big(scratch, cap * nc);
+  }
   rowbuf.resize(nc);
   double *out = rowbuf.data();
-  for (size_t r = 0; r < n; ++r) {
+  for (size_t r = r0; r < n; ++r) {
     if (!getline(ln))
       fail(f,
            "truncated frame: expected " + std::to_string(n) + " atoms, got " + std::to_string(r));

@@ -31,6 +31,8 @@ struct DumpReader::Source {
   bool binary = false;
   ByteSource bytes;
   size_t max_line = kDefaultMaxLineBytes;
+  int parse_threads = 1;    // threads parsing the rows of a text frame (>= kParallelRows rows)
+  static constexpr size_t kParallelRows = 65536;
   const Frame *cur = nullptr;    // frame being read (for the step in error messages)
   std::vector<char> buf;
   size_t pos = 0, end = 0;
@@ -172,6 +174,7 @@ struct DumpReader::Source {
   size_t read_text_header(Frame &f, std::string_view first_line);
   void read_text_box(Frame &f, std::string_view flags_text);
   void read_text_rows(Frame &f, size_t n, int cid, const ColumnKinds &kind);
+  size_t read_text_rows_parallel(Frame &f, size_t n, const ColumnKinds &kind, int cid);
   // binary: the header record (false at a clean end of file; natoms set), the chunks
   // of rows
   bool read_binary_header(Frame &f, const std::vector<std::string> &default_cols,
