@@ -454,7 +454,8 @@ TEST(DumpText, ParallelParseSameFramesAndErrors)
       std::snprintf(row, sizeof row, "%s%zu%s %d\t%.17g +%.6e %s%s\n", fr == 2 ? "  " : "", id,
                     i % 1000 == 0 ? ".0" : "", static_cast<int>(id % 3 + 1),
                     0.1 * static_cast<double>(i) + fr, 1e-3 * static_cast<double>(id),
-                    i == bad_row ? "1.5x" : std::to_string(-static_cast<double>(i % 97) / 7).c_str(),
+                    i == bad_row ? "1.5x"
+                                 : std::to_string(-static_cast<double>(i % 97) / 7).c_str(),
                     fr == 1 ? "\r" : "");
       s += row;
     }
@@ -472,11 +473,10 @@ TEST(DumpText, ParallelParseSameFramesAndErrors)
     }
     return out;
   };
-  write_file(d + "/big.txt", big_frame(0, n, n) + text_frame(50, kRows) + big_frame(1, n, n) +
-                                 big_frame(2, n, n));
+  write_file(d + "/big.txt",
+             big_frame(0, n, n) + text_frame(50, kRows) + big_frame(1, n, n) + big_frame(2, n, n));
   std::string e1, e2, e3;
-  std::vector<Frame> one = read_with(d + "/big.txt", 1, e1),
-                     two = read_with(d + "/big.txt", 2, e2),
+  std::vector<Frame> one = read_with(d + "/big.txt", 1, e1), two = read_with(d + "/big.txt", 2, e2),
                      three = read_with(d + "/big.txt", 3, e3);
   EXPECT_EQ(e1, "");
   EXPECT_EQ(e2, "");

@@ -12,7 +12,8 @@ namespace bga {
 // Number of threads for `threads` (0: the hardware concurrency, at least 1).
 inline int thread_count(int threads)
 {
-  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return threads > 0 ? threads
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 // Runs f(k, begin, end) for the slices k = 0..nt-1 of [0, n) (slice k is

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <cstdlib>
 #include <mutex>
 #include <new>
 #include <vector>
@@ -12,8 +14,9 @@
 #include <sys/mman.h>
 #endif
 
-// ---- Memory of the triangulations. First touches of fresh pages dominate the CGAL
-// construction on small VMs (bench/analysis/README.md): the cell and vertex blocks of
+// ---- Memory of the triangulations. The page faults of ~0.6 GB of fresh memory are a
+// large part of a 1M-point construction on VMs (bench/analysis/README.md): the cell and
+// vertex blocks of
 // the triangulation containers come from an arena of 64 MB chunks with transparent huge
 // pages, released as a whole when the tessellation is done. The serial containers get
 // it through CGAL_ALLOCATOR (this is the only translation unit that includes CGAL); the
@@ -52,25 +55,21 @@ class Arena {
  private:
   struct Chunk {
     char *base = nullptr;
-    size_t size = 0, used = 0, mapped = 0;
-    char *map = nullptr;
+    size_t size = 0, used = 0;
+    char *map = nullptr;    // the allocation (base: its first 2 MB boundary)
   };
   static constexpr size_t kHuge = size_t(2) << 20, kChunk = size_t(64) << 20;
   void add_chunk(size_t bytes)
   {
     Chunk c;
     c.size = (std::max(bytes, kChunk) + kHuge - 1) & ~(kHuge - 1);
-#ifdef __linux__
+    c.map = static_cast<char *>(std::malloc(c.size + kHuge));
+    if (!c.map) throw std::bad_alloc();
     // 2 MB aligned (a huge page can only back an aligned 2 MB range)
-    c.mapped = c.size + kHuge;
-    void *m = mmap(nullptr, c.mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (m == MAP_FAILED) throw std::bad_alloc();
-    c.map = static_cast<char *>(m);
-    c.base = reinterpret_cast<char *>((reinterpret_cast<uintptr_t>(c.map) + kHuge - 1) &
-                                      ~(kHuge - 1));
+    c.base =
+        reinterpret_cast<char *>((reinterpret_cast<uintptr_t>(c.map) + kHuge - 1) & ~(kHuge - 1));
+#ifdef __linux__
     madvise(c.base, c.size, MADV_HUGEPAGE);
-#else
-    c.map = c.base = static_cast<char *>(::operator new(c.size));
 #endif
     try {
       chunks_.push_back(c);
@@ -81,11 +80,7 @@ class Arena {
   }
   static void release(const Chunk &c)
   {
-#ifdef __linux__
-    munmap(c.map, c.mapped);
-#else
-    ::operator delete(c.map);
-#endif
+    std::free(c.map);
   }
   std::mutex mutex_;
   std::vector<Chunk> chunks_;
@@ -186,8 +181,8 @@ class Cell : public Cb {
 // for our vertex and cell types it is the arena allocator.
 namespace tbb::detail::d1 {
 template <class GT, class B>
-class scalable_allocator<bga::tess_memory::Vertex<GT, B>>
-    : public bga::tess_memory::Allocator<bga::tess_memory::Vertex<GT, B>> {
+class scalable_allocator<bga::tess_memory::Vertex<GT, B>> :
+    public bga::tess_memory::Allocator<bga::tess_memory::Vertex<GT, B>> {
  public:
   scalable_allocator() noexcept = default;
   template <class U> scalable_allocator(const scalable_allocator<U> &) noexcept {}
@@ -196,8 +191,8 @@ class scalable_allocator<bga::tess_memory::Vertex<GT, B>>
   };
 };
 template <class GT, class B>
-class scalable_allocator<bga::tess_memory::Cell<GT, B>>
-    : public bga::tess_memory::Allocator<bga::tess_memory::Cell<GT, B>> {
+class scalable_allocator<bga::tess_memory::Cell<GT, B>> :
+    public bga::tess_memory::Allocator<bga::tess_memory::Cell<GT, B>> {
  public:
   scalable_allocator() noexcept = default;
   template <class U> scalable_allocator(const scalable_allocator<U> &) noexcept {}
