@@ -11,6 +11,12 @@
 //     allocator, and (with TBB) Parallel_tag on 2 threads with the tool's
 //     Spatial_lock_grid_3<Tag_non_blocking>(bbox, 50); median of REPS, wall and CPU.
 // Prints CSV rows `metric,value,unit` on stdout.
+//   bga_cgal_floor --reuse DUMP
+// for each pair of consecutive frames of DUMP: builds the Delaunay triangulation of the
+// earlier frame, moves its vertices to the later positions and counts the cells that
+// are no longer positively oriented and the interior facets that are no longer locally
+// Delaunay (the opposite vertex strictly inside the circumsphere, exact predicates):
+// the reference tessellation can be reused for the next increment only if both are 0.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
@@ -63,10 +69,74 @@ double median(std::vector<double> v)
 
 }    // namespace
 
+namespace {
+
+int reuse_counts(const std::string &dump)
+{
+  bga::DumpReader rd({dump});
+  bga::Frame f;
+  std::vector<std::vector<double>> frames;
+  std::vector<int64_t> steps;
+  while (rd.next(f)) {
+    frames.push_back(f.positions());
+    steps.push_back(f.step);
+  }
+  std::printf("metric,value,unit\n");
+  for (size_t k = 0; k + 1 < frames.size(); ++k) {
+    const std::vector<double> &p0 = frames[k], &p1 = frames[k + 1];
+    const size_t n = p0.size() / 3;
+    std::vector<std::pair<K::Point_3, int32_t>> pts;
+    pts.reserve(n);
+    for (size_t i = 0; i < n; ++i)
+      pts.emplace_back(K::Point_3(p0[3 * i], p0[3 * i + 1], p0[3 * i + 2]),
+                       static_cast<int32_t>(i));
+    DT dt(pts.begin(), pts.end());
+    for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+      size_t i = static_cast<size_t>(v->info());
+      v->set_point(K::Point_3(p1[3 * i], p1[3 * i + 1], p1[3 * i + 2]));
+    }
+    size_t inverted = 0, non_delaunay = 0, cells = 0, on_sphere = 0;
+    auto orient = K().orientation_3_object();
+    auto side = K().side_of_oriented_sphere_3_object();
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+      ++cells;
+      if (orient(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                 c->vertex(3)->point()) != CGAL::POSITIVE)
+        ++inverted;
+      for (int j = 0; j < 4; ++j) {
+        auto nb = c->neighbor(j);
+        if (dt.is_infinite(nb) || nb < c) continue;    // each interior facet once
+        auto q = nb->vertex(nb->index(c))->point();
+        auto s = side(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                      c->vertex(3)->point(), q);
+        if (s == CGAL::ON_POSITIVE_SIDE) ++non_delaunay;
+        if (s == CGAL::ON_ORIENTED_BOUNDARY) ++on_sphere;
+      }
+    }
+    std::string tag = "step" + std::to_string(steps[k]) + "_to_" + std::to_string(steps[k + 1]);
+    std::printf("reuse_%s_cells,%zu,\n", tag.c_str(), cells);
+    std::printf("reuse_%s_inverted_cells,%zu,\n", tag.c_str(), inverted);
+    std::printf("reuse_%s_non_delaunay_facets,%zu,\n", tag.c_str(), non_delaunay);
+    std::printf("reuse_%s_cospherical_facets,%zu,\n", tag.c_str(), on_sphere);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}    // namespace
+
 int main(int argc, char **argv)
 {
+  if (argc == 3 && std::string(argv[1]) == "--reuse") {
+    try {
+      return reuse_counts(argv[2]);
+    } catch (const std::exception &e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
   if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: bga_cgal_floor DUMP [REPS]\n");
+    std::fprintf(stderr, "usage: bga_cgal_floor DUMP [REPS] | --reuse DUMP\n");
     return 2;
   }
   const std::string dump = argv[1];
