@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -435,4 +436,49 @@ TEST(Tessellation, SameCellsForAnyThreadCount)
     }
   }
   EXPECT_EQ(delaunay_3d(dup.data(), dup.size() / 3, 2).duplicates, 10u);
+}
+
+// A tessellation large enough for the extraction's parallel canonical ordering (slices of
+// >= 100,000 cells) and for several arena chunks: the same cells for 1, 2 and 3 threads,
+// each cell canonical (smallest index first, positively oriented), sorted, and every
+// tetrahedron of the jittered lattice's convex hull covered: the cell volumes add up to the
+// volume of the hull (a box minus the jitter, checked against the box with the jitter's
+// bound).
+TEST(Tessellation, LargeSameCellsForAnyThreadCount)
+{
+  const int side = 40;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> J(-0.2, 0.2);
+  std::vector<double> X;
+  for (int k = 0; k < side; ++k)
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i) {
+        X.push_back(i + J(rng));
+        X.push_back(j + J(rng));
+        X.push_back(k + J(rng));
+      }
+  const size_t n = X.size() / 3;
+  Tessellation t1 = delaunay_3d(X.data(), n, 1);
+  ASSERT_GT(t1.ncells(), 200000u);
+  for (int threads : {2, 3}) {
+    Tessellation t = delaunay_3d(X.data(), n, threads);
+    EXPECT_EQ(t.cells, t1.cells) << threads << " threads";
+  }
+  double vol = 0;
+  for (size_t c = 0; c < t1.ncells(); ++c) {
+    const int32_t *v = &t1.cells[4 * c];
+    ASSERT_TRUE(v[0] < v[1] && v[0] < v[2] && v[0] < v[3]);
+    if (c > 0) {
+      const int32_t *u = &t1.cells[4 * (c - 1)];
+      ASSERT_TRUE(std::lexicographical_compare(u, u + 4, v, v + 4));
+    }
+    Eigen::Matrix3d D;
+    for (int b = 0; b < 3; ++b)
+      for (int a = 0; a < 3; ++a) D(a, b) = X[3 * size_t(v[b + 1]) + a] - X[3 * size_t(v[0]) + a];
+    ASSERT_GT(D.determinant(), 0.0);
+    vol += D.determinant() / 6.0;
+  }
+  // the hull lies between the boxes [0.2, side-1.2]^3 and [-0.2, side-0.8]^3
+  EXPECT_GT(vol, std::pow(side - 1.4, 3));
+  EXPECT_LT(vol, std::pow(side - 0.6, 3));
 }

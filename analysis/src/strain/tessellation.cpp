@@ -86,7 +86,8 @@ class Arena {
   std::vector<Chunk> chunks_;
 };
 
-// The arena of the tessellation being built (null: plain operator new).
+// The arena of the 3D tessellation being built (null: plain operator new); delaunay_3d
+// builds one at a time.
 inline std::atomic<Arena *> current_arena{nullptr};
 
 // Stateless allocator: from the current arena if there is one.
@@ -378,6 +379,17 @@ namespace {
 
 }    // namespace
 
+namespace {
+  // One construction at a time: the containers' allocator finds the arena of a 3D
+  // construction in a process-wide pointer (the TBB workers allocate too), which a
+  // concurrent construction would otherwise use.
+  std::mutex &construction_mutex()
+  {
+    static std::mutex m;
+    return m;
+  }
+}    // namespace
+
 bool parallel_tessellation_available()
 {
 #ifdef BGA_HAVE_TBB
@@ -389,6 +401,7 @@ bool parallel_tessellation_available()
 
 Tessellation delaunay_3d(const double *xyz, size_t n, int threads)
 {
+  std::lock_guard<std::mutex> lock(construction_mutex());
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 #ifdef BGA_HAVE_TBB
   if (threads > 1 && n >= 1000) {
@@ -401,6 +414,7 @@ Tessellation delaunay_3d(const double *xyz, size_t n, int threads)
 
 Tessellation delaunay_2d_xz(const double *xyz, size_t n)
 {
+  std::lock_guard<std::mutex> lock(construction_mutex());
   Tessellation t;
   t.dim = 2;
   std::vector<std::pair<K::Point_2, int32_t>> pts;

@@ -23,7 +23,8 @@ struct Tessellation {
 // symbolic perturbation is unique, so the result is the same for any thread count;
 // inputs with coincident points are tessellated serially (which duplicate keeps its
 // row would otherwise depend on the thread schedule).
-// Fewer than 4 affinely independent points give an empty tessellation.
+// Fewer than 4 affinely independent points give an empty tessellation. Constructions
+// (3D and 2D) from several threads run one after the other.
 Tessellation delaunay_3d(const double *xyz, size_t n, int threads = 0);
 
 // 2D Delaunay of n points given as 3D positions projected on the x-z plane
