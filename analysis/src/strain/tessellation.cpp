@@ -139,6 +139,7 @@ class ArenaScope {
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/scalable_allocator.h>
+#include <tbb/version.h>
 #endif
 
 #include <algorithm>
@@ -177,7 +178,9 @@ class Cell : public Cb {
 
 }    // namespace bga::tess_memory
 
-#ifdef BGA_HAVE_TBB
+// (oneTBB 2021+: scalable_allocator is tbb::detail::d1::scalable_allocator; with an older
+// TBB the concurrent containers keep tbbmalloc, same result)
+#if defined(BGA_HAVE_TBB) && TBB_INTERFACE_VERSION >= 12000
 // CGAL's concurrent triangulation containers allocate through tbb::scalable_allocator;
 // for our vertex and cell types it is the arena allocator.
 namespace tbb::detail::d1 {
