@@ -17,6 +17,7 @@
 #include "cli/args.h"
 #include "core/clock.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "io/dump_reader.h"
 #include "io/prefetch.h"
 #include "output/files.h"
@@ -53,8 +54,9 @@ const char *const kStrainUsage =
     "                     the previous one is an error)\n"
     "  --max-line-bytes N longest accepted text line (default 1048576)\n"
     "  --every N          use every N-th frame only (default 1)\n"
-    "  --threads N        threads for the tessellation and the cell loop (default: all cores;\n"
-    "                     the output does not depend on N)\n"
+    "  --threads N        threads for parsing the first frame, the tessellation, the cell loop\n"
+    "                     and the particle dump (default: all cores; the output does not\n"
+    "                     depend on N)\n"
     "  --out DIR          output directory (created)\n"
     "  --quiet            no progress or per-frame report on stderr\n"
     "  --no-plots         do not make the PNG maps\n"
@@ -156,8 +158,13 @@ int run_strain(const StrainCommandOptions &opt)
     reader.set_require_increasing_steps(true);
   }
   const bool need_types = !opt.params.exclude_types.empty();
+  const int threads = thread_count(opt.threads);
+  // the first frame is on the critical path: parsed by all threads; the later ones are
+  // read by one thread while the previous pair is computed
+  reader.set_parse_threads(threads);
 
   // the first frame (or the requested reference)
+  PhaseClock pc;
   auto ref = std::make_unique<StrainFrame>();
   auto cur = std::make_unique<StrainFrame>();
   bool got = false;
@@ -171,6 +178,8 @@ int run_strain(const StrainCommandOptions &opt)
     throw InputError("no frame in the dumps");
   }
   load_strain_frame(*ref, need_types);
+  reader.set_parse_threads(1);
+  profile("read: first frame", pc);
 
   auto tessellate = [&](const StrainFrame &s) {
     return opt.two_d ? delaunay_2d_xz(s.pos.data(), s.frame.natoms())
@@ -189,9 +198,7 @@ int run_strain(const StrainCommandOptions &opt)
   files.all_cells = opt.all_cells;
   files.two_d = opt.two_d;
   files.green_lagrange = opt.green_lagrange;
-  files.threads = opt.threads > 0
-      ? opt.threads
-      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  files.threads = threads;
   StrainCollection collection(opt.out);
   StrainSummaryCsv summary(opt.out);
   std::vector<std::string> dumps_out;
@@ -204,9 +211,11 @@ int run_strain(const StrainCommandOptions &opt)
   // computed and written. A reference is tessellated only once a later frame is known
   // to exist (except the first: its tessellation overlaps the first read).
   Prefetch<StrainFrame> ahead([&](StrainFrame &s) {
+    PhaseClock rc;
     for (int k = 0; k < opt.every; ++k)
       if (!reader.next(s.frame)) return false;
     load_strain_frame(s, need_types);
+    profile("read: next frame (thread)", rc);
     return true;
   });
   Tessellation tess;
@@ -225,11 +234,13 @@ int run_strain(const StrainCommandOptions &opt)
         throw;
       }
       t_tess = now_s() - t0;
+      profile("tessellation (all)", pc);
       have_tess = true;
       if (first && !ahead.take(cur)) break;
     } else if (!ahead.take(cur)) {
       break;
     }
+    profile("wait for the next frame", pc);
     ahead.start();    // the frame after cur, read while this pair is computed and written
     check_tessellation(*ref, tess);
     check_same_ids(ref->frame, cur->frame);
@@ -238,13 +249,16 @@ int run_strain(const StrainCommandOptions &opt)
         compute_strain(tess, ref->pos.data(), cur->pos.data(), ref->frame.natoms(),
                        ref->radius.empty() ? nullptr : ref->radius.data(),
                        ref->type.empty() ? nullptr : ref->type.data(), params);
+    profile("strain", pc);
     check_valid_cells(strain, tess, *ref, *cur);
+    profile("check cells", pc);
     double t2 = now_s();
     const std::string tag = std::to_string(cur->frame.step);
     write_strain_files(files, *ref, *cur, tess, strain, tag);
     double t3 = now_s();
     ++pairs;
     summary.add(cur->frame, ref->frame, strain);
+    profile("output (all) + summary", pc);
     if (!opt.quiet)
       std::fprintf(stderr,
                    "strain: step %lld vs %lld: %zu cells, %zu valid; excluded %zu open (alpha), "
