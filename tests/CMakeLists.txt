@@ -13,6 +13,10 @@ add_executable(test_wall_law unit/test_wall_law.cpp)
 target_include_directories(test_wall_law PRIVATE ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
 target_link_libraries(test_wall_law PRIVATE GTest::gtest GTest::gtest_main)
 add_test(NAME wall_law COMMAND test_wall_law)
+add_executable(test_ae unit/test_ae.cpp)
+target_include_directories(test_ae PRIVATE ${CMAKE_SOURCE_DIR}/src/BONDGRAN)
+target_link_libraries(test_ae PRIVATE GTest::gtest GTest::gtest_main)
+add_test(NAME ae COMMAND test_ae)
 
 if(BONDGRAN_BUILD_LAMMPS_STYLES AND NOT BONDGRAN_PLUGIN_ONLY)
   set(_env "BONDGRAN_BUILD=${CMAKE_BINARY_DIR}" "BONDGRAN_SOURCE=${CMAKE_SOURCE_DIR}"

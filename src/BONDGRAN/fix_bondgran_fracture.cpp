@@ -3,6 +3,7 @@
    SPDX-License-Identifier: GPL-2.0-only
 
    fix ID group-ID bondgran/fracture N file [append yes|no] [header yes|no]
+       [events yes|no] [radius R] [window T] [catalogue F]
 
    Logs every bond rupture of pair_style bondgran that involves an atom of
    the group: the pair style reports ruptures of each force evaluation on
@@ -10,13 +11,16 @@
    local buffer, gathers them from all ranks every N steps (and at the end
    of a run and before a restart file is written), writes them sorted from
    rank 0 in one block and flushes the file.  It also keeps global rupture
-   counters and per-atom broken-bond counts and damage.
+   counters and per-atom broken-bond counts and damage. With events yes it
+   clusters the ruptures into acoustic-emission events with moment tensors
+   (bondgran_ae.h) and writes their catalogue (doc/fix_bondgran_fracture.rst).
 ------------------------------------------------------------------------- */
 
 #include "fix_bondgran_fracture.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -27,6 +31,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -105,12 +110,14 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), sync_every(0), fp(nullptr), append_flag(0), header_flag(1),
     ntotal(0), ntensile(0), nshear(0), ninterval(0), ninterval_shear(0), naccum(0), naccum_shear(0),
     last_sync_step(-1), run_start_total(0), intact_step(-1), intact_cached(0), time_offset(0.0),
-    restart_time(0.0), offset_pending(0), array(nullptr)
+    restart_time(0.0), offset_pending(0), array(nullptr), ae_flag(0), ae_radius(0.0),
+    ae_window(0.0), ae_units_nm(1.0), ae_fp(nullptr), ae_mark(0), ae_nevents(0), ae_last_step(0)
 {
   if (narg < 5)
     error->all(FLERR,
                "Illegal fix bondgran/fracture command: fix ID group-ID bondgran/fracture N file "
-               "[append yes|no] [header yes|no]");
+               "[append yes|no] [header yes|no] [events yes|no] [radius R] [window T] "
+               "[catalogue F]");
 
   sync_every = utils::inumeric(FLERR, arg[3], false, lmp);
   if (sync_every <= 0)
@@ -130,6 +137,27 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
       else
         header_flag = v ? 1 : 0;
       iarg += 2;
+    } else if (strcmp(arg[iarg], "events") == 0 || strcmp(arg[iarg], "radius") == 0 ||
+               strcmp(arg[iarg], "window") == 0 || strcmp(arg[iarg], "catalogue") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "Illegal fix bondgran/fracture command: keyword {} needs a value",
+                   arg[iarg]);
+      const char *kw = arg[iarg], *val = arg[iarg + 1];
+      if (kw[0] == 'e') {
+        ae_flag = parse_yes_no(kw, val, error) ? 1 : 0;
+      } else if (kw[0] == 'c') {
+        ae_filename = val;
+      } else {
+        const double v = utils::numeric(FLERR, val, false, lmp);
+        if (!std::isfinite(v) || v <= 0.0)
+          error->all(FLERR, "Illegal fix bondgran/fracture command: {} must be > 0 (got {})", kw,
+                     val);
+        if (kw[0] == 'r')
+          ae_radius = v;
+        else
+          ae_window = v;
+      }
+      iarg += 2;
     } else {
       error->all(FLERR, "Illegal fix bondgran/fracture command: unknown keyword '{}'", arg[iarg]);
     }
@@ -137,13 +165,39 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
 
   pair = find_pair();
   if (pair == nullptr) error->all(FLERR, "fix bondgran/fracture requires pair_style bondgran");
+  if (ae_filename.empty()) {
+    // fractures.txt -> fractures.events.txt
+    const size_t dot = filename.rfind('.'), slash = filename.rfind('/');
+    if (dot != std::string::npos && (slash == std::string::npos || dot > slash))
+      ae_filename = filename.substr(0, dot) + ".events" + filename.substr(dot);
+    else
+      ae_filename = filename + ".events";
+  }
+  if (ae_flag) {
+    // Mw is defined for M0 in N m
+    if (strcmp(update->unit_style, "si") == 0)
+      ae_units_nm = 1.0;
+    else if (strcmp(update->unit_style, "cgs") == 0)
+      ae_units_nm = 1.0e-7;
+    else
+      error->all(FLERR,
+                 "fix bondgran/fracture events yes needs units si or cgs (the moment magnitude "
+                 "is defined for moments in N m; got units {})",
+                 update->unit_style);
+    if (same_file(ae_filename, filename))
+      error->all(FLERR,
+                 "Illegal fix bondgran/fracture command: catalogue {} is the rupture file; give "
+                 "it another name",
+                 ae_filename);
+  }
 
   // two fixes writing one file would interleave (and, with append, truncate)
   // each other's lines
   for (int k = 0; k < modify->nfix; k++) {
     auto *other = dynamic_cast<FixBondgranFracture *>(modify->fix[k]);
     if (other == nullptr || other == this || strcmp(other->id, id) == 0) continue;
-    if (same_file(other->filename, filename))
+    if (same_file(other->filename, filename) ||
+        (ae_flag && other->ae_flag && same_file(other->ae_filename, ae_filename)))
       error->all(FLERR,
                  "Illegal fix bondgran/fracture command: file {} is already written by fix {}; "
                  "give each fix bondgran/fracture its own file",
@@ -207,6 +261,38 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
   MPI_Bcast(&ok, 1, MPI_INT, 0, world);
   if (!ok) error->all(FLERR, "fix bondgran/fracture: cannot open file {}: {}", filename, why);
 
+  // event catalogue (rank 0)
+  if (ae_flag) {
+    if (comm->me == 0) {
+      long cut = append_flag ? drop_partial_last_line(ae_filename) : 0;
+      ae_fp = (cut < 0) ? nullptr : fopen(ae_filename.c_str(), append_flag ? "a" : "w");
+      if (ae_fp == nullptr) {
+        ok = 0;
+        why = utils::getsyserror();
+      } else if (header_flag) {
+        const std::string head = fmt::format(
+            "# bondgran/fracture acoustic-emission events, fix {} group {}, units {}\n"
+            "# columns: step time x y z Mw M0 Mxx Myy Mzz Mxy Mxz Myz nbreaks tensile shear "
+            "iso dc clvd duration closed\n"
+            "# step, time of the first rupture; (x,y,z) centroid of the ruptures; M0 = "
+            "sqrt(sum Mij^2/2) and Mij (force*distance units) at the largest M0 of the event "
+            "(Hazzard & Young 2002: change of the contact forces on the outside particles times "
+            "the arm from the centroid); Mw = (2/3) log10(M0 [N m]) - 6.07; nbreaks ruptures, "
+            "tensile and shear shares; iso dc clvd shares of Vavrycuk (2015), |iso|+dc+|clvd| = "
+            "1; duration from the first to the last rupture; closed = step the event was "
+            "closed at\n",
+            id, group->names[igroup], update->unit_style);
+        if (fwrite(head.data(), 1, head.size(), ae_fp) != head.size() || fflush(ae_fp) != 0) {
+          ok = 0;
+          why = utils::getsyserror();
+        }
+      }
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+    if (!ok)
+      error->all(FLERR, "fix bondgran/fracture: cannot open file {}: {}", ae_filename, why);
+  }
+
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "fix bondgran/fracture {}: bond ruptures of group {} to {} every {} steps{}\n",
@@ -221,6 +307,10 @@ FixBondgranFracture::~FixBondgranFracture()
   // at LAMMPS' exit force is deleted before modify (and nulled)
   if (force && pair && find_pair() == pair) pair->record_events--;
   if (fp) fclose(fp);
+  // the events still open at the end: their record so far (data identical on
+  // all ranks, written by rank 0)
+  if (ae && ae_fp) ae_close(ae->close_all(), ae_last_step);
+  if (ae_fp) fclose(ae_fp);
   if (atom) {
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
@@ -278,6 +368,7 @@ void FixBondgranFracture::setup(int /*vflag*/)
     offset_pending = 0;
   }
   refresh_peratom();
+  if (ae_flag) ae_setup();
 }
 
 void FixBondgranFracture::min_setup(int vflag)
@@ -291,7 +382,9 @@ void FixBondgranFracture::min_setup(int vflag)
 
 void FixBondgranFracture::end_of_step()
 {
+  ae_mark = pending.size();
   if (!pair->events.empty()) collect();
+  if (ae_flag) ae_step();
   if (update->ntimestep % sync_every == 0) sync(true);
 }
 
@@ -480,6 +573,8 @@ double FixBondgranFracture::compute_vector(int n)
 void FixBondgranFracture::write_restart(FILE *fpr)
 {
   sync(false);
+  // open events are closed (written) here, not stored in the restart file
+  if (ae) ae_close(ae->close_all(), update->ntimestep);
   if (comm->me == 0) {
     double list[NRESTART] = {
         RESTART_VERSION,     (double) ntotal,          (double) ntensile,
@@ -507,7 +602,11 @@ void FixBondgranFracture::restart(char *buf)
   last_sync_step = (bigint) list[8];
   restart_time = list[10];
   offset_pending = 1;
-  if (append_flag && comm->me == 0) truncate_file_after(last_sync_step);
+  if (append_flag && comm->me == 0) {
+    truncate_file_after(filename, fp, last_sync_step, 0);
+    // catalogue lines: by the step of closing (column 21)
+    if (ae_fp) truncate_file_after(ae_filename, ae_fp, last_sync_step, 20);
+  }
 }
 
 double FixBondgranFracture::elapsed_time(double offset) const
@@ -521,7 +620,8 @@ double FixBondgranFracture::elapsed_time(double offset) const
    then killed) and any incomplete last line, so no rupture appears twice
 ------------------------------------------------------------------------- */
 
-void FixBondgranFracture::truncate_file_after(bigint step)
+void FixBondgranFracture::truncate_file_after(const std::string &filename, FILE *&fp, bigint step,
+                                              int column)
 {
   if (fp == nullptr) return;
   FILE *in = fopen(filename.c_str(), "r");
@@ -547,10 +647,16 @@ void FixBondgranFracture::truncate_file_after(bigint step)
       break;
     }
     if (line[0] != '#' && line[0] != '\n') {
+      // the column-th whitespace-separated field
+      const char *p = line.c_str();
+      for (int c = 0; c < column && *p; c++) {
+        while (*p == ' ' || *p == '\t') p++;
+        while (*p && *p != ' ' && *p != '\t' && *p != '\n') p++;
+      }
       char *end = nullptr;
       errno = 0;
-      const long long s = strtoll(line.c_str(), &end, 10);
-      if (end != line.c_str() && errno == 0 && s > step) {
+      const long long s = strtoll(p, &end, 10);
+      if (end != p && errno == 0 && s > step) {
         dropped++;
         changed = true;
         continue;
@@ -652,5 +758,203 @@ double FixBondgranFracture::memory_usage()
   double bytes = (double) atom->nmax * NCOLS * sizeof(double);
   bytes += (double) (pending.capacity() + gathered.capacity()) * sizeof(BondgranEvent);
   bytes += (double) block.capacity();
+  bytes += (double) (ae_mine.capacity() + ae_all.capacity()) * sizeof(BondGranAE::Rupture);
+  bytes += (double) (ae_cmine.capacity() + ae_call.capacity()) * sizeof(PairBondgran::ContactForce);
+  bytes += (double) ae_flags.capacity();
   return bytes;
+}
+
+/* ----------------------------------------------------------------------
+   acoustic emission (keyword events): clustering and moment tensors of
+   bondgran_ae.h. Every step the ruptures of the step are gathered on all
+   ranks (one reduction of their count when nothing broke), clustered
+   identically on all ranks, and while events are open the contact forces of
+   their particles are gathered from all ranks and sampled.
+------------------------------------------------------------------------- */
+
+namespace {
+// all ranks' items of a trivially copyable type, in rank order (collective)
+template <typename T>
+void allgather_items(const std::vector<T> &mine, std::vector<T> &all, std::vector<int> &counts,
+                     std::vector<int> &displs, MPI_Comm world, int nprocs, Error *error)
+{
+  const bigint nbytes = (bigint) mine.size() * (bigint) sizeof(T);
+  bigint total = 0;
+  MPI_Allreduce(&nbytes, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (total > INT_MAX)
+    error->all(FLERR, "fix bondgran/fracture events: {} bytes in one step are too many to gather",
+               total);
+  const int mybytes = (int) nbytes;
+  counts.resize(nprocs);
+  displs.resize(nprocs);
+  MPI_Allgather(&mybytes, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  displs[0] = 0;
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  all.resize((size_t) total / sizeof(T));
+  MPI_Allgatherv(mine.data(), mybytes, MPI_BYTE, all.data(), counts.data(), displs.data(),
+                 MPI_BYTE, world);
+}
+}    // namespace
+
+BondGranAE::Box FixBondgranFracture::ae_box() const
+{
+  BondGranAE::Box box;
+  const int per[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (int k = 0; k < 3; k++) {
+    box.len[k] = domain->prd[k];
+    box.periodic[k] = per[k] != 0;
+  }
+  return box;
+}
+
+// the radius and window on first use (collective): radius 3 mean diameters of
+// the group, window radius / Vs with Vs the uniform-strain shear-wave speed of
+// the group's bonded assembly (bondgran_ae.h)
+void FixBondgranFracture::ae_setup()
+{
+  if (ae) return;
+  double radius = ae_radius, window = ae_window;
+  std::string how_r = "given", how_w = "given";
+  if (radius <= 0.0) {
+    double loc[2] = {0.0, 0.0}, all[2];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) {
+        loc[0] += atom->radius[i];
+        loc[1] += 1.0;
+      }
+    MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_SUM, world);
+    if (all[1] <= 0.0) error->all(FLERR, "fix bondgran/fracture events: the group has no atoms");
+    const double dmean = 2.0 * all[0] / all[1];
+    radius = 3.0 * dmean;
+    how_r = fmt::format("3 mean diameters of {:.6g}", dmean);
+  }
+  if (window <= 0.0) {
+    const double loc = pair->bond_shear_stiffness_local(groupbit);
+    double sum = 0.0;
+    MPI_Allreduce(&loc, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+    const double mass = group->mass(igroup);
+    const double vs = BondGranAE::shear_wave_speed(sum, mass);
+    if (!(vs > 0.0))
+      error->all(FLERR,
+                 "fix bondgran/fracture events: no intact bonds in group {} to compute the "
+                 "shear-wave speed of the window from; give window T",
+                 group->names[igroup]);
+    window = radius / vs;
+    how_w = fmt::format("radius / Vs, Vs = {:.6g} (uniform-strain estimate of the bonded group)",
+                        vs);
+  }
+  ae = std::make_unique<BondGranAE::Catalogue>(radius, window);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "fix bondgran/fracture {}: acoustic-emission events to {}: radius {:.6g} ({}), "
+                   "window {:.6g} ({}), {:.3g} steps\n",
+                   id, ae_filename, radius, how_r, window, how_w, window / update->dt);
+}
+
+void FixBondgranFracture::ae_step()
+{
+  if (!ae) ae_setup();
+  const double now = step_time(update) + time_offset;
+  const bigint step = update->ntimestep;
+  ae_last_step = step;
+  const BondGranAE::Box box = ae_box();
+
+  ae_mine.clear();
+  for (size_t k = ae_mark; k < pending.size(); k++) {
+    const BondgranEvent &e = pending[k];
+    BondGranAE::Rupture r;
+    r.step = e.step;
+    r.time = e.time;
+    r.id1 = e.id1;
+    r.id2 = e.id2;
+    r.mode = (e.mode == BondGran::Break::SHEAR) ? 2 : 1;
+    for (int d = 0; d < 3; d++) r.x[d] = e.x[d];
+    ae_mine.push_back(r);
+  }
+  int nmine = (int) ae_mine.size(), nall = 0;
+  MPI_Allreduce(&nmine, &nall, 1, MPI_INT, MPI_SUM, world);
+
+  if (!ae->open().empty()) {
+    auto closed = ae->close_before(now);
+    if (!closed.empty()) ae_close(std::move(closed), step);
+  }
+  if (nall == 0 && ae->open().empty()) return;
+
+  if (nall > 0) {
+    allgather_items(ae_mine, ae_all, recvcounts, displs, world, comm->nprocs, error);
+    std::sort(ae_all.begin(), ae_all.end(),
+              [](const BondGranAE::Rupture &a, const BondGranAE::Rupture &b) {
+                if (a.id1 != b.id1) return a.id1 < b.id1;
+                return a.id2 < b.id2;
+              });
+    for (const BondGranAE::Rupture &r : ae_all) ae->add(r, box);
+  }
+
+  // flag the local and ghost copies of the open events' particles (by tag:
+  // no atom map needed)
+  const int nall_atoms = atom->nlocal + atom->nghost;
+  const tagint *tag = atom->tag;
+  tagint tagmax = 0;
+  for (int i = 0; i < nall_atoms; i++) tagmax = MAX(tagmax, tag[i]);
+  std::vector<char> &byt = ae_flags;
+  byt.assign((size_t) tagmax + 1 + (size_t) nall_atoms, 0);
+  char *bytag = byt.data(), *flag = byt.data() + tagmax + 1;
+  for (const BondGranAE::Event &e : ae->open())
+    for (const auto &p : e.particles)
+      if (p.first <= (BondGranAE::Tag) tagmax) bytag[p.first] = 1;
+  for (int i = 0; i < nall_atoms; i++) flag[i] = bytag[tag[i]];
+
+  ae_cmine.clear();
+  pair->contact_forces(flag, ae_cmine);
+  allgather_items(ae_cmine, ae_call, recvcounts, displs, world, comm->nprocs, error);
+  // an order independent of the decomposition
+  std::sort(ae_call.begin(), ae_call.end(),
+            [](const PairBondgran::ContactForce &a, const PairBondgran::ContactForce &b) {
+              if (a.p != b.p) return a.p < b.p;
+              return a.o < b.o;
+            });
+  ae_samples.resize(ae_call.size());
+  for (size_t k = 0; k < ae_call.size(); k++) {
+    BondGranAE::ContactSample &s = ae_samples[k];
+    s.p = ae_call[k].p;
+    s.o = ae_call[k].o;
+    for (int d = 0; d < 3; d++) {
+      s.f[d] = ae_call[k].f[d];
+      s.c[d] = ae_call[k].c[d];
+    }
+  }
+  ae->sample(step, now, ae_samples, box);
+}
+
+// write closed events to the catalogue (rank 0; the events are the same on all ranks)
+void FixBondgranFracture::ae_close(std::vector<BondGranAE::Event> &&closed, bigint closing_step)
+{
+  ae_nevents += (bigint) closed.size();
+  if (comm->me != 0 || ae_fp == nullptr || closed.empty()) return;
+  const BondGranAE::Box box = ae_box();
+  ae_block.clear();
+  auto out = std::back_inserter(ae_block);
+  for (const BondGranAE::Event &e : closed) {
+    double xc[3];
+    e.centroid(box, xc);
+    // wrap the centroid into the box along periodic axes
+    const int per[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+    for (int k = 0; k < 3; k++)
+      if (per[k]) xc[k] -= domain->prd[k] * std::floor((xc[k] - domain->boxlo[k]) / domain->prd[k]);
+    const BondGranAE::Tensor &m = e.m_max;
+    const double m0 = e.m0_max;
+    const double mw = BondGranAE::moment_magnitude(m0 * ae_units_nm);
+    const BondGranAE::Decomposition dec = BondGranAE::decompose(m);
+    const int n = (int) e.ruptures.size(), nt = e.ntensile();
+    fmt::format_to(out,
+                   "{} {:.12g} {:.10g} {:.10g} {:.10g} {:.6f} {:.8g} {:.8g} {:.8g} {:.8g} {:.8g} "
+                   "{:.8g} {:.8g} {} {:.6g} {:.6g} {:.6f} {:.6f} {:.6f} {:.6g} {}\n",
+                   e.step_first, e.t_first, xc[0], xc[1], xc[2], std::isfinite(mw) ? mw : -99.0,
+                   m0, m.m[0][0], m.m[1][1], m.m[2][2], m.m[0][1], m.m[0][2], m.m[1][2], n,
+                   (double) nt / n, (double) (n - nt) / n, dec.iso, dec.dc, dec.clvd,
+                   e.t_last - e.t_first, closing_step);
+  }
+  if (fwrite(ae_block.data(), 1, ae_block.size(), ae_fp) != ae_block.size() || fflush(ae_fp) != 0)
+    error->one(FLERR, "fix bondgran/fracture: error writing file {}: {}", ae_filename,
+               utils::getsyserror());
 }

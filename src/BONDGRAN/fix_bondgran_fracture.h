@@ -12,9 +12,11 @@ FixStyle(bondgran/fracture,FixBondgranFracture);
 #ifndef LMP_FIX_BONDGRAN_FRACTURE_H
 #define LMP_FIX_BONDGRAN_FRACTURE_H
 
+#include "bondgran_ae.h"
 #include "fix.h"
 #include "pair_bondgran.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -77,13 +79,33 @@ class FixBondgranFracture : public Fix {
   double **array;    // per-atom: intact, tensile, shear, damage
   std::vector<double> scratch;
 
+  // ---- acoustic emission (keyword events; bondgran_ae.h)
+  int ae_flag;
+  double ae_radius, ae_window;    // as given (0 = default, set at the first setup)
+  double ae_units_nm;             // force x distance of the run's units in N m
+  std::string ae_filename;
+  FILE *ae_fp;    // catalogue (rank 0 only)
+  std::unique_ptr<BondGranAE::Catalogue> ae;
+  size_t ae_mark;    // pending[ae_mark..] are this step's ruptures
+  bigint ae_nevents;
+  bigint ae_last_step;    // step of the last ae_step() (the destructor has no update)
+  std::vector<BondGranAE::Rupture> ae_mine, ae_all;
+  std::vector<PairBondgran::ContactForce> ae_cmine, ae_call;
+  std::vector<BondGranAE::ContactSample> ae_samples;
+  std::vector<char> ae_flags;
+  std::string ae_block;
+  void ae_setup();
+  void ae_step();
+  void ae_close(std::vector<BondGranAE::Event> &&closed, bigint closing_step);
+  BondGranAE::Box ae_box() const;
+
   PairBondgran *find_pair() const;
   static bool same_file(const std::string &a, const std::string &b);
   void collect();
   void sync(bool interval_end);
   void write_block(const BondgranEvent *, size_t);
   void refresh_peratom();
-  void truncate_file_after(bigint step);
+  void truncate_file_after(const std::string &name, FILE *&f, bigint step, int column);
   double elapsed_time(double offset) const;
 };
 

@@ -1145,3 +1145,105 @@ double PairBondgran::memory_usage()
   bytes += (double) nmax_atom * sizeof(double);
   return bytes;
 }
+
+/* ----------------------------------------------------------------------
+   acoustic emission (fix bondgran/fracture events): the contact forces of
+   flagged atoms, re-evaluated by the law from the stored history without
+   advancing it (as a setup pass does), on a copy of the history so nothing
+   changes; after a step these are the forces of that step (the positions have
+   not moved since). The pairs the pair loop skips (nothing_to_evaluate()) are
+   skipped here. With newton off a pair with a ghost partner is listed on both
+   ranks: the ghost's side is taken by the rank that owns it.
+------------------------------------------------------------------------- */
+
+void PairBondgran::contact_forces(const char *flag, std::vector<ContactForce> &out) const
+{
+  if (!list || !fix_history || !fix_history->firstvalue) return;
+  const double *const *x = atom->x;
+  const double *const *omega = atom->omega;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const bool newton_pair = force->newton_pair != 0;
+  const int nt = allocated_types + 1;
+  const double dt = update->dt;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int *touch = fix_history->firstflag[i];
+    const double *allhist = fix_history->firstvalue[i];
+    const PairConstants *constants_i = constants.data() + (size_t) type[i] * nt;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool side_i = flag[i] != 0;
+      const bool side_j = flag[j] != 0 && (newton_pair || j < nlocal);
+      if (!side_i && !side_j) continue;
+      PairInput in;
+      for (int k = 0; k < 3; k++) in.d[k] = x[i][k] - x[j][k];
+      in.rsq = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
+      in.Ra = radius[i];
+      in.Rb = radius[j];
+      in.wa = omega[i];
+      in.wb = omega[j];
+      const double radsum = in.Ra + in.Rb;
+      const double *h0 = &allhist[H_SIZE * jj];
+      if (!(in.rsq > 0.0)) continue;
+      if (h0[H_FLAG] != FLAG_BONDED && in.rsq >= radsum * radsum) {
+        const int t = touch[jj];
+        if (t == 0 || t == TOUCH_APART || h0[H_FLAG] == FLAG_NONE ||
+            !(in.rsq < h0[H_D0] * h0[H_D0]))
+          continue;
+      }
+      double h[H_SIZE];
+      for (int k = 0; k < H_SIZE; k++) h[k] = h0[k];
+      const ContactGeometry g = contact_geometry(in, dt, h, false);
+      const PairResult res = evaluate_pair(constants_i[type[j]], g, h, false);
+      ContactForce cf;
+      for (int k = 0; k < 3; k++) {
+        cf.f[k] = res.fn * g.n[k] + res.fs[k];
+        cf.c[k] = x[i][k] - g.ra * g.n[k];
+      }
+      if (cf.f[0] == 0.0 && cf.f[1] == 0.0 && cf.f[2] == 0.0) continue;
+      if (side_i) {
+        cf.p = tag[i];
+        cf.o = tag[j];
+        out.push_back(cf);
+      }
+      if (side_j) {
+        cf.p = tag[j];
+        cf.o = tag[i];
+        for (int k = 0; k < 3; k++) cf.f[k] = -cf.f[k];
+        out.push_back(cf);
+      }
+    }
+  }
+}
+
+double PairBondgran::bond_shear_stiffness_local(int groupbit) const
+{
+  if (!list || !fix_history || !fix_history->firstvalue) return 0.0;
+  const double *radius = atom->radius;
+  const int *type = atom->type, *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const bool newton_pair = force->newton_pair != 0;
+  double sum = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const double *allhist = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const double *h = &allhist[H_SIZE * jj];
+      if (h[H_FLAG] != FLAG_BONDED) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(newton_pair || j < nlocal || tag[i] < tag[j])) continue;
+      if (!((mask[i] & groupbit) && (mask[j] & groupbit))) continue;
+      double kn, ks;
+      stiffness(type_pair(type[i], type[j]), radius[i], radius[j], 1.0 / (radius[i] + radius[j]),
+                kn, ks);
+      sum += (2.0 * kn + 3.0 * ks) * h[H_D0] * h[H_D0];
+    }
+  }
+  return sum;
+}

@@ -72,6 +72,21 @@ class PairBondgran : public Pair {
   // drop unbonded pairs that cannot touch before the next list rebuild
   void prune_list(int **firstflag, double **firstvalue);
 
+  // ---- acoustic emission (fix bondgran/fracture events): called by the fix
+  // only, nothing in the pair loop
+  // one contact of a flagged atom p with atom o: the force on p and the contact point
+  struct ContactForce {
+    tagint p, o;
+    double f[3], c[3];
+  };
+  // the contacts (intact bonds, touching pairs) of the atoms i with flag[i] != 0
+  // (local and ghost indices) with their forces of the last force evaluation,
+  // appended to out: over all ranks each contact side once
+  void contact_forces(const char *flag, std::vector<ContactForce> &out) const;
+  // sum over this rank's intact bonds between atoms of groupbit (each once over
+  // all ranks) of (2 kn + 3 ks) D0^2 (bondgran_ae.h, shear_wave_speed())
+  double bond_shear_stiffness_local(int groupbit) const;
+
   // ruptures of the last force evaluation (and of the list rebuild before it);
   // filled only when record_events > 0
   std::vector<BondgranEvent> events;
