@@ -10,7 +10,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
-set(BGA_AREAS core io strain fractures faults output cli)
+set(BGA_AREAS core io strain fractures faults events output cli)
 set(BGA_LIB_SOURCES)
 foreach(area ${BGA_AREAS})
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)

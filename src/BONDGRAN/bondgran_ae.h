@@ -6,11 +6,14 @@
    fix bondgran/fracture (keyword events) and unit-tested on its own
    (tests/unit/test_ae.cpp):
 
-   - clustering of ruptures into events: a rupture joins an open event when it
-     lies within a radius of one of the event's ruptures and while the event is
-     open (no later than one window after the event's latest rupture); a rupture
-     that links several open events merges them; an event closes once a window
-     has passed since its latest rupture.
+   - clustering of ruptures into events: an event is open for one window from
+     its first rupture (the time a rupture front needs to cross the event's
+     radius); a rupture joins an open event when it lies within the radius of
+     one of the event's ruptures; a rupture that links several open events
+     merges them (the merged event keeps the earliest start); an event closes
+     once its window has passed. (A window counted from the latest rupture
+     instead lets a growing shear band chain thousands of ruptures into one
+     event lasting the whole post-peak.)
    - the moment tensor of an event after Hazzard & Young (2002): the change of
      the contact forces around its ruptures times the arm from the event
      centroid to the contact point, M_ij = sum dF_i R_j, symmetrised, tracked
@@ -253,14 +256,14 @@ class Catalogue {
   const std::vector<Event> &open() const { return open_; }
   std::vector<Event> &open() { return open_; }
 
-  // events whose window has passed at time t (t > t_last + window), removed
+  // events whose window has passed at time t (t > t_first + window), removed
   // from the open ones and returned in the order of their first rupture
   std::vector<Event> close_before(double t)
   {
     std::vector<Event> out;
     std::vector<Event> keep;
     for (Event &e : open_)
-      if (t > e.t_last + window_)
+      if (t > e.t_first + window_)
         out.push_back(std::move(e));
       else
         keep.push_back(std::move(e));
@@ -286,7 +289,7 @@ class Catalogue {
     std::vector<size_t> hits;
     for (size_t k = 0; k < open_.size(); k++) {
       const Event &e = open_[k];
-      if (r.time > e.t_last + window_) continue;
+      if (r.time > e.t_first + window_) continue;
       for (const Rupture &q : e.ruptures)
         if (box.distance2(r.x, q.x) <= r2) {
           hits.push_back(k);

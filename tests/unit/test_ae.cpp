@@ -154,9 +154,9 @@ TEST(AEClustering, CloseBreaksWithinWindowFormOneEvent)
   double xc[3];
   e.centroid(box, xc);
   EXPECT_DOUBLE_EQ(xc[0], 0.4);
-  // the window runs from the latest rupture: open until 5 + 10
-  EXPECT_TRUE(cat.close_before(15.0).empty());
-  auto closed = cat.close_before(15.5);
+  // the window runs from the first rupture: open until 0 + 10, whatever joined later
+  EXPECT_TRUE(cat.close_before(10.0).empty());
+  auto closed = cat.close_before(10.5);
   ASSERT_EQ(closed.size(), 1u);
   EXPECT_EQ(closed[0].step_first, 1);
   EXPECT_TRUE(cat.open().empty());
@@ -387,4 +387,20 @@ TEST(AEMoment, BaselinesOfLateContactsAndParticles)
   EXPECT_EQ(e.contacts.size(), 3u);
   EXPECT_EQ(e.contacts.at({9, 6}).base[2], 100.0);
   EXPECT_EQ(e.contacts.at({1, 8}).base[0], 0.0);
+}
+
+// A rupture front moving steadily (one rupture per time unit, 0.5 apart, radius 1,
+// window 3): an event holds the ruptures of its first window only, so the front gives
+// events of 4, 4 and 2 ruptures instead of one event growing without end.
+TEST(AEClustering, SteadyFrontGivesEventsOfOneWindow)
+{
+  Box box;
+  Catalogue cat(1.0, 3.0);
+  for (int k = 0; k < 10; k++) cat.add(rupture(k, (double) k, 2 * k, 2 * k + 1, 1, 0.5 * k), box);
+  auto closed = cat.close_all();
+  ASSERT_EQ(closed.size(), 3u);
+  EXPECT_EQ(closed[0].ruptures.size(), 4u);
+  EXPECT_EQ(closed[1].ruptures.size(), 4u);
+  EXPECT_EQ(closed[2].ruptures.size(), 2u);
+  EXPECT_EQ(closed[1].step_first, 4);
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/events_command.h"
 #include "cli/faults_command.h"
 #include "cli/fractures_command.h"
 #include "cli/strain_command.h"
@@ -25,6 +26,8 @@ const char *kUsage =
     "         bond-break (fracture) statistics\n"
     "  faults --strain DIR [--fractures FILE] --out DIR\n"
     "         fault detection from strain (and fractures)\n"
+    "  events [--record FILE --column NAME] [--faults FILE] --out DIR CATALOGUE\n"
+    "         acoustic-emission events: magnitude-frequency, b-values, rates, maps\n"
     "\n"
     "global options (anywhere on the line):\n"
     "  --no-plots   do not run the matplotlib scripts\n"
@@ -56,6 +59,11 @@ int fractures_main(int argc, char **argv)
 int faults_main(int argc, char **argv)
 {
   return run_command(bga::parse_faults_options, bga::run_faults, bga::kFaultsUsage, argc, argv);
+}
+
+int events_main(int argc, char **argv)
+{
+  return run_command(bga::parse_events_options, bga::run_events, bga::kEventsUsage, argc, argv);
 }
 
 }    // namespace
@@ -93,6 +101,8 @@ int main(int argc, char **argv)
     fn = fractures_main;
   else if (sub == "faults")
     fn = faults_main;
+  else if (sub == "events")
+    fn = events_main;
   if (!fn) {
     std::fprintf(stderr, "bondgran-analyze: unknown command '%s'\n\n%s", sub.c_str(), kUsage);
     return 2;
