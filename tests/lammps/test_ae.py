@@ -162,6 +162,45 @@ class ChainTensileBreak(unittest.TestCase):
         self.assertIn("2 by 1 by 1", r.out)
 
 
+class RestartClosesOpenEvents(unittest.TestCase):
+    """write_restart at step 50, inside the event: the event is closed and written
+    there, with the moment of its swing so far (the baseline of step 1, the force
+    change kn u (cos(omega dt) - cos(50 omega dt)) on each outside contact, the contact
+    point 1-2 then D + u + u (1 - cos(50 omega dt))/2 from the centroid); a restarted
+    fix with append yes keeps that line and adds none (nothing else breaks)."""
+
+    def test_restart(self):
+        lines = deck(head_only=True)
+        text = "\n".join(lines) + "\nrun 50\nwrite_restart r.bin\nrun 100\n"
+        r = run_text(text, name="ae-restart")
+        try:
+            self.assertEqual(r.rc, 0, r.out[-3000:])
+            _, cols, rows = read_catalogue(os.path.join(r.cwd, "ae.txt"))
+            self.assertEqual(len(rows), 1)
+            ev = dict(zip(cols, rows[0]))
+            self.assertEqual(ev["closed"], 50)
+            c1, c50 = math.cos(OMEGA * DT), math.cos(50 * OMEGA * DT)
+            want = 2 * KN * U * (c1 - c50) * (D + U + U * (1 - c50) / 2)
+            self.assertLess(abs(ev["Mxx"] / want - 1), 2e-3, (ev["Mxx"], want))
+            w = f"window {WINDOW_STEPS * DT!r}"
+            cont = "\n".join([
+                "read_restart r.bin", "comm_modify vel yes", "neighbor 0.002 bin",
+                "neigh_modify every 1 delay 0 check yes", "fix nve mid nve/sphere",
+                f"fix fr all bondgran/fracture 50 fr.txt events yes {w} catalogue ae.txt "
+                "append yes", "run 100"]) + "\n"
+            # a line closed after the restart step (as a run that went on past its
+            # restart file and was killed leaves) is removed by the restarted fix
+            with open(os.path.join(r.cwd, "ae.txt"), "a") as f:
+                f.write("60 0.1 0 0 0 -3 1 1 0 0 0 0 0 1 1 0 0.3 0 0.7 0 120\n")
+            r2 = run_text(cont, cwd=r.cwd)
+            self.assertEqual(r2.rc, 0, r2.out[-3000:])
+            head, _, rows2 = read_catalogue(os.path.join(r.cwd, "ae.txt"))
+            self.assertEqual(rows2, rows)
+            self.assertEqual(sum(h.startswith("# columns:") for h in head), 2)
+        finally:
+            cleanup(r.cwd)
+
+
 class DefaultWindowAndErrors(unittest.TestCase):
     def test_default_window_is_radius_over_vs(self):
         # three bonds, kn = E R, ks = ratio kn, length D; four masses
