@@ -116,8 +116,8 @@ TEST(EventsStats, WindowsFollowAChangeOfB)
 
 TEST(EventsStats, SegmentDistance)
 {
-  EXPECT_DOUBLE_EQ(segment_distance(1, 1, 0, 0, 2, 0), 1.0);     // above the middle
-  EXPECT_DOUBLE_EQ(segment_distance(5, 4, 0, 0, 2, 0), 5.0);     // beyond the end (3, 4)
+  EXPECT_DOUBLE_EQ(segment_distance(1, 1, 0, 0, 2, 0), 1.0);               // above the middle
+  EXPECT_DOUBLE_EQ(segment_distance(5, 4, 0, 0, 2, 0), 5.0);               // beyond the end (3, 4)
   EXPECT_DOUBLE_EQ(segment_distance(0, 3, 1, 1, 1, 1), std::sqrt(5.0));    // a point
 }
 
@@ -167,14 +167,16 @@ TEST(EventsCli, EndToEnd)
   write_file(dir + "/cat.txt", text);
   std::string rec = "# step eps1 q_MPa\n";
   for (int s = 0; s <= 3000; s += 100)
-    rec += std::to_string(s) + " " + std::to_string(s * 1e-5) + " " + std::to_string(s < 2000 ? s : 4000 - s) + "\n";
+    rec += std::to_string(s) + " " + std::to_string(s * 1e-5) + " " +
+        std::to_string(s < 2000 ? s : 4000 - s) + "\n";
   write_file(dir + "/rec.txt", rec);
   write_file(dir + "/faults.csv",
              "step,shortening,fault,x_floor,z_floor,x_tip,z_tip\n1000,0.1,F1,0,0,0,10\n");
   const RunResult r =
-      run(kExe + " events --no-plots --record " + dir + "/rec.txt --column eps1 --stress-column "
-                 "q_MPa --faults " + dir + "/faults.csv --near 2.5 --mc -1.0 --out " + dir +
-              "/out " + dir + "/cat.txt",
+      run(kExe + " events --no-plots --record " + dir +
+              "/rec.txt --column eps1 --stress-column "
+              "q_MPa --faults " +
+              dir + "/faults.csv --near 2.5 --mc -1.0 --out " + dir + "/out " + dir + "/cat.txt",
           dir + "/err.txt");
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char *f : {"events.csv", "events_mfd.csv", "events_bvalue.csv", "events_rate.csv",
@@ -192,9 +194,9 @@ TEST(EventsCli, EndToEnd)
   EXPECT_NEAR(b, 1.0, 4.0 / std::sqrt(2000.0) + 0.02);
   // usage and input errors
   EXPECT_EQ(run(kExe + " events --out " + dir + "/o2", dir + "/e2.txt").status, 2);
-  EXPECT_EQ(run(kExe + " events --dm 0 --out " + dir + "/o2 " + dir + "/cat.txt", dir + "/e2.txt")
-                .status,
-            2);
+  EXPECT_EQ(
+      run(kExe + " events --dm 0 --out " + dir + "/o2 " + dir + "/cat.txt", dir + "/e2.txt").status,
+      2);
   write_file(dir + "/bad.txt", "1 2 3\n");
   EXPECT_EQ(
       run(kExe + " events --no-plots --out " + dir + "/o3 " + dir + "/bad.txt", dir + "/e3.txt")

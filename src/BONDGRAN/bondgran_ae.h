@@ -118,8 +118,8 @@ inline void eigenvalues(const Tensor &t, double *ev)
       for (int q = p + 1; q < 3; q++) {
         if (a[p][q] == 0.0) continue;
         const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-        const double tt = (theta >= 0.0 ? 1.0 : -1.0) /
-            (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+        const double tt =
+            (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
         const double c = 1.0 / std::sqrt(tt * tt + 1.0), s = tt * c;
         for (int k = 0; k < 3; k++) {
           const double akp = a[k][p], akq = a[k][q];
@@ -136,7 +136,9 @@ inline void eigenvalues(const Tensor &t, double *ev)
   ev[0] = a[0][0];
   ev[1] = a[1][1];
   ev[2] = a[2][2];
-  std::sort(ev, ev + 3, [](double x, double y) { return x > y; });
+  std::sort(ev, ev + 3, [](double x, double y) {
+    return x > y;
+  });
 }
 
 // Decomposition of a moment tensor (Vavrycuk 2015, J. Seismol. 19, eqs. 5-9;
@@ -327,8 +329,7 @@ class Catalogue {
   // (every contact of every event particle, in any order, each once): updates
   // the tracks (a particle that joined at this step sets the baseline of its
   // contacts) and each event's retained moment tensor
-  void sample(std::int64_t step, double time, const std::vector<ContactSample> &cs,
-              const Box &box)
+  void sample(std::int64_t step, double time, const std::vector<ContactSample> &cs, const Box &box)
   {
     std::map<Tag, size_t> owner;
     for (size_t k = 0; k < open_.size(); k++)
@@ -389,8 +390,9 @@ class Catalogue {
   static void merge_into(Event &a, Event &b)
   {
     a.ruptures.insert(a.ruptures.end(), b.ruptures.begin(), b.ruptures.end());
-    std::stable_sort(a.ruptures.begin(), a.ruptures.end(),
-                     [](const Rupture &x, const Rupture &y) { return x.step < y.step; });
+    std::stable_sort(a.ruptures.begin(), a.ruptures.end(), [](const Rupture &x, const Rupture &y) {
+      return x.step < y.step;
+    });
     for (const auto &p : b.particles) {
       auto it = a.particles.find(p.first);
       if (it == a.particles.end())

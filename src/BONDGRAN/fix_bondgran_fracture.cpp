@@ -31,8 +31,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -289,8 +289,7 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
       }
     }
     MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-    if (!ok)
-      error->all(FLERR, "fix bondgran/fracture: cannot open file {}: {}", ae_filename, why);
+    if (!ok) error->all(FLERR, "fix bondgran/fracture: cannot open file {}: {}", ae_filename, why);
   }
 
   if (comm->me == 0)
@@ -791,8 +790,8 @@ void allgather_items(const std::vector<T> &mine, std::vector<T> &all, std::vecto
   displs[0] = 0;
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   all.resize((size_t) total / sizeof(T));
-  MPI_Allgatherv(mine.data(), mybytes, MPI_BYTE, all.data(), counts.data(), displs.data(),
-                 MPI_BYTE, world);
+  MPI_Allgatherv(mine.data(), mybytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
+                 world);
 }
 }    // namespace
 
@@ -840,8 +839,8 @@ void FixBondgranFracture::ae_setup()
                  "shear-wave speed of the window from; give window T",
                  group->names[igroup]);
     window = radius / vs;
-    how_w = fmt::format("radius / Vs, Vs = {:.6g} (uniform-strain estimate of the bonded group)",
-                        vs);
+    how_w =
+        fmt::format("radius / Vs, Vs = {:.6g} (uniform-strain estimate of the bonded group)", vs);
   }
   ae = std::make_unique<BondGranAE::Catalogue>(radius, window);
   if (comm->me == 0)
@@ -949,8 +948,8 @@ void FixBondgranFracture::ae_close(std::vector<BondGranAE::Event> &&closed, bigi
     fmt::format_to(out,
                    "{} {:.12g} {:.10g} {:.10g} {:.10g} {:.6f} {:.8g} {:.8g} {:.8g} {:.8g} {:.8g} "
                    "{:.8g} {:.8g} {} {:.6g} {:.6g} {:.6f} {:.6f} {:.6f} {:.6g} {}\n",
-                   e.step_first, e.t_first, xc[0], xc[1], xc[2], std::isfinite(mw) ? mw : -99.0,
-                   m0, m.m[0][0], m.m[1][1], m.m[2][2], m.m[0][1], m.m[0][2], m.m[1][2], n,
+                   e.step_first, e.t_first, xc[0], xc[1], xc[2], std::isfinite(mw) ? mw : -99.0, m0,
+                   m.m[0][0], m.m[1][1], m.m[2][2], m.m[0][1], m.m[0][2], m.m[1][2], n,
                    (double) nt / n, (double) (n - nt) / n, dec.iso, dec.dc, dec.clvd,
                    e.t_last - e.t_first, closing_step);
   }

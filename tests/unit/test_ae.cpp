@@ -241,11 +241,10 @@ TEST(AEMoment, SingleTensileBreak)
   Catalogue cat(2.0, 1.0);
   cat.add(rupture(10, 0.1, 2, 3, 1, 1.5 * D), box);
   // the break step: the baseline
-  std::vector<ContactSample> s0 = {contact(2, 1, -T, 0, 0, 0.5 * D, 0, 0),
-                                   contact(3, 4, T, 0, 0, 2.5 * D, 0, 0),
-                                   // internal contact (a broken bond still touching): ignored
-                                   contact(2, 3, 5.0, 0, 0, 1.5 * D, 0, 0),
-                                   contact(3, 2, -5.0, 0, 0, 1.5 * D, 0, 0)};
+  std::vector<ContactSample> s0 = {
+      contact(2, 1, -T, 0, 0, 0.5 * D, 0, 0), contact(3, 4, T, 0, 0, 2.5 * D, 0, 0),
+      // internal contact (a broken bond still touching): ignored
+      contact(2, 3, 5.0, 0, 0, 1.5 * D, 0, 0), contact(3, 2, -5.0, 0, 0, 1.5 * D, 0, 0)};
   cat.sample(10, 0.1, s0, box);
   EXPECT_EQ(cat.open()[0].m0_max, 0.0);
   EXPECT_EQ(cat.open()[0].contacts.size(), 2u);
@@ -266,9 +265,7 @@ TEST(AEMoment, SingleTensileBreak)
   EXPECT_NEAR(e.m_max.m[0][0], 4 * T * D, 1e-9 * T);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
-      if (i || j) {
-        EXPECT_EQ(e.m_max.m[i][j], 0.0);
-      }
+      if (i || j) { EXPECT_EQ(e.m_max.m[i][j], 0.0); }
   EXPECT_NEAR(e.m0_max, 4 * T * D / std::sqrt(2.0), 1e-9 * T);
   EXPECT_DOUBLE_EQ(e.t_max, 0.3);
   EXPECT_NEAR(moment_magnitude(e.m0_max), 2.0 / 3.0 * std::log10(4 * T * D / std::sqrt(2.0)) - 6.07,
@@ -295,10 +292,10 @@ TEST(AEMoment, SingleShearBreak)
   Catalogue cat(2.0, 1.0);
   cat.add(rupture(3, 0.0, 1, 2, 2, 0, 0, 0), box);
   std::vector<ContactSample> before = {
-      contact(1, 10, S, 0, 0, 0, 0, 2 * h),   contact(1, 11, 0, 0, S, h, 0, h),
-      contact(1, 12, 0, 0, -S, -h, 0, h),     contact(2, 20, -S, 0, 0, 0, 0, -2 * h),
-      contact(2, 21, 0, 0, S, h, 0, -h),      contact(2, 22, 0, 0, -S, -h, 0, -h),
-      contact(1, 2, -S, 0, 0, 0, 0, 0),       contact(2, 1, S, 0, 0, 0, 0, 0)};
+      contact(1, 10, S, 0, 0, 0, 0, 2 * h), contact(1, 11, 0, 0, S, h, 0, h),
+      contact(1, 12, 0, 0, -S, -h, 0, h),   contact(2, 20, -S, 0, 0, 0, 0, -2 * h),
+      contact(2, 21, 0, 0, S, h, 0, -h),    contact(2, 22, 0, 0, -S, -h, 0, -h),
+      contact(1, 2, -S, 0, 0, 0, 0, 0),     contact(2, 1, S, 0, 0, 0, 0, 0)};
   cat.sample(3, 0.0, before, box);
   // relaxed: no forces (contacts absent from the sample count as zero)
   cat.sample(4, 0.1, {}, box);
@@ -331,10 +328,9 @@ TEST(AEMoment, TwoBreaksClusteredOrNot)
     cat.add(rupture(1, 0.0, 2, 3, 1, 1.5), box);
     cat.add(rupture(1, 0.0, 12, 13, 1, 101.5), box);
     ASSERT_EQ(cat.open().size(), 2u);
-    std::vector<ContactSample> s0 = {contact(2, 1, -T, 0, 0, 0.5, 0, 0),
-                                     contact(3, 4, T, 0, 0, 2.5, 0, 0),
-                                     contact(12, 11, -T, 0, 0, 100.5, 0, 0),
-                                     contact(13, 14, T, 0, 0, 102.5, 0, 0)};
+    std::vector<ContactSample> s0 = {
+        contact(2, 1, -T, 0, 0, 0.5, 0, 0), contact(3, 4, T, 0, 0, 2.5, 0, 0),
+        contact(12, 11, -T, 0, 0, 100.5, 0, 0), contact(13, 14, T, 0, 0, 102.5, 0, 0)};
     std::vector<ContactSample> s1 = s0;
     for (auto &c : s1) c.f[0] = -c.f[0];
     cat.sample(1, 0.0, s0, box);
@@ -348,10 +344,9 @@ TEST(AEMoment, TwoBreaksClusteredOrNot)
     cat.add(rupture(1, 0.0, 2, 3, 1, 1.5), box);
     cat.add(rupture(1, 0.0, 3, 4, 1, 2.5), box);
     ASSERT_EQ(cat.open().size(), 1u);
-    std::vector<ContactSample> s0 = {contact(2, 1, -T, 0, 0, 0.5, 0, 0),
-                                     contact(4, 5, T, 0, 0, 3.5, 0, 0),
-                                     contact(3, 2, 0, 0, 0, 1.5, 0, 0),
-                                     contact(3, 4, 0, 0, 0, 2.5, 0, 0)};
+    std::vector<ContactSample> s0 = {
+        contact(2, 1, -T, 0, 0, 0.5, 0, 0), contact(4, 5, T, 0, 0, 3.5, 0, 0),
+        contact(3, 2, 0, 0, 0, 1.5, 0, 0), contact(3, 4, 0, 0, 0, 2.5, 0, 0)};
     std::vector<ContactSample> s1 = s0;
     for (auto &c : s1) c.f[0] = -c.f[0];
     cat.sample(1, 0.0, s0, box);
@@ -373,8 +368,7 @@ TEST(AEMoment, BaselinesOfLateContactsAndParticles)
   cat.add(rupture(1, 0.0, 1, 2, 1, 0.0), box);
   cat.sample(1, 0.0, {contact(1, 7, 0, 0, -4.0, 0, 0, -1)}, box);
   // a new contact of particle 1 at (1,0,0) with force +3 x on 1
-  cat.sample(2, 1.0, {contact(1, 7, 0, 0, -4.0, 0, 0, -1), contact(1, 8, 3.0, 0, 0, 1, 0, 0)},
-             box);
+  cat.sample(2, 1.0, {contact(1, 7, 0, 0, -4.0, 0, 0, -1), contact(1, 8, 3.0, 0, 0, 1, 0, 0)}, box);
   // dF on 8 = -3 x at R = (1,0,0): M_xx = -3
   EXPECT_NEAR(cat.open()[0].m_max.m[0][0], -3.0, 1e-14);
   // particle 9 joins at step 3 with a contact force of 100 z: no change yet

@@ -147,7 +147,8 @@ int run_events(const EventsCommandOptions &opt)
       steps.push_back(r.events[k].step);
       with_moment.push_back(k);
     }
-  if (mags.size() < 2) throw InputError("the catalogue " + opt.file + " has fewer than 2 events with a moment");
+  if (mags.size() < 2)
+    throw InputError("the catalogue " + opt.file + " has fewer than 2 events with a moment");
   r.mfd = magnitude_frequency(mags, opt.dm);
   if (std::isfinite(opt.mc)) {
     r.mc = opt.mc;
@@ -158,7 +159,8 @@ int run_events(const EventsCommandOptions &opt)
   }
   r.b = b_value(mags, r.mc, opt.dm);
   int64_t nabove = r.b.n;
-  r.window = opt.window > 0 ? opt.window : std::max<int64_t>(50, std::min<int64_t>(500, nabove / 8));
+  r.window = opt.window > 0 ? opt.window
+                            : std::max<int64_t>(50, std::min<int64_t>(500, nabove / 8));
   r.window = std::min(r.window, nabove);
   r.shift = opt.shift > 0 ? opt.shift : std::max<int64_t>(1, r.window / 4);
   // window indices refer to the events with a moment: map back to the catalogue

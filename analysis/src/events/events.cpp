@@ -67,8 +67,8 @@ BValue b_value(const std::vector<double> &mags, double mc, double dm)
   r.err_aki = r.b / std::sqrt(static_cast<double>(r.n));
   double ss = 0.0;
   for (double m : sel) ss += (m - r.mean) * (m - r.mean);
-  r.err_shi_bolt =
-      2.30 * r.b * r.b * std::sqrt(ss / (static_cast<double>(r.n) * (static_cast<double>(r.n) - 1)));
+  r.err_shi_bolt = 2.30 * r.b * r.b *
+      std::sqrt(ss / (static_cast<double>(r.n) * (static_cast<double>(r.n) - 1)));
   r.a = std::log10(static_cast<double>(r.n)) + r.b * mcb;
   r.ok = true;
   return r;

@@ -16,9 +16,9 @@ namespace bga {
 double bin_magnitude(double m, double dm);
 
 struct MagnitudeBin {
-  double m = 0.0;             // bin centre
-  int64_t count = 0;          // events in [m - dm/2, m + dm/2)
-  int64_t cumulative = 0;     // events with magnitude >= m - dm/2
+  double m = 0.0;            // bin centre
+  int64_t count = 0;         // events in [m - dm/2, m + dm/2)
+  int64_t cumulative = 0;    // events with magnitude >= m - dm/2
 };
 // Bins from the smallest to the largest magnitude (every bin, empty ones too).
 std::vector<MagnitudeBin> magnitude_frequency(const std::vector<double> &mags, double dm);
@@ -28,14 +28,14 @@ std::vector<MagnitudeBin> magnitude_frequency(const std::vector<double> &mags, d
 double completeness_max_curvature(const std::vector<double> &mags, double dm);
 
 struct BValue {
-  int64_t n = 0;            // events with binned magnitude >= mc
-  double mc = 0.0;          // completeness magnitude used
-  double mean = 0.0;        // mean binned magnitude of those
-  double b = 0.0;           // Aki (1965) with Utsu's bin correction
-  double err_aki = 0.0;     // b / sqrt(n)
+  int64_t n = 0;                // events with binned magnitude >= mc
+  double mc = 0.0;              // completeness magnitude used
+  double mean = 0.0;            // mean binned magnitude of those
+  double b = 0.0;               // Aki (1965) with Utsu's bin correction
+  double err_aki = 0.0;         // b / sqrt(n)
   double err_shi_bolt = 0.0;    // Shi & Bolt (1982)
-  double a = 0.0;           // log10 N(>= mc) + b mc
-  bool ok = false;          // n >= 2 and mean above mc - dm/2
+  double a = 0.0;               // log10 N(>= mc) + b mc
+  bool ok = false;              // n >= 2 and mean above mc - dm/2
 };
 // b = log10(e) / (mean(M) - (mc - dm/2)) over the binned magnitudes M >= mc
 // (Aki 1965; Utsu 1965 for binned magnitudes);
@@ -43,8 +43,8 @@ struct BValue {
 BValue b_value(const std::vector<double> &mags, double mc, double dm);
 
 struct BWindow {
-  int64_t first = 0, last = 0;        // indices (in the time order) of the window's events
-  int64_t median = 0;                 // index of its middle event
+  int64_t first = 0, last = 0;    // indices (in the time order) of the window's events
+  int64_t median = 0;             // index of its middle event
   int64_t step_first = 0, step_last = 0;
   int64_t step_median = 0;
   BValue b;

@@ -71,9 +71,10 @@ std::vector<AEEvent> read_event_catalogue(const std::string &path, CatalogueInfo
 {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read the event catalogue " + path);
-  static const char *const need[] = {"step", "time", "x",   "y",   "z",    "Mw",       "M0",
-                                     "Mxx",  "Myy",  "Mzz", "Mxy", "Mxz",  "Myz",      "nbreaks",
-                                     "tensile", "shear", "iso", "dc", "clvd", "duration", "closed"};
+  static const char *const need[] = {"step", "time",     "x",       "y",     "z",   "Mw",
+                                     "M0",   "Mxx",      "Myy",     "Mzz",   "Mxy", "Mxz",
+                                     "Myz",  "nbreaks",  "tensile", "shear", "iso", "dc",
+                                     "clvd", "duration", "closed"};
   constexpr int NNEED = sizeof(need) / sizeof(need[0]);
   int col[NNEED];
   bool have_cols = false;
@@ -113,7 +114,9 @@ std::vector<AEEvent> read_event_catalogue(const std::string &path, CatalogueInfo
       throw InputError(where + ": " + std::to_string(tok.size()) + " values, the header names " +
                        std::to_string(ncols));
     AEEvent e;
-    auto d = [&](int k) { return number(where, need[k], tok[col[k]]); };
+    auto d = [&](int k) {
+      return number(where, need[k], tok[col[k]]);
+    };
     e.step = integer(where, "step", tok[col[0]]);
     e.time = d(1);
     e.x = d(2);
@@ -134,7 +137,8 @@ std::vector<AEEvent> read_event_catalogue(const std::string &path, CatalogueInfo
     if (e.m0 < 0) throw InputError(where + ": negative M0");
     ev.push_back(e);
   }
-  if (!have_cols) throw InputError(path + ": no '# columns:' header line (not an event catalogue?)");
+  if (!have_cols)
+    throw InputError(path + ": no '# columns:' header line (not an event catalogue?)");
   std::stable_sort(ev.begin(), ev.end(), [](const AEEvent &a, const AEEvent &b) {
     return a.step < b.step;
   });

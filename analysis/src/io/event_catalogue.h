@@ -14,8 +14,8 @@ namespace bga {
 
 // One line of the catalogue.
 struct AEEvent {
-  int64_t step = 0;      // of the first rupture
-  double time = 0.0;     // of the first rupture
+  int64_t step = 0;     // of the first rupture
+  double time = 0.0;    // of the first rupture
   double x = 0, y = 0, z = 0;
   double mw = 0.0, m0 = 0.0;
   double m[6] = {0, 0, 0, 0, 0, 0};    // Mxx Myy Mzz Mxy Mxz Myz

@@ -30,9 +30,9 @@ void write_events_files(const std::string &dir, const EventsResult &r)
       const AEEvent &e = r.events[k];
       o << e.step << ',' << csv_num(e.time) << ',' << csv_num(r.strain[k]) << ',' << csv_num(e.x)
         << ',' << csv_num(e.y) << ',' << csv_num(e.z) << ',' << csv_num(e.mw) << ','
-        << csv_num(e.m0) << ',' << e.nbreaks << ',' << csv_num(e.tensile) << ','
-        << csv_num(e.shear) << ',' << csv_num(e.iso) << ',' << csv_num(e.dc) << ','
-        << csv_num(e.clvd) << ',' << csv_num(e.duration);
+        << csv_num(e.m0) << ',' << e.nbreaks << ',' << csv_num(e.tensile) << ',' << csv_num(e.shear)
+        << ',' << csv_num(e.iso) << ',' << csv_num(e.dc) << ',' << csv_num(e.clvd) << ','
+        << csv_num(e.duration);
       if (faults) o << ',' << csv_num(r.fault_distance[k]) << ',' << r.fault_name[k];
       o << '\n';
     }
@@ -52,10 +52,10 @@ void write_events_files(const std::string &dir, const EventsResult &r)
       const double nan = std::nan("");
       o << k << ',' << w.step_first << ',' << w.step_last << ',' << w.step_median << ','
         << csv_num(r.strain[(size_t) w.first]) << ',' << csv_num(r.strain[(size_t) w.last]) << ','
-        << csv_num(r.strain[(size_t) w.median]) << ','
-        << w.b.n << ',' << csv_num(w.b.mc) << ',' << csv_num(w.b.mean) << ','
-        << csv_num(w.b.ok ? w.b.b : nan) << ',' << csv_num(w.b.ok ? w.b.err_aki : nan) << ','
-        << csv_num(w.b.ok ? w.b.err_shi_bolt : nan) << '\n';
+        << csv_num(r.strain[(size_t) w.median]) << ',' << w.b.n << ',' << csv_num(w.b.mc) << ','
+        << csv_num(w.b.mean) << ',' << csv_num(w.b.ok ? w.b.b : nan) << ','
+        << csv_num(w.b.ok ? w.b.err_aki : nan) << ',' << csv_num(w.b.ok ? w.b.err_shi_bolt : nan)
+        << '\n';
     }
   }
   {
@@ -77,8 +77,8 @@ void write_events_files(const std::string &dir, const EventsResult &r)
       << csv_num(r.moment_far) << ',' << csv_num(m > 0 ? r.moment_near / m : nan) << ','
       << csv_num(r.b_near.ok ? r.b_near.b : nan) << ','
       << csv_num(r.b_near.ok ? r.b_near.err_aki : nan) << ','
-      << csv_num(r.b_far.ok ? r.b_far.b : nan) << ','
-      << csv_num(r.b_far.ok ? r.b_far.err_aki : nan) << '\n';
+      << csv_num(r.b_far.ok ? r.b_far.b : nan) << ',' << csv_num(r.b_far.ok ? r.b_far.err_aki : nan)
+      << '\n';
   }
   {
     std::ofstream o = open_output(dir + "/summary.txt");
@@ -99,8 +99,8 @@ void write_events_files(const std::string &dir, const EventsResult &r)
       << csv_num(r.dm) << "\n"
       << "completeness magnitude Mc " << csv_num(r.mc) << " (" << r.mc_method << ")\n"
       << "b-value (events with Mw >= Mc): " << bline(r.b) << "\n"
-      << "sliding windows: " << r.windows.size() << " of " << r.window << " events above Mc, moved by "
-      << r.shift << "\n";
+      << "sliding windows: " << r.windows.size() << " of " << r.window
+      << " events above Mc, moved by " << r.shift << "\n";
     o << "strain_column " << (r.strain_column.empty() ? "none" : r.strain_column)
       << (r.record.empty() ? "" : " (" + r.record + ")") << "\n";
     if (!r.stress_column.empty())
@@ -110,8 +110,9 @@ void write_events_files(const std::string &dir, const EventsResult &r)
       const double n = (double) (r.n_near + r.n_far), m = r.moment_near + r.moment_far;
       o << "faults " << r.faults << ": within " << csv_num(r.near) << " of a fault of the nearest "
         << "frame: " << r.n_near << " of " << (int64_t) n << " events ("
-        << csv_num(n > 0 ? r.n_near / n : 0) << "), moment share " << csv_num(m > 0 ? r.moment_near / m : 0)
-        << "\n  near: " << bline(r.b_near) << "\n  far: " << bline(r.b_far) << "\n";
+        << csv_num(n > 0 ? r.n_near / n : 0) << "), moment share "
+        << csv_num(m > 0 ? r.moment_near / m : 0) << "\n  near: " << bline(r.b_near)
+        << "\n  far: " << bline(r.b_far) << "\n";
     }
   }
 }

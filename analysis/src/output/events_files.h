@@ -14,8 +14,8 @@ namespace bga {
 struct EventsResult {
   std::string file, record, strain_column, stress_column, faults;
   CatalogueInfo info;
-  std::vector<AEEvent> events;      // time order
-  std::vector<double> strain;       // per event (NaN without a record)
+  std::vector<AEEvent> events;    // time order
+  std::vector<double> strain;     // per event (NaN without a record)
   double dm = 0.1;
   double mc = 0.0;
   std::string mc_method;
