@@ -94,7 +94,7 @@ def fig_mfd(out, mfd, info):
     ax.set_xlabel("moment magnitude Mw")
     ax.set_ylabel("number of events")
     ax.set_title("Magnitude-frequency distribution")
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=8, loc="upper right")
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "events_mfd.png"), dpi=150)
