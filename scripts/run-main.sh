@@ -6,6 +6,7 @@
 #   strain/     strain increments: VTK (.vtu/.pvd for ParaView), particle dumps, maps
 #   fractures/  fracture counts, peaks, maps, fracture-strain correlation (CSV + PNG)
 #   faults/     faults per frame and tracked, sections, timeline, fracture density
+#   events/     acoustic-emission statistics (with BONDGRAN_SANDBOX_ARGS="-var events yes")
 #   layers.png fracture_rate.png   quick-look figures (inputs/sandbox/plot_sandbox.py)
 #   report.md   the study's conclusions as numbers (analysis/plot/report.py)
 # Environment: BONDGRAN_NP (MPI ranks, default 2), BONDGRAN_SANDBOX_ARGS
@@ -51,6 +52,12 @@ INTERVAL=$(( (STEPS[1] - STEPS[0]) / 4 ))
   --out "$OUT/fractures" "$OUT/fractures.txt"
 "$BGA" faults --strain "$OUT/strain" --wall "$OUT/sandbox.txt" --fractures "$OUT/fractures.txt" \
   --at-shortening "${BONDGRAN_AT_SHORTENING:-10.5,21,30}" --out "$OUT/faults"
+# acoustic emission (BONDGRAN_SANDBOX_ARGS="-var events yes"): magnitudes, b-values,
+# events along the faults
+if [ -s "$OUT/events.txt" ]; then
+  "$BGA" events --wall "$OUT/sandbox.txt" --faults "$OUT/faults/faults.csv" \
+    --out "$OUT/events" "$OUT/events.txt"
+fi
 /usr/bin/python3 "$ROOT/inputs/sandbox/plot_sandbox.py" "$OUT"
 /usr/bin/python3 "$ROOT/analysis/plot/report.py" --run "$OUT" --fractures "$OUT/fractures" \
   --faults "$OUT/faults" --title "Sandbox ($(grep -o 'scale [a-z]*' "$OUT/log.lammps" | head -1 || echo run))" \

@@ -43,8 +43,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
-#include <set>
+#include <functional>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -187,19 +187,31 @@ struct ContactSample {
   double c[3] = {0, 0, 0};
 };
 
-// A contact of an event: its force at the start (on the event's particle) and
-// the last force and point seen.
+// A contact of an event: its force at the start (on the event's particle), the
+// force of the current sample (zero when the contact was not seen in it) and its
+// last point.
 struct ContactTrack {
   double base[3] = {0, 0, 0};
   double force[3] = {0, 0, 0};
   double point[3] = {0, 0, 0};
 };
 
+struct PairHash {
+  size_t operator()(const std::pair<Tag, Tag> &k) const
+  {
+    return std::hash<Tag>()(k.first) ^ (std::hash<Tag>()(k.second) * 0x9E3779B97F4A7C15ULL);
+  }
+};
+
 struct Event {
   std::int64_t serial = 0;    // order of creation (the catalogue's order is by closing)
   std::vector<Rupture> ruptures;
-  std::map<Tag, std::int64_t> particles;    // tag -> step at which it joined
-  std::map<std::pair<Tag, Tag>, ContactTrack> contacts;
+  // tag -> step at which it joined; (particle, outside particle) -> contact.
+  // Hashed (the sums over them run in their iteration order, which depends only
+  // on the sequence of operations: the same on every rank and decomposition when
+  // the samples come in one order)
+  std::unordered_map<Tag, std::int64_t> particles;
+  std::unordered_map<std::pair<Tag, Tag>, ContactTrack, PairHash> contacts;
   double t_first = 0.0, t_last = 0.0;
   std::int64_t step_first = 0, step_last = 0;
   // the retained (largest) moment tensor and when it was reached
@@ -230,22 +242,17 @@ struct Event {
   bool has_particle(Tag t) const { return particles.count(t) != 0; }
 };
 
-// Moment tensor of an event from its contact tracks, about centroid xc:
-// M_ij = sum dF_i R_j symmetrised, dF = -(force - base) (the force on the
+// Contribution of one contact track to a moment tensor about centroid xc:
+// M_ij += (dF_i R_j + dF_j R_i)/2, dF = -(force - base) (the force on the
 // outside particle), R = point - xc (minimum image).
-inline Tensor moment_tensor(const Event &e, const Box &box, const double *xc)
+inline void add_moment(const ContactTrack &c, const Box &box, const double *xc, Tensor &t)
 {
-  Tensor t;
-  for (const auto &kv : e.contacts) {
-    const ContactTrack &c = kv.second;
-    double r[3];
-    box.delta(c.point, xc, r);
-    double df[3];
-    for (int k = 0; k < 3; k++) df[k] = -(c.force[k] - c.base[k]);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) t.m[i][j] += 0.5 * (df[i] * r[j] + df[j] * r[i]);
-  }
-  return t;
+  double r[3];
+  box.delta(c.point, xc, r);
+  double df[3];
+  for (int k = 0; k < 3; k++) df[k] = -(c.force[k] - c.base[k]);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) t.m[i][j] += 0.5 * (df[i] * r[j] + df[j] * r[i]);
 }
 
 class Catalogue {
@@ -318,10 +325,8 @@ class Catalogue {
     e.ruptures.push_back(r);
     e.t_last = std::max(e.t_last, r.time);
     e.step_last = std::max(e.step_last, r.step);
-    for (Tag t : {r.id1, r.id2}) {
-      if (!e.has_particle(t)) e.particles[t] = r.step;
-    }
-    drop_internal(e);
+    for (Tag t : {r.id1, r.id2}) e.particles.emplace(t, r.step);
+    // contacts that became internal are dropped at the next sample
     return target;
   }
 
@@ -331,13 +336,11 @@ class Catalogue {
   // contacts) and each event's retained moment tensor
   void sample(std::int64_t step, double time, const std::vector<ContactSample> &cs, const Box &box)
   {
-    std::map<Tag, size_t> owner;
+    owner_.clear();
     for (size_t k = 0; k < open_.size(); k++)
-      for (const auto &p : open_[k].particles) owner.emplace(p.first, k);
-    // contacts not seen now have no force
-    for (Event &e : open_)
-      for (auto &kv : e.contacts)
-        for (int k = 0; k < 3; k++) kv.second.force[k] = 0.0;
+      for (const auto &p : open_[k].particles) owner_.emplace(p.first, k);
+    const auto &owner = owner_;
+    // (the forces of the tracks are zero here: reset after each sample)
     for (const ContactSample &s : cs) {
       auto it = owner.find(s.p);
       if (it == owner.end()) continue;
@@ -347,7 +350,7 @@ class Catalogue {
       auto ct = e.contacts.find(key);
       if (ct == e.contacts.end()) {
         ContactTrack c;
-        if (e.particles[s.p] == step)
+        if (e.particles.at(s.p) == step)
           for (int k = 0; k < 3; k++) c.base[k] = s.f[k];
         ct = e.contacts.emplace(key, c).first;
       }
@@ -359,7 +362,16 @@ class Catalogue {
     for (Event &e : open_) {
       double xc[3];
       e.centroid(box, xc);
-      const Tensor t = moment_tensor(e, box, xc);
+      Tensor t;
+      for (auto it = e.contacts.begin(); it != e.contacts.end();) {
+        if (e.has_particle(it->first.second)) {    // became internal
+          it = e.contacts.erase(it);
+          continue;
+        }
+        add_moment(it->second, box, xc, t);
+        for (int k = 0; k < 3; k++) it->second.force[k] = 0.0;    // not seen yet
+        ++it;
+      }
       const double m0 = scalar_moment(t);
       e.nsamples++;
       if (m0 > e.m0_max || e.nsamples == 1) {
@@ -377,6 +389,7 @@ class Catalogue {
   double radius_, window_;
   std::vector<Event> open_;
   std::int64_t next_serial_ = 0;
+  std::unordered_map<Tag, size_t> owner_;    // scratch of sample()
 
   static void order(std::vector<Event> &v)
   {
@@ -414,14 +427,6 @@ class Catalogue {
       a.t_max = b.t_max;
     }
     a.nsamples = std::max(a.nsamples, b.nsamples);
-  }
-  static void drop_internal(Event &e)
-  {
-    for (auto it = e.contacts.begin(); it != e.contacts.end();)
-      if (e.has_particle(it->first.second))
-        it = e.contacts.erase(it);
-      else
-        ++it;
   }
 };
 

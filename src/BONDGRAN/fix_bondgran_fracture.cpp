@@ -759,7 +759,7 @@ double FixBondgranFracture::memory_usage()
   bytes += (double) block.capacity();
   bytes += (double) (ae_mine.capacity() + ae_all.capacity()) * sizeof(BondGranAE::Rupture);
   bytes += (double) (ae_cmine.capacity() + ae_call.capacity()) * sizeof(PairBondgran::ContactForce);
-  bytes += (double) ae_flags.capacity();
+  bytes += (double) (ae_flags.capacity() + ae_tagflag.capacity());
   return bytes;
 }
 
@@ -772,26 +772,31 @@ double FixBondgranFracture::memory_usage()
 ------------------------------------------------------------------------- */
 
 namespace {
-// all ranks' items of a trivially copyable type, in rank order (collective)
+// all ranks' items of a trivially copyable type, in rank order (collective: one
+// MPI_Allgather of the sizes, one MPI_Allgatherv when there is anything)
 template <typename T>
 void allgather_items(const std::vector<T> &mine, std::vector<T> &all, std::vector<int> &counts,
                      std::vector<int> &displs, MPI_Comm world, int nprocs, Error *error)
 {
   const bigint nbytes = (bigint) mine.size() * (bigint) sizeof(T);
-  bigint total = 0;
-  MPI_Allreduce(&nbytes, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (total > INT_MAX)
-    error->all(FLERR, "fix bondgran/fracture events: {} bytes in one step are too many to gather",
-               total);
-  const int mybytes = (int) nbytes;
+  const int mybytes = nbytes > INT_MAX ? -1 : (int) nbytes;
   counts.resize(nprocs);
   displs.resize(nprocs);
   MPI_Allgather(&mybytes, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  bigint total = 0;
+  bool too_many = false;
+  for (int p = 0; p < nprocs; p++) {
+    too_many = too_many || counts[p] < 0;
+    total += counts[p];
+  }
+  if (too_many || total > INT_MAX)
+    error->all(FLERR, "fix bondgran/fracture events: the data of one step are too many to gather");
   displs[0] = 0;
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   all.resize((size_t) total / sizeof(T));
-  MPI_Allgatherv(mine.data(), mybytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
-                 world);
+  if (total > 0)
+    MPI_Allgatherv(mine.data(), mybytes, MPI_BYTE, all.data(), counts.data(), displs.data(),
+                   MPI_BYTE, world);
 }
 }    // namespace
 
@@ -870,17 +875,17 @@ void FixBondgranFracture::ae_step()
     for (int d = 0; d < 3; d++) r.x[d] = e.x[d];
     ae_mine.push_back(r);
   }
-  int nmine = (int) ae_mine.size(), nall = 0;
-  MPI_Allreduce(&nmine, &nall, 1, MPI_INT, MPI_SUM, world);
+  // (when nothing broke anywhere this is the step's only collective)
+  allgather_items(ae_mine, ae_all, recvcounts, displs, world, comm->nprocs, error);
+  const bool any_new = !ae_all.empty();
 
   if (!ae->open().empty()) {
     auto closed = ae->close_before(now);
     if (!closed.empty()) ae_close(std::move(closed), step);
   }
-  if (nall == 0 && ae->open().empty()) return;
+  if (!any_new && ae->open().empty()) return;
 
-  if (nall > 0) {
-    allgather_items(ae_mine, ae_all, recvcounts, displs, world, comm->nprocs, error);
+  if (any_new) {
     std::sort(ae_all.begin(), ae_all.end(),
               [](const BondGranAE::Rupture &a, const BondGranAE::Rupture &b) {
                 if (a.id1 != b.id1) return a.id1 < b.id1;
@@ -895,18 +900,24 @@ void FixBondgranFracture::ae_step()
   const tagint *tag = atom->tag;
   tagint tagmax = 0;
   for (int i = 0; i < nall_atoms; i++) tagmax = MAX(tagmax, tag[i]);
-  std::vector<char> &byt = ae_flags;
-  byt.assign((size_t) tagmax + 1 + (size_t) nall_atoms, 0);
-  char *bytag = byt.data(), *flag = byt.data() + tagmax + 1;
+  // ae_tagflag: 1 for the tags of the events' particles (cleared after use)
+  if (ae_tagflag.size() < (size_t) tagmax + 1) ae_tagflag.resize((size_t) tagmax + 1, 0);
+  char *bytag = ae_tagflag.data();
   for (const BondGranAE::Event &e : ae->open())
     for (const auto &p : e.particles)
       if (p.first <= (BondGranAE::Tag) tagmax) bytag[p.first] = 1;
+  ae_flags.resize((size_t) nall_atoms + 1);
+  char *flag = ae_flags.data();
   for (int i = 0; i < nall_atoms; i++) flag[i] = bytag[tag[i]];
+  for (const BondGranAE::Event &e : ae->open())
+    for (const auto &p : e.particles)
+      if (p.first <= (BondGranAE::Tag) tagmax) bytag[p.first] = 0;
 
   ae_cmine.clear();
   pair->contact_forces(flag, ae_cmine);
   allgather_items(ae_cmine, ae_call, recvcounts, displs, world, comm->nprocs, error);
-  // an order independent of the decomposition
+  // an order independent of the decomposition (the catalogue's hashed sums
+  // then run in one order whatever the ranks)
   std::sort(ae_call.begin(), ae_call.end(),
             [](const PairBondgran::ContactForce &a, const PairBondgran::ContactForce &b) {
               if (a.p != b.p) return a.p < b.p;

@@ -92,7 +92,7 @@ class FixBondgranFracture : public Fix {
   std::vector<BondGranAE::Rupture> ae_mine, ae_all;
   std::vector<PairBondgran::ContactForce> ae_cmine, ae_call;
   std::vector<BondGranAE::ContactSample> ae_samples;
-  std::vector<char> ae_flags;
+  std::vector<char> ae_flags, ae_tagflag;
   std::string ae_block;
   void ae_setup();
   void ae_step();
