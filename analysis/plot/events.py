@@ -94,7 +94,7 @@ def fig_mfd(out, mfd, info):
     ax.set_xlabel("moment magnitude Mw")
     ax.set_ylabel("number of events")
     ax.set_title("Magnitude-frequency distribution")
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="best")
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "events_mfd.png"), dpi=150)
@@ -121,7 +121,9 @@ def fig_bvalue(out, rate, bw, info):
     ax1.set_ylabel("events per %% %s" % ("strain" if have_strain else "step")
                    if have_strain else "events per step")
     if have_strain:
-        ax1.set_ylabel("event rate (events per 1 % strain)")
+        noun = {"eps1": "axial strain", "shortening": "shortening"}.get(info["strain"],
+                                                                         info["strain"])
+        ax1.set_ylabel("event rate (events per 1 %% %s)" % noun)
     if "stress" in info and np.isfinite(rate["stress_end"]).any():
         ax1b = ax1.twinx()
         ax1b.plot(x1, rate["stress_end"], "k-", lw=1.2, label=stress_label(info["stress"]))
@@ -170,8 +172,9 @@ def fig_map(out, ev, faults_csv):
             for f in fl[fl["step"] == last]:
                 ax.plot([f["x_floor"], f["x_tip"]], [f["z_floor"], f["z_tip"]], "-",
                         color="0.3", lw=1.5)
-                ax.text(f["x_tip"], f["z_tip"], " " + str(f["fault"]), fontsize=7,
-                        color="0.3", clip_on=True)
+                ax.text(f["x_tip"], f["z_tip"] + 2.0, str(f["fault"]), fontsize=7,
+                        color="0.2", ha="center", va="bottom", clip_on=True,
+                        bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.5))
             ax.plot([], [], "-", color="0.3", label="faults at step %d" % last)
     order = np.argsort(mw[ok])
     lo, hi = np.percentile(mw[ok], [1, 99]) if ok.sum() > 10 else (mw[ok].min(), mw[ok].max())

@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: GPL-2.0-only
 """Acoustic-emission events of a sandbox run along its faults (the report of issue 19).
 
-usage: events_faults.py RUN_DIR [--near D] [--at 10.5,21,30]
+usage: events_faults.py RUN_DIR [--near D] [--large DM] [--at 10.5,21,30]
 
 Reads RUN_DIR/events/events.csv (bondgran-analyze events --faults, with the
 fault_distance column), RUN_DIR/fractures.txt, RUN_DIR/faults/faults.csv and
 RUN_DIR/sandbox.txt; writes into RUN_DIR/events/:
   events_faults_distance.csv  per distance bin from the nearest fault (of the nearest
-                              frame): ruptures, events, events with Mw >= Mc + 0.5, moment
+                              frame): ruptures, events, large events (Mw >= Mc + DM,
+                              --large, default 0.2), moment
   events_faults_summary.csv   the shares within --near (default 3 m) of a fault: ruptures,
                               events, large events, moment
   events_faults.png           cumulative share against the distance from the nearest
@@ -70,7 +71,11 @@ def fault_distance(steps, x, z, faults):
 
 def main(argv):
     args = list(argv)
-    near, at = 3.0, [10.5, 21.0, 30.0]
+    near, large, at = 3.0, 0.2, [10.5, 21.0, 30.0]
+    if "--large" in args:
+        k = args.index("--large")
+        large = float(args[k + 1])
+        del args[k:k + 2]
     if "--near" in args:
         k = args.index("--near")
         near = float(args[k + 1])
@@ -91,7 +96,7 @@ def main(argv):
     for line in open(os.path.join(out, "summary.txt")):
         if line.startswith("completeness magnitude Mc"):
             mc = float(line.split()[3])
-    big = ev["Mw"] >= mc + 0.5
+    big = ev["Mw"] >= mc + large - 1e-9
     d_ev = ev["fault_distance"]
     d_fr = fault_distance(fs, fx, fz, faults)
 
@@ -115,7 +120,7 @@ def main(argv):
                 "share_events,share_events_large,share_moment,median_d_ruptures,"
                 "median_d_events,median_d_events_large\n")
         f.write("%g,%g,%g,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f\n" % (
-            near, mc, mc + 0.5, ok_r.sum(), ok_e.sum(), (ok_e & big).sum(), share["ruptures"],
+            near, mc, mc + large, ok_r.sum(), ok_e.sum(), (ok_e & big).sum(), share["ruptures"],
             share["events"], share["events_large"], share["moment"], np.median(d_fr[ok_r]),
             np.median(d_ev[ok_e]), np.median(d_ev[ok_e & big])))
 
@@ -123,8 +128,8 @@ def main(argv):
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     for d, lab, c in ((d_fr[ok_r], "ruptures (%d)" % ok_r.sum(), "0.4"),
                       (d_ev[ok_e], "events (%d)" % ok_e.sum(), "tab:blue"),
-                      (d_ev[ok_e & big], "events Mw \u2265 Mc + 0.5 = %.1f (%d)"
-                       % (mc + 0.5, (ok_e & big).sum()), "tab:red")):
+                      (d_ev[ok_e & big], "events Mw \u2265 Mc + %g = %.1f (%d)"
+                       % (large, mc + large, (ok_e & big).sum()), "tab:red")):
         s = np.sort(d)
         ax.plot(s, np.arange(1, len(s) + 1) / len(s), "-", color=c, lw=1.5, label=lab)
     ax.axvline(near, color="k", ls=":", lw=1)
@@ -161,8 +166,9 @@ def main(argv):
             for s in faults[faults["step"] == fstep]:
                 ax.plot([s["x_floor"], s["x_tip"]], [s["z_floor"], s["z_tip"]], "-", color="k",
                         lw=1.2)
-                ax.text(s["x_tip"], s["z_tip"] + 1.0, str(s["fault"]), fontsize=7, ha="center",
-                        clip_on=True)
+                ax.text(s["x_tip"], s["z_tip"] + 2.0, str(s["fault"]), fontsize=7, ha="center",
+                        va="bottom", clip_on=True,
+                        bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.5))
             ttl = "%.1f-%.1f %% shortening: %d events; faults at %.1f %%" % (
                 a0, a1, sel.sum(), fr_short[k])
         else:
@@ -171,6 +177,9 @@ def main(argv):
         ax.set_aspect("equal")
         ax.set_ylabel("z (m)")
         ax.set_ylim(bottom=0)
+    ztop = max(ax.get_ylim()[1] for ax in axes)
+    for ax in axes:
+        ax.set_ylim(0, ztop)
     axes[-1].set_xlabel("x (m)")
     fig.tight_layout()
     cb = fig.colorbar(sc, ax=list(axes), shrink=0.9, pad=0.01)
