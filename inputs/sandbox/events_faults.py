@@ -115,14 +115,23 @@ def main(argv):
         "events_large": np.mean(d_ev[ok_e & big] <= near),
         "moment": ev["M0"][ok_e & (d_ev <= near)].sum() / ev["M0"][ok_e].sum(),
     }
+    within10 = [np.mean(d <= 10.0) for d in (d_fr[ok_r], d_ev[ok_e], d_ev[ok_e & big])]
+    # two-sample Kolmogorov-Smirnov: are the large events' distances those of the ruptures?
+    try:
+        from scipy.stats import ks_2samp
+        ks_p = ks_2samp(d_ev[ok_e & big], d_fr[ok_r]).pvalue
+    except ImportError:
+        ks_p = float("nan")
     with open(os.path.join(out, "events_faults_summary.csv"), "w") as f:
         f.write("near_max,mc,large_from,ruptures,events,events_large,share_ruptures,"
                 "share_events,share_events_large,share_moment,median_d_ruptures,"
-                "median_d_events,median_d_events_large\n")
-        f.write("%g,%g,%g,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f\n" % (
+                "median_d_events,median_d_events_large,within10_ruptures,within10_events,"
+                "within10_events_large,ks_p_large_vs_ruptures\n")
+        f.write("%g,%g,%g,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.3g\n" % (
             near, mc, mc + large, ok_r.sum(), ok_e.sum(), (ok_e & big).sum(), share["ruptures"],
             share["events"], share["events_large"], share["moment"], np.median(d_fr[ok_r]),
-            np.median(d_ev[ok_e]), np.median(d_ev[ok_e & big])))
+            np.median(d_ev[ok_e]), np.median(d_ev[ok_e & big]), within10[0], within10[1],
+            within10[2], ks_p))
 
     # cumulative share against distance
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
