@@ -210,7 +210,7 @@ FixBondgranFracture::FixBondgranFracture(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   create_attribute = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
   peratom_flag = 1;
@@ -539,7 +539,8 @@ void FixBondgranFracture::refresh_peratom()
 
 /* ----------------------------------------------------------------------
    global vector: [1] total, [2] tensile, [3] shear (including events not yet
-   written), [4] intact bonds, [5] last N-step interval, [6] of which shear.
+   written), [4] intact bonds, [5] last N-step interval, [6] of which shear,
+   [7] acoustic-emission events closed (written) so far in this fix's life.
    Collective for [1]-[4]: called on all ranks (thermo, variables, fixes).
 ------------------------------------------------------------------------- */
 
@@ -562,6 +563,7 @@ double FixBondgranFracture::compute_vector(int n)
   }
   if (n == 4) return (double) ninterval;
   if (n == 5) return (double) ninterval_shear;
+  if (n == 6) return (double) ae_nevents;
   return 0.0;
 }
 

@@ -69,7 +69,7 @@ def deck(newton="on", procs="* 1 1", fix_extra="", run=400, head_only=False, win
     lines += ["group mid id 2 3", "fix nve mid nve/sphere",
               f"timestep {DT!r}",
               f"fix fr all bondgran/fracture 50 fr.txt events yes {w} catalogue ae.txt {fix_extra}",
-              "thermo 100"]
+              "thermo_style custom step f_fr[1] f_fr[7]", "thermo 100"]
     if head_only:
         return lines
     lines.append(f"run {run}")
@@ -145,6 +145,10 @@ class ChainTensileBreak(unittest.TestCase):
         self.assertEqual(ev["duration"], 0.0)
         # closed once the window has passed since the rupture (step 1)
         self.assertEqual(ev["closed"], 1 + WINDOW_STEPS + 1)
+        # the fix's count of closed events (vector element 7) after it
+        th = self.runs["np1_on"].thermo()
+        self.assertEqual(list(th["f_fr[7]"]), [0, 0, 1, 1, 1])
+        self.assertEqual(list(th["f_fr[1]"]), [0, 1, 1, 1, 1])
 
     def test_decomposition_and_newton_independent(self):
         _, _, ref = self.catalogue("np1_on")
