@@ -1,5 +1,5 @@
 # BONDGRAN: acoustic-emission events of fix bondgran/fracture (keyword events)
-# against a chain whose answer is derived by hand; decomposition (1, 2 ranks),
+# against a chain whose answer is derived by hand; decomposition (1, 2, 4 ranks),
 # newton on/off, restart, the default window, bad input.
 # SPDX-License-Identifier: GPL-2.0-only
 """A chain of four equal spheres 1-2-3-4 along x (radius R, centres D = 2R
@@ -102,8 +102,9 @@ class ChainTensileBreak(unittest.TestCase):
         cls.runs = {}
         for key, kw in {"np1_on": dict(np=1, newton="on"),
                         "np2_on": dict(np=2, newton="on"),
-                        "np2_off": dict(np=2, newton="off")}.items():
-            procs = "2 1 1" if kw["np"] == 2 else "1 1 1"
+                        "np2_off": dict(np=2, newton="off"),
+                        "np4_on": dict(np=4, newton="on")}.items():
+            procs = "%d 1 1" % kw["np"]
             r = run_text(deck(newton=kw["newton"], procs=procs), np=kw["np"], name="ae-" + key)
             cls.runs[key] = r
 
@@ -152,7 +153,7 @@ class ChainTensileBreak(unittest.TestCase):
 
     def test_decomposition_and_newton_independent(self):
         _, _, ref = self.catalogue("np1_on")
-        for key in ("np2_on", "np2_off"):
+        for key in ("np2_on", "np2_off", "np4_on"):
             _, _, rows = self.catalogue(key)
             self.assertEqual(len(rows), len(ref), key)
             for a, b in zip(ref, rows):
@@ -160,10 +161,10 @@ class ChainTensileBreak(unittest.TestCase):
                     self.assertTrue(math.isclose(va, vb, rel_tol=1e-8, abs_tol=1e-9 * abs(ref[0][7])),
                                     (key, a, b))
 
-    def test_two_ranks_own_the_two_particles(self):
-        # the split of the 2-rank runs lies between spheres 2 and 3
-        r = self.runs["np2_on"]
-        self.assertIn("2 by 1 by 1", r.out)
+    def test_ranks_split_the_chain(self):
+        # 2 ranks: the split lies between spheres 2 and 3; 4 ranks: one sphere each
+        self.assertIn("2 by 1 by 1", self.runs["np2_on"].out)
+        self.assertIn("4 by 1 by 1", self.runs["np4_on"].out)
 
 
 class RestartClosesOpenEvents(unittest.TestCase):
