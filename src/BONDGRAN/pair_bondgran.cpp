@@ -1143,6 +1143,9 @@ double PairBondgran::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += (double) nmax_atom * sizeof(double);
+  bytes += (double) (ae_rev_start.capacity() + ae_rev_i.capacity() + ae_rev_jj.capacity() +
+                     ae_rev_fill.capacity()) *
+      sizeof(int);
   return bytes;
 }
 
@@ -1154,69 +1157,124 @@ double PairBondgran::memory_usage()
    not moved since). The pairs the pair loop skips (nothing_to_evaluate()) are
    skipped here. With newton off a pair with a ghost partner is listed on both
    ranks: the ghost's side is taken by the rank that owns it.
+   A flagged atom's pairs are its own list (as i) and the entries where it is
+   the neighbour j, found through a reverse index of the list built once per
+   list build, so a call costs the flagged atoms' pairs, not the whole list.
 ------------------------------------------------------------------------- */
 
-void PairBondgran::contact_forces(const char *flag, std::vector<ContactForce> &out) const
+bool PairBondgran::ae_build_reverse_index()
+{
+  if (!list) return false;
+  const int nall = atom->nlocal + atom->nghost;
+  ae_rev_start.assign((size_t) nall + 1, 0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j < nall) ae_rev_start[j + 1]++;
+    }
+  }
+  for (int a = 0; a < nall; a++) ae_rev_start[a + 1] += ae_rev_start[a];
+  ae_rev_i.resize((size_t) ae_rev_start[nall]);
+  ae_rev_jj.resize((size_t) ae_rev_start[nall]);
+  std::vector<int> &fill = ae_rev_fill;
+  fill.assign(ae_rev_start.begin(), ae_rev_start.end() - 1);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j >= nall) continue;
+      ae_rev_i[(size_t) fill[j]] = i;
+      ae_rev_jj[(size_t) fill[j]] = jj;
+      fill[j]++;
+    }
+  }
+  ae_rev_build = neighbor->lastcall;
+  return true;
+}
+
+void PairBondgran::contact_forces(const char *flag, std::vector<ContactForce> &out)
 {
   if (!list || !fix_history || !fix_history->firstvalue) return;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool newton_pair = force->newton_pair != 0;
+  if (ae_rev_build != neighbor->lastcall || (int) ae_rev_start.size() != nall + 1)
+    ae_build_reverse_index();
+  // the list may not have changed since the index was built: an entry that no
+  // longer points back at its atom means it has, and the index is rebuilt
+  for (int pass = 0; pass < 2; pass++) {
+    bool stale = false;
+    const size_t mark = out.size();
+    for (int a = 0; a < nall && !stale; a++) {
+      if (!flag[a]) continue;
+      // a as i: its own list (local atoms), side a
+      if (a < nlocal)
+        for (int jj = 0; jj < list->numneigh[a]; jj++) ae_contact(a, jj, true, false, out);
+      // a as j: side a where its rank takes it
+      if (!(newton_pair || a < nlocal)) continue;
+      for (int e = ae_rev_start[a]; e < ae_rev_start[a + 1]; e++) {
+        const int i = ae_rev_i[(size_t) e], jj = ae_rev_jj[(size_t) e];
+        if (jj >= list->numneigh[i] || (list->firstneigh[i][jj] & NEIGHMASK) != a) {
+          stale = true;
+          break;
+        }
+        ae_contact(i, jj, false, true, out);
+      }
+    }
+    if (!stale) return;
+    out.resize(mark);
+    ae_build_reverse_index();
+  }
+}
+
+// one list entry (i, jj): its force and contact point, recorded for the sides asked
+void PairBondgran::ae_contact(int i, int jj, bool side_i, bool side_j,
+                              std::vector<ContactForce> &out) const
+{
   const double *const *x = atom->x;
   const double *const *omega = atom->omega;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  const bool newton_pair = force->newton_pair != 0;
   const int nt = allocated_types + 1;
-  const double dt = update->dt;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int *touch = fix_history->firstflag[i];
-    const double *allhist = fix_history->firstvalue[i];
-    const PairConstants *constants_i = constants.data() + (size_t) type[i] * nt;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const bool side_i = flag[i] != 0;
-      const bool side_j = flag[j] != 0 && (newton_pair || j < nlocal);
-      if (!side_i && !side_j) continue;
-      PairInput in;
-      for (int k = 0; k < 3; k++) in.d[k] = x[i][k] - x[j][k];
-      in.rsq = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
-      in.Ra = radius[i];
-      in.Rb = radius[j];
-      in.wa = omega[i];
-      in.wb = omega[j];
-      const double radsum = in.Ra + in.Rb;
-      const double *h0 = &allhist[H_SIZE * jj];
-      if (!(in.rsq > 0.0)) continue;
-      if (h0[H_FLAG] != FLAG_BONDED && in.rsq >= radsum * radsum) {
-        const int t = touch[jj];
-        if (t == 0 || t == TOUCH_APART || h0[H_FLAG] == FLAG_NONE ||
-            !(in.rsq < h0[H_D0] * h0[H_D0]))
-          continue;
-      }
-      double h[H_SIZE];
-      for (int k = 0; k < H_SIZE; k++) h[k] = h0[k];
-      const ContactGeometry g = contact_geometry(in, dt, h, false);
-      const PairResult res = evaluate_pair(constants_i[type[j]], g, h, false);
-      ContactForce cf;
-      for (int k = 0; k < 3; k++) {
-        cf.f[k] = res.fn * g.n[k] + res.fs[k];
-        cf.c[k] = x[i][k] - g.ra * g.n[k];
-      }
-      if (cf.f[0] == 0.0 && cf.f[1] == 0.0 && cf.f[2] == 0.0) continue;
-      if (side_i) {
-        cf.p = tag[i];
-        cf.o = tag[j];
-        out.push_back(cf);
-      }
-      if (side_j) {
-        cf.p = tag[j];
-        cf.o = tag[i];
-        for (int k = 0; k < 3; k++) cf.f[k] = -cf.f[k];
-        out.push_back(cf);
-      }
-    }
+  const int j = list->firstneigh[i][jj] & NEIGHMASK;
+  PairInput in;
+  for (int k = 0; k < 3; k++) in.d[k] = x[i][k] - x[j][k];
+  in.rsq = in.d[0] * in.d[0] + in.d[1] * in.d[1] + in.d[2] * in.d[2];
+  in.Ra = radius[i];
+  in.Rb = radius[j];
+  in.wa = omega[i];
+  in.wb = omega[j];
+  const double radsum = in.Ra + in.Rb;
+  const double *h0 = &fix_history->firstvalue[i][H_SIZE * jj];
+  if (!(in.rsq > 0.0)) return;
+  if (h0[H_FLAG] != FLAG_BONDED && in.rsq >= radsum * radsum) {
+    const int t = fix_history->firstflag[i][jj];
+    if (t == 0 || t == TOUCH_APART || h0[H_FLAG] == FLAG_NONE || !(in.rsq < h0[H_D0] * h0[H_D0]))
+      return;
+  }
+  double h[H_SIZE];
+  for (int k = 0; k < H_SIZE; k++) h[k] = h0[k];
+  const ContactGeometry g = contact_geometry(in, update->dt, h, false);
+  const PairResult res = evaluate_pair(constants[(size_t) type[i] * nt + type[j]], g, h, false);
+  ContactForce cf;
+  for (int k = 0; k < 3; k++) {
+    cf.f[k] = res.fn * g.n[k] + res.fs[k];
+    cf.c[k] = x[i][k] - g.ra * g.n[k];
+  }
+  if (cf.f[0] == 0.0 && cf.f[1] == 0.0 && cf.f[2] == 0.0) return;
+  if (side_i) {
+    cf.p = tag[i];
+    cf.o = tag[j];
+    out.push_back(cf);
+  }
+  if (side_j) {
+    cf.p = tag[j];
+    cf.o = tag[i];
+    for (int k = 0; k < 3; k++) cf.f[k] = -cf.f[k];
+    out.push_back(cf);
   }
 }
 

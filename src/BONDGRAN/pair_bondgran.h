@@ -82,7 +82,7 @@ class PairBondgran : public Pair {
   // the contacts (intact bonds, touching pairs) of the atoms i with flag[i] != 0
   // (local and ghost indices) with their forces of the last force evaluation,
   // appended to out: over all ranks each contact side once
-  void contact_forces(const char *flag, std::vector<ContactForce> &out) const;
+  void contact_forces(const char *flag, std::vector<ContactForce> &out);
   // sum over this rank's intact bonds between atoms of groupbit (each once over
   // all ranks) of (2 kn + 3 ks) D0^2 (bondgran_ae.h, shear_wave_speed())
   double bond_shear_stiffness_local(int groupbit) const;
@@ -120,6 +120,13 @@ class PairBondgran : public Pair {
   bigint nbreak_local;    // ruptures on this rank since the last check
   double *nbond_atom;     // per-atom scratch for count_bonds_per_atom
   int nmax_atom;
+
+  // acoustic emission: where each atom (local or ghost) is the neighbour j of a
+  // list entry (i, jj), for the list built at step ae_rev_build (CSR arrays)
+  std::vector<int> ae_rev_start, ae_rev_i, ae_rev_jj, ae_rev_fill;
+  bigint ae_rev_build = -1;
+  bool ae_build_reverse_index();
+  void ae_contact(int i, int jj, bool side_i, bool side_j, std::vector<ContactForce> &out) const;
 
   void allocate();
   const BondGran::PairConstants &type_pair(int itype, int jtype) const

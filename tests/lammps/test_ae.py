@@ -232,7 +232,8 @@ class DefaultWindowAndErrors(unittest.TestCase):
                  "radius": "keyword radius needs a value"}
         for kw, msg in cases.items():
             lines = deck(head_only=True)
-            lines[-2] = lines[-2] + " " + kw
+            k = [n for n, ln in enumerate(lines) if "bondgran/fracture" in ln][0]
+            lines[k] = lines[k] + " " + kw
             r = run_text("\n".join(lines) + "\nrun 1\n", name="ae-bad")
             try:
                 self.assertNotEqual(r.rc, 0, kw)
