@@ -1209,10 +1209,14 @@ void PairBondgran::contact_forces(const char *flag, std::vector<ContactForce> &o
     const size_t mark = out.size();
     for (int a = 0; a < nall && !stale; a++) {
       if (!flag[a]) continue;
-      // a as i: its own list (local atoms), side a
+      // a as i: its own list (local atoms), side a and, for a flagged
+      // neighbour j, side j where this rank takes it (each pair evaluated once)
       if (a < nlocal)
-        for (int jj = 0; jj < list->numneigh[a]; jj++) ae_contact(a, jj, true, false, out);
-      // a as j: side a where its rank takes it
+        for (int jj = 0; jj < list->numneigh[a]; jj++) {
+          const int j = list->firstneigh[a][jj] & NEIGHMASK;
+          ae_contact(a, jj, true, flag[j] && (newton_pair || j < nlocal), out);
+        }
+      // a as j of an unflagged i: side a where this rank takes it
       if (!(newton_pair || a < nlocal)) continue;
       for (int e = ae_rev_start[a]; e < ae_rev_start[a + 1]; e++) {
         const int i = ae_rev_i[(size_t) e], jj = ae_rev_jj[(size_t) e];
@@ -1220,7 +1224,7 @@ void PairBondgran::contact_forces(const char *flag, std::vector<ContactForce> &o
           stale = true;
           break;
         }
-        ae_contact(i, jj, false, true, out);
+        if (!flag[i]) ae_contact(i, jj, false, true, out);
       }
     }
     if (!stale) return;
