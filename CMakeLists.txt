@@ -75,6 +75,12 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES)
   if(BONDGRAN_NATIVE)
     target_compile_options(bondgran_styles PRIVATE -march=native)
   endif()
+  # the pair loop's square root needs no errno (its argument is never negative:
+  # without the flag every sqrt carries a test and a call to the library's), and
+  # the library's own inline functions cannot be interposed (bench/pair/README.md)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(bondgran_styles PRIVATE -fno-math-errno -fno-semantic-interposition)
+  endif()
 
   if(BONDGRAN_PLUGIN)
     add_library(bondgranplugin MODULE src/plugin/bondgranplugin.cpp)

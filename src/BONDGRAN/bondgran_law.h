@@ -228,7 +228,7 @@ struct Result {
   double d0_pre = 0.0;             // reference distance of the bond
 };
 
-inline double dot3(const double *a, const double *b)
+BONDGRAN_INLINE double dot3(const double *a, const double *b)
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -247,7 +247,7 @@ inline double elastic_energy(const PairParams &p, double fn, const double *fs)
 }
 
 // Rotate the stored shear force onto the plane normal to n, keeping its magnitude.
-inline void rotate_shear(double *fs, const double *n)
+BONDGRAN_INLINE void rotate_shear(double *fs, const double *n)
 {
   const double mag2 = dot3(fs, fs);
   if (mag2 == 0.0) return;
@@ -286,7 +286,7 @@ inline void rotate_shear(double *fs, const double *n)
 // particles about the normal, twist = dt (wa + wb).n / 2 (a first-order rotation
 // rescaled to the old magnitude; the rescale factor 1/sqrt(1 + twist^2) by its
 // series below twist^2 = 1e-4, where the series' error is below 1e-17)
-inline void twist_shear(double *fs, const double *n, double twist)
+BONDGRAN_INLINE void twist_shear(double *fs, const double *n, double twist)
 {
   if (twist == 0.0) return;
   const double cx = n[1] * fs[2] - n[2] * fs[1];
@@ -300,7 +300,7 @@ inline void twist_shear(double *fs, const double *n, double twist)
 }
 
 // Incremental shear: stored force carried to the contact plane and twisted, minus ks dUs.
-inline void shear_increment(double *fs, const double *n, double ks, const double *dus, double twist)
+BONDGRAN_INLINE void shear_increment(double *fs, const double *n, double ks, const double *dus, double twist)
 {
   rotate_shear(fs, n);
   twist_shear(fs, n, twist);
@@ -345,7 +345,7 @@ BONDGRAN_INLINE bool shear_kinematics(const double *d, const double *dprev, cons
 }
 
 // The branch vector of this evaluation, for the next step's increment.
-inline void store_branch(double *h, const double *d)
+BONDGRAN_INLINE void store_branch(double *h, const double *d)
 {
   h[H_DPREV] = d[0];
   h[H_DPREV + 1] = d[1];
@@ -355,7 +355,7 @@ inline void store_branch(double *h, const double *d)
 // A pair that has separated beyond its reference: no force, the shear force and
 // the branch vector cleared (its next contact starts anew); a broken bond takes
 // the distance reached, at most Ra + Rb, as its reference.
-inline void separate(double *h, double dist, double radsum)
+BONDGRAN_INLINE void separate(double *h, double dist, double radsum)
 {
   h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
   h[H_DPREV] = h[H_DPREV + 1] = h[H_DPREV + 2] = 0.0;
@@ -367,19 +367,19 @@ inline void separate(double *h, double dist, double radsum)
 
 // Reference distance of an unbonded pair's normal force: that of the broken
 // bond, Ra + Rb for a pair never bonded.
-inline double unbonded_reference(const double *h, double radsum)
+BONDGRAN_INLINE double unbonded_reference(const double *h, double radsum)
 {
   return (h[H_FLAG] == FLAG_BROKEN) ? h[H_D0] : radsum;
 }
 
-inline void store_shear(double *h, const double *fs)
+BONDGRAN_INLINE void store_shear(double *h, const double *fs)
 {
   h[H_FS] = fs[0];
   h[H_FS + 1] = fs[1];
   h[H_FS + 2] = fs[2];
 }
 
-inline void set_result_shear(Result &r, const double *fs)
+BONDGRAN_INLINE void set_result_shear(Result &r, const double *fs)
 {
   r.fs[0] = fs[0];
   r.fs[1] = fs[1];
@@ -387,7 +387,7 @@ inline void set_result_shear(Result &r, const double *fs)
 }
 
 // Cap the shear force at magnitude fmax (fmax <= 0 clears it).
-inline void cap_shear(double *fs, double fmax)
+BONDGRAN_INLINE void cap_shear(double *fs, double fmax)
 {
   if (fmax <= 0.0) {
     fs[0] = fs[1] = fs[2] = 0.0;
