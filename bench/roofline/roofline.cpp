@@ -6,6 +6,7 @@
 //   flops     independent multiply-add chains in registers: scalar SSE2 (what
 //             the default build of the styles uses), and 256-bit FMA (AVX2) and
 //             512-bit FMA (AVX-512) where the CPU has them, in GFLOP/s
+//   clock     cycles per second (a chain of dependent integer additions)
 //   sqrt/div  throughput of independent scalar square roots and divisions (the
 //             bond loop has one of each per bond), in ns per operation
 // One thread, timed by its CPU time (CLOCK_THREAD_CPUTIME_ID). Output: CSV lines "metric,value,unit" on stdout.
@@ -60,102 +61,103 @@ double triad_gbs(std::size_t n, int repeats)
   return best;
 }
 
-// 16 independent chains x = x * m + c (a multiply and an add: 2 flops each)
-// in scalar double precision
+// Independent multiply-add chains in registers, written in assembly so that
+// the compiler neither vectorises nor spills them: 12 chains of x = x * m + c,
+// scalar SSE2 (mulsd + addsd: 2 flops), 256-bit FMA (vfmadd: 8 flops) and
+// 512-bit FMA (16 flops) per chain and step. 12 chains cover the latency of
+// the pipes (4 cycles and 2 pipes need at least 8 in flight).
+#define CHAINS12(OP)                                                                               \
+  __asm__ volatile(OP("0") OP("1") OP("2") OP("3") OP("4") OP("5") OP("6") OP("7") OP("8") OP("9")  \
+                       OP("10") OP("11")                                                           \
+                   : "+x"(x0), "+x"(x1), "+x"(x2), "+x"(x3), "+x"(x4), "+x"(x5), "+x"(x6),       \
+                     "+x"(x7), "+x"(x8), "+x"(x9), "+x"(x10), "+x"(x11)                          \
+                   : "x"(m), "x"(c))
+
+#define SCALAR_OP(k) "mulsd %12, %" k "\n\taddsd %13, %" k "\n\t"
 double scalar_gflops(int repeats)
 {
-  const long iters = 20000000;
+  const long iters = 50000000;
   double best = 0.0;
   for (int r = 0; r < repeats; r++) {
-    double x[16];
-    for (int k = 0; k < 16; k++) x[k] = 1.0 + 1e-3 * k;
+    double x0 = 1.0, x1 = 1.1, x2 = 1.2, x3 = 1.3, x4 = 1.4, x5 = 1.5, x6 = 1.6, x7 = 1.7,
+           x8 = 1.8, x9 = 1.9, x10 = 2.0, x11 = 2.1;
     const double m = 0.999999, c = 1e-7;
     const double t0 = now();
-    for (long i = 0; i < iters; i++) {
-#pragma GCC unroll 16
-      for (int k = 0; k < 16; k++) x[k] = x[k] * m + c;
-      // keep the chains in registers and the loop from being vectorised
-      __asm__ volatile("" : "+x"(x[0]), "+x"(x[1]), "+x"(x[2]), "+x"(x[3]), "+x"(x[4]),
-                       "+x"(x[5]), "+x"(x[6]), "+x"(x[7]));
-      __asm__ volatile("" : "+x"(x[8]), "+x"(x[9]), "+x"(x[10]), "+x"(x[11]), "+x"(x[12]),
-                       "+x"(x[13]), "+x"(x[14]), "+x"(x[15]));
-    }
+    for (long i = 0; i < iters; i++) CHAINS12(SCALAR_OP);
     const double t = now() - t0;
-    double s = 0.0;
-    for (int k = 0; k < 16; k++) s += x[k];
-    sink = s;
-    const double g = 2.0 * 16 * iters / t * 1e-9;
+    sink = x0 + x1 + x2 + x3 + x4 + x5 + x6 + x7 + x8 + x9 + x10 + x11;
+    const double g = 2.0 * 12 * iters / t * 1e-9;
     if (g > best) best = g;
   }
   return best;
 }
 
 #if defined(__GNUC__) && defined(__x86_64__)
-// the same with fused multiply-adds on vectors of W doubles (target attributes:
-// the probe itself is built for generic x86-64)
-
 typedef double v4d __attribute__((vector_size(32)));
 typedef double v8d __attribute__((vector_size(64)));
 
+#define FMA256_OP(k) "vfmadd132pd %12, %13, %" k "\n\t"
 __attribute__((target("avx2,fma"))) double fma256_gflops(int repeats)
 {
-  const long iters = 20000000;
+  const long iters = 50000000;
   double best = 0.0;
   for (int r = 0; r < repeats; r++) {
-    v4d x[12];
-    for (int k = 0; k < 12; k++) x[k] = (v4d){1.0, 1.1, 1.2, 1.3} + 1e-3 * k;
+    v4d x0 = {1.0, 1.1, 1.2, 1.3}, x1 = x0 + 0.01, x2 = x0 + 0.02, x3 = x0 + 0.03,
+        x4 = x0 + 0.04, x5 = x0 + 0.05, x6 = x0 + 0.06, x7 = x0 + 0.07, x8 = x0 + 0.08,
+        x9 = x0 + 0.09, x10 = x0 + 0.10, x11 = x0 + 0.11;
     const v4d m = {0.999999, 0.999999, 0.999999, 0.999999}, c = {1e-7, 1e-7, 1e-7, 1e-7};
     const double t0 = now();
-    for (long i = 0; i < iters; i++) {
-#pragma GCC unroll 12
-      for (int k = 0; k < 12; k++) x[k] = __builtin_ia32_vfmaddpd256(x[k], m, c);
-      __asm__ volatile("" : "+x"(x[0]), "+x"(x[1]), "+x"(x[2]), "+x"(x[3]), "+x"(x[4]),
-                       "+x"(x[5]));
-      __asm__ volatile("" : "+x"(x[6]), "+x"(x[7]), "+x"(x[8]), "+x"(x[9]), "+x"(x[10]),
-                       "+x"(x[11]));
-    }
+    for (long i = 0; i < iters; i++) CHAINS12(FMA256_OP);
     const double t = now() - t0;
-    double s = 0.0;
-    for (int k = 0; k < 12; k++) s += x[k][0] + x[k][3];
-    sink = s;
-    const double g = 2.0 * 4 * 12 * iters / t * 1e-9;
+    const v4d s = x0 + x1 + x2 + x3 + x4 + x5 + x6 + x7 + x8 + x9 + x10 + x11;
+    sink = s[0] + s[3];
+    const double g = 8.0 * 12 * iters / t * 1e-9;
     if (g > best) best = g;
   }
   return best;
 }
 
+#define FMA512_OP(k) "vfmadd132pd %12, %13, %" k "\n\t"
 __attribute__((target("avx512f"))) double fma512_gflops(int repeats)
 {
-  const long iters = 20000000;
+  const long iters = 50000000;
   double best = 0.0;
   for (int r = 0; r < repeats; r++) {
-    v8d x[12];
-    for (int k = 0; k < 12; k++) x[k] = (v8d){1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7} + 1e-3 * k;
-    v8d m, c;
-    for (int l = 0; l < 8; l++) {
-      m[l] = 0.999999;
-      c[l] = 1e-7;
-    }
+    v8d x0 = {1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7}, x1 = x0 + 0.01, x2 = x0 + 0.02,
+        x3 = x0 + 0.03, x4 = x0 + 0.04, x5 = x0 + 0.05, x6 = x0 + 0.06, x7 = x0 + 0.07,
+        x8 = x0 + 0.08, x9 = x0 + 0.09, x10 = x0 + 0.10, x11 = x0 + 0.11;
+    v8d m = x0 * 0.0 + 0.999999, c = x0 * 0.0 + 1e-7;
     const double t0 = now();
-    for (long i = 0; i < iters; i++) {
-#pragma GCC unroll 12
-      for (int k = 0; k < 12; k++)
-        x[k] = __builtin_ia32_vfmaddpd512_mask(x[k], m, c, (unsigned char) 0xff, 4);
-      __asm__ volatile("" : "+v"(x[0]), "+v"(x[1]), "+v"(x[2]), "+v"(x[3]), "+v"(x[4]),
-                       "+v"(x[5]));
-      __asm__ volatile("" : "+v"(x[6]), "+v"(x[7]), "+v"(x[8]), "+v"(x[9]), "+v"(x[10]),
-                       "+v"(x[11]));
-    }
+    for (long i = 0; i < iters; i++) CHAINS12(FMA512_OP);
     const double t = now() - t0;
-    double s = 0.0;
-    for (int k = 0; k < 12; k++) s += x[k][0] + x[k][7];
-    sink = s;
-    const double g = 2.0 * 8 * 12 * iters / t * 1e-9;
+    const v8d s = x0 + x1 + x2 + x3 + x4 + x5 + x6 + x7 + x8 + x9 + x10 + x11;
+    sink = s[0] + s[7];
+    const double g = 16.0 * 12 * iters / t * 1e-9;
     if (g > best) best = g;
   }
   return best;
 }
 #endif
+
+// clock rate: a chain of dependent integer additions retires one per cycle
+double clock_ghz(int repeats)
+{
+  const long iters = 200000000;
+  double best = 0.0;
+  for (int r = 0; r < repeats; r++) {
+    unsigned long x = 1;
+    const double t0 = now();
+    for (long i = 0; i < iters; i++) {
+      // 4 dependent adds per iteration (the loop's own counter runs beside them)
+      __asm__ volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0" : "+r"(x));
+    }
+    const double t = now() - t0;
+    sink = (double) x;
+    const double g = 4.0 * iters / t * 1e-9;
+    if (g > best) best = g;
+  }
+  return best;
+}
 
 // throughput of independent scalar square roots (div = false) or divisions:
 // 8 independent chains, ns per operation
@@ -210,6 +212,7 @@ int main(int argc, char **argv)
   if (__builtin_cpu_supports("avx512f"))
     std::printf("peak_fma512,%.2f,GFLOP/s\n", fma512_gflops(repeats));
 #endif
+  std::printf("clock,%.2f,GHz\n", clock_ghz(repeats));
   std::printf("sqrt_throughput,%.3f,ns/op\n", sqrt_div_ns(false, repeats));
   std::printf("div_throughput,%.3f,ns/op\n", sqrt_div_ns(true, repeats));
   return 0;

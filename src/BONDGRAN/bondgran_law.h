@@ -43,9 +43,10 @@
 //                PairParams (one pair of particles, make_params() [entry])
 //   pieces       envelope, shear rotation, kinematics, contact(), bond_law() and its
 //                fast path bond_elastic()
-//   one pair     contact_geometry() [entry]: where the pair is and how it moved in
-//                this step; evaluate_pair() [entry]: its forces and history,
-//                choosing its own fast path
+//   one pair     contact_geometry() [entry] = pair_geometry() [entry], where the
+//                pair is, + pair_kinematics() [entry], how it moved in this step;
+//                evaluate_pair() [entry]: its forces and history, choosing its own
+//                fast path
 //   bonds        create_bond(), lose_bond(), bond_reach() [entries]
 //   time step    the critical-step estimates of a pair [entries]
 // The law without its fast paths, and the Material-based parameters it is checked
@@ -300,7 +301,8 @@ BONDGRAN_INLINE void twist_shear(double *fs, const double *n, double twist)
 }
 
 // Incremental shear: stored force carried to the contact plane and twisted, minus ks dUs.
-BONDGRAN_INLINE void shear_increment(double *fs, const double *n, double ks, const double *dus, double twist)
+BONDGRAN_INLINE void shear_increment(double *fs, const double *n, double ks, const double *dus,
+                                     double twist)
 {
   rotate_shear(fs, n);
   twist_shear(fs, n, twist);
@@ -560,15 +562,12 @@ struct PairInput {
   const double *wa = nullptr, *wb = nullptr;    // spins (the integrator's mid-step values)
 };
 
-// Geometry and kinematics of a pair in one step (dt) with history h. With
-// update, the tangential increment since the pair's last evaluation and the
-// branch vector for the next; without (LAMMPS' setup passes re-evaluate without
-// advancing the history), a zero increment, and a pair seen for the first time
-// gets its branch vector (a zero first increment, as in a run).
-BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt, double *h,
-                                                 bool update)
+// Geometry of a pair: distance, normal, lever arms (everything of
+// ContactGeometry but the increment and the twist). Pure: no history, so the
+// caller may compute it for several pairs before their laws (their divisions
+// and square roots then overlap).
+BONDGRAN_INLINE void pair_geometry(const PairInput &in, ContactGeometry &g)
 {
-  ContactGeometry g;
   g.Ra = in.Ra;
   g.Rb = in.Rb;
   g.radsum = in.Ra + in.Rb;
@@ -584,6 +583,17 @@ BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt,
   // the contact point splits the centre line in the ratio of the radii
   g.ra = g.dist * in.Ra * g.inv_radsum;
   g.rb = g.dist * in.Rb * g.inv_radsum;
+}
+
+// Kinematics of a pair in one step (dt) with history h, given its geometry g
+// (pair_geometry()): the increment and twist of g. With update, the tangential
+// increment since the pair's last evaluation and the branch vector for the
+// next; without (LAMMPS' setup passes re-evaluate without advancing the
+// history), a zero increment, and a pair seen for the first time gets its
+// branch vector (a zero first increment, as in a run).
+BONDGRAN_INLINE void pair_kinematics(const PairInput &in, double dt, double *h, bool update,
+                                     ContactGeometry &g)
+{
   if (update) {
     shear_kinematics(in.d, &h[H_DPREV], g.n, g.ra, in.wa, g.rb, in.wb, dt, g.dus, g.twist);
     store_branch(h, in.d);
@@ -592,6 +602,16 @@ BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt,
     g.twist = 0.0;
     if (h[H_DPREV] == 0.0 && h[H_DPREV + 1] == 0.0 && h[H_DPREV + 2] == 0.0) store_branch(h, in.d);
   }
+}
+
+// Geometry and kinematics of a pair in one step (pair_geometry(), then
+// pair_kinematics()).
+BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt, double *h,
+                                                 bool update)
+{
+  ContactGeometry g;
+  pair_geometry(in, g);
+  pair_kinematics(in, dt, h, update, g);
   return g;
 }
 

@@ -533,15 +533,15 @@ template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int e
     // (every entry is handled correctly in either section: the section only
     // lets intact bonds skip the distance test, so a stale count is harmless)
     const int nbond_first = bond_section_ok ? MIN(bond_section[i], jnum) : 0;
-    auto one_pair = [&](const int jj, auto section) BONDGRAN_LAMBDA_INLINE {
+
+    // gather: the pair's branch vector, radii and spins
+    auto gather = [&](const int jj, PairInput &in) BONDGRAN_LAMBDA_INLINE {
       const int j = jlist[jj] & NEIGHMASK;
 #if defined(__GNUC__)
       // the positions of a later neighbour, whose load otherwise stalls the loop
       if (jj + PREFETCH_AHEAD < jnum)
         __builtin_prefetch(xx + 3 * (jlist[jj + PREFETCH_AHEAD] & NEIGHMASK));
 #endif
-      // gather
-      PairInput in;
       in.d[0] = xi - xx[3 * j + 0];
       in.d[1] = yi - xx[3 * j + 1];
       in.d[2] = zi - xx[3 * j + 2];
@@ -550,20 +550,14 @@ template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int e
       in.Rb = radius[j];
       in.wa = wi;
       in.wb = ww + 3 * j;
-      const double radsum = in.Ra + in.Rb;
-      double *h = &allhist[H_SIZE * jj];
+      return j;
+    };
 
-      // in the bond section an intact bond is evaluated whatever its distance:
-      // no distance branch (which is unpredictable for bonds near contact)
-      const bool intact_bond = decltype(section)::value && h[H_FLAG] == FLAG_BONDED;
-      if (!intact_bond && in.rsq >= radsum * radsum &&
-          nothing_to_evaluate<UPDATE>(touch[jj], h, in.rsq, radsum))
-        return;
-      // NaN positions (every comparison false) and coincident atoms (r = 0) come
-      // here too; they give a non-finite force, caught after the loop
-
-      // the law: where the pair is and how it moved, then its forces
-      const ContactGeometry g = contact_geometry(in, dt, h, UPDATE);
+    // the law (kinematics, then forces and history) of a pair to evaluate,
+    // whose geometry g is known, and the tally of its forces
+    auto law_and_tally = [&](const int jj, const int j, const PairInput &in, ContactGeometry &g,
+                             double *h) BONDGRAN_LAMBDA_INLINE {
+      pair_kinematics(in, dt, h, UPDATE, g);
       const PairResult res = evaluate_pair(constants_i[type[j]], g, h, UPDATE);
       if (UPDATE && res.broke != Break::NONE) record_rupture(i, j, g, res, NEWTON_PAIR);
       // intact bonds and contacts carry a history worth keeping
@@ -600,6 +594,25 @@ template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int e
         const double evdwl = eflag ? elastic_energy(res.kn, res.ks, fn, fs) : 0.0;
         ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, in.d[0], in.d[1], in.d[2]);
       }
+    };
+
+    // one pair: gather, the distance test, geometry, law and tally. In the
+    // bond section an intact bond is evaluated whatever its distance: no
+    // distance branch (which is unpredictable for bonds near contact)
+    auto one_pair = [&](const int jj, auto section) BONDGRAN_LAMBDA_INLINE {
+      PairInput in;
+      const int j = gather(jj, in);
+      const double radsum = in.Ra + in.Rb;
+      double *h = &allhist[H_SIZE * jj];
+      const bool intact_bond = decltype(section)::value && h[H_FLAG] == FLAG_BONDED;
+      if (!intact_bond && in.rsq >= radsum * radsum &&
+          nothing_to_evaluate<UPDATE>(touch[jj], h, in.rsq, radsum))
+        return;
+      // NaN positions (every comparison false) and coincident atoms (r = 0) come
+      // here too; they give a non-finite force, caught after the loop
+      ContactGeometry g;
+      pair_geometry(in, g);
+      law_and_tally(jj, j, in, g, h);
     };
     int jj = 0;
     for (; jj < nbond_first; jj++) one_pair(jj, std::true_type());
