@@ -74,6 +74,11 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES)
   option(BONDGRAN_NATIVE "Compile the styles for this machine's CPU (-march=native)" OFF)
   if(BONDGRAN_NATIVE)
     target_compile_options(bondgran_styles PRIVATE -march=native)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # no fused multiply-adds: the pair loop's x86-64-v3 version (chosen at run
+    # time on CPUs with AVX2, pair_bondgran.cpp) gives the generic one's bits
+    target_compile_options(bondgran_styles PRIVATE -ffp-contract=off)
+    target_compile_definitions(bondgran_styles PRIVATE BONDGRAN_NO_FP_CONTRACT)
   endif()
   # the pair loop's square root needs no errno (its argument is never negative:
   # without the flag every sqrt carries a test and a call to the library's), and

@@ -20,6 +20,21 @@ PairStyle(bondgran,PairBondgran);
 #include <string>
 #include <vector>
 
+// The pair loop compiled twice, for generic x86-64 (SSE2) and for x86-64-v3
+// (AVX2: three-operand instructions, no register copies; most of the loop's
+// instructions are scalar floating-point arithmetic and its moves), the
+// version chosen when the library is loaded, from the CPU it runs on. Both
+// compute the same operations in the same order: the build has no
+// floating-point contraction (CMakeLists.txt: -ffp-contract=off unless
+// BONDGRAN_NATIVE), so no fused multiply-add and the same bits on every CPU.
+// A build for one CPU (BONDGRAN_NATIVE, -march=native) has one version.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__) && \
+    defined(BONDGRAN_NO_FP_CONTRACT)
+#define BONDGRAN_ISA_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define BONDGRAN_ISA_CLONES
+#endif
+
 namespace LAMMPS_NS {
 
 class PairBondgran : public Pair {
@@ -111,7 +126,7 @@ class PairBondgran : public Pair {
   {
     return constants[(size_t) itype * (allocated_types + 1) + jtype];
   }
-  template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void eval(int eflag);
+  template <int UPDATE, int EVFLAG, int NEWTON_PAIR> BONDGRAN_ISA_CLONES void eval(int eflag);
   void record_rupture(int i, int j, const BondGran::ContactGeometry &g, const BondGran::Result &res,
                       bool newton_pair);
   double min_dt2_evaluated_pairs() const;
