@@ -86,6 +86,10 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(bondgran_styles PRIVATE -fno-math-errno -fno-semantic-interposition)
   endif()
+  # the pair loop at -O3 whatever the build type (the same results: no
+  # reassociation; fewer instructions, bench/results/pair_issue20.md)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/BONDGRAN/pair_bondgran.cpp PROPERTIES
+    COMPILE_OPTIONS "-O3")
 
   if(BONDGRAN_PLUGIN)
     add_library(bondgranplugin MODULE src/plugin/bondgranplugin.cpp)
