@@ -20,17 +20,19 @@ PairStyle(bondgran,PairBondgran);
 #include <string>
 #include <vector>
 
-// The pair loop compiled twice, for generic x86-64 (SSE2) and for x86-64-v3
-// (AVX2: three-operand instructions, no register copies; most of the loop's
-// instructions are scalar floating-point arithmetic and its moves), the
-// version chosen when the library is loaded, from the CPU it runs on. Both
-// compute the same operations in the same order: the build has no
-// floating-point contraction (CMakeLists.txt: -ffp-contract=off unless
-// BONDGRAN_NATIVE), so no fused multiply-add and the same bits on every CPU.
+// The pair loop compiled three times, for generic x86-64 (SSE2), x86-64-v3
+// (AVX2: three-operand instructions, fewer register copies; most of the loop's
+// instructions are scalar floating-point arithmetic and its moves) and
+// x86-64-v4 (AVX-512: 32 registers, fewer spills); the version is chosen when
+// the library is loaded, from the CPU it runs on. All compute the same
+// operations in the same order: the build has no floating-point contraction
+// (CMakeLists.txt: -ffp-contract=off unless BONDGRAN_NATIVE), so no fused
+// multiply-add and the same bits on every CPU (bench/results/pair_issue20.md).
 // A build for one CPU (BONDGRAN_NATIVE, -march=native) has one version.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__) && \
     defined(BONDGRAN_NO_FP_CONTRACT)
-#define BONDGRAN_ISA_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define BONDGRAN_ISA_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define BONDGRAN_ISA_CLONES
 #endif
