@@ -75,8 +75,9 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES)
   if(BONDGRAN_NATIVE)
     target_compile_options(bondgran_styles PRIVATE -march=native)
   elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    # no fused multiply-adds: the pair loop's x86-64-v3 version (chosen at run
-    # time on CPUs with AVX2, pair_bondgran.cpp) gives the generic one's bits
+    # no fused multiply-adds: the pair loop's x86-64-v3 and -v4 versions (chosen
+    # at load time on CPUs with AVX2 or AVX-512, pair_bondgran.h) give the
+    # generic one's bits
     target_compile_options(bondgran_styles PRIVATE -ffp-contract=off)
     target_compile_definitions(bondgran_styles PRIVATE BONDGRAN_NO_FP_CONTRACT)
   endif()

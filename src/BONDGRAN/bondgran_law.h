@@ -563,9 +563,8 @@ struct PairInput {
 };
 
 // Geometry of a pair: distance, normal, lever arms (everything of
-// ContactGeometry but the increment and the twist). Pure: no history, so the
-// caller may compute it for several pairs before their laws (their divisions
-// and square roots then overlap).
+// ContactGeometry but the increment and the twist). Pure: it reads and writes
+// no history.
 BONDGRAN_INLINE void pair_geometry(const PairInput &in, ContactGeometry &g)
 {
   g.Ra = in.Ra;

@@ -488,7 +488,7 @@ BONDGRAN_INLINE void PairBondgran::record_rupture(int i, int j, const ContactGeo
                                 g.ra, g.n, res));
 }
 
-// (the pair loop: two versions, see BONDGRAN_ISA_CLONES in pair_bondgran.h)
+// (the pair loop: three versions, see BONDGRAN_ISA_CLONES in pair_bondgran.h)
 template <int UPDATE, int EVFLAG, int NEWTON_PAIR> void PairBondgran::eval(int eflag)
 {
   double **x = atom->x;
