@@ -4,6 +4,7 @@
 # compares every output file byte for byte (the log files only in their thermo
 # and result lines: timings differ).
 #   bench/pair/identical.sh BUILD_A BUILD_B [WORKDIR]
+# IDENTICAL_NP=N runs both decks on N MPI ranks (default 1).
 # A build is a directory holding lmp_bondgran and its libbondgran.so (its
 # RUNPATH may point elsewhere: LD_LIBRARY_PATH selects the one next to it).
 # Exit status 0 when every file is identical. SPDX-License-Identifier: GPL-2.0-only
@@ -15,12 +16,17 @@ B="$(cd "$2" && pwd)"
 WORK="${3:-$ROOT/build/bench-pair/identical}"
 rm -rf "$WORK"
 mkdir -p "$WORK"
+NP="${IDENTICAL_NP:-1}"
+MPI=()
+if [ "$NP" != 1 ]; then
+  MPI=(mpirun -np "$NP" --oversubscribe --allow-run-as-root -x LD_LIBRARY_PATH -x OMP_NUM_THREADS=1)
+fi
 run() {    # run BUILD TAG
   local d="$WORK/$2"
   mkdir -p "$d/tri" "$d/sand"
-  (cd "$d/tri" && LD_LIBRARY_PATH="$1" nice -n 10 "$1/lmp_bondgran" -in "$ROOT/inputs/triaxial/in.triaxial" \
+  (cd "$d/tri" && LD_LIBRARY_PATH="$1" nice -n 10 "${MPI[@]}" "$1/lmp_bondgran" -in "$ROOT/inputs/triaxial/in.triaxial" \
     -var scale test -var pconf 5 -var out triax -echo none -screen none -log log.lammps)
-  (cd "$d/sand" && LD_LIBRARY_PATH="$1" nice -n 10 "$1/lmp_bondgran" -in "$ROOT/inputs/sandbox/in.sandbox" \
+  (cd "$d/sand" && LD_LIBRARY_PATH="$1" nice -n 10 "${MPI[@]}" "$1/lmp_bondgran" -in "$ROOT/inputs/sandbox/in.sandbox" \
     -var scale test -var out out -echo none -screen none -log log.lammps)
 }
 run "$A" a
