@@ -74,7 +74,23 @@ if(BONDGRAN_BUILD_LAMMPS_STYLES)
   option(BONDGRAN_NATIVE "Compile the styles for this machine's CPU (-march=native)" OFF)
   if(BONDGRAN_NATIVE)
     target_compile_options(bondgran_styles PRIVATE -march=native)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # no fused multiply-adds: the pair loop's x86-64-v3 and -v4 versions (chosen
+    # at load time on CPUs with AVX2 or AVX-512, pair_bondgran.h) give the
+    # generic one's bits
+    target_compile_options(bondgran_styles PRIVATE -ffp-contract=off)
+    target_compile_definitions(bondgran_styles PRIVATE BONDGRAN_NO_FP_CONTRACT)
   endif()
+  # the pair loop's square root needs no errno (its argument is never negative:
+  # without the flag every sqrt carries a test and a call to the library's), and
+  # the library's own inline functions cannot be interposed (bench/pair/README.md)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(bondgran_styles PRIVATE -fno-math-errno -fno-semantic-interposition)
+  endif()
+  # the pair loop at -O3 whatever the build type (the same results: no
+  # reassociation; fewer instructions, bench/results/pair_issue20.md)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/BONDGRAN/pair_bondgran.cpp PROPERTIES
+    COMPILE_OPTIONS "-O3")
 
   if(BONDGRAN_PLUGIN)
     add_library(bondgranplugin MODULE src/plugin/bondgranplugin.cpp)

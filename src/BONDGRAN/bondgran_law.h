@@ -43,9 +43,10 @@
 //                PairParams (one pair of particles, make_params() [entry])
 //   pieces       envelope, shear rotation, kinematics, contact(), bond_law() and its
 //                fast path bond_elastic()
-//   one pair     contact_geometry() [entry]: where the pair is and how it moved in
-//                this step; evaluate_pair() [entry]: its forces and history,
-//                choosing its own fast path
+//   one pair     contact_geometry() [entry] = pair_geometry() [entry], where the
+//                pair is, + pair_kinematics() [entry], how it moved in this step;
+//                evaluate_pair() [entry]: its forces and history, choosing its own
+//                fast path
 //   bonds        create_bond(), lose_bond(), bond_reach() [entries]
 //   time step    the critical-step estimates of a pair [entries]
 // The law without its fast paths, and the Material-based parameters it is checked
@@ -228,7 +229,7 @@ struct Result {
   double d0_pre = 0.0;             // reference distance of the bond
 };
 
-inline double dot3(const double *a, const double *b)
+BONDGRAN_INLINE double dot3(const double *a, const double *b)
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -247,7 +248,7 @@ inline double elastic_energy(const PairParams &p, double fn, const double *fs)
 }
 
 // Rotate the stored shear force onto the plane normal to n, keeping its magnitude.
-inline void rotate_shear(double *fs, const double *n)
+BONDGRAN_INLINE void rotate_shear(double *fs, const double *n)
 {
   const double mag2 = dot3(fs, fs);
   if (mag2 == 0.0) return;
@@ -286,7 +287,7 @@ inline void rotate_shear(double *fs, const double *n)
 // particles about the normal, twist = dt (wa + wb).n / 2 (a first-order rotation
 // rescaled to the old magnitude; the rescale factor 1/sqrt(1 + twist^2) by its
 // series below twist^2 = 1e-4, where the series' error is below 1e-17)
-inline void twist_shear(double *fs, const double *n, double twist)
+BONDGRAN_INLINE void twist_shear(double *fs, const double *n, double twist)
 {
   if (twist == 0.0) return;
   const double cx = n[1] * fs[2] - n[2] * fs[1];
@@ -300,7 +301,8 @@ inline void twist_shear(double *fs, const double *n, double twist)
 }
 
 // Incremental shear: stored force carried to the contact plane and twisted, minus ks dUs.
-inline void shear_increment(double *fs, const double *n, double ks, const double *dus, double twist)
+BONDGRAN_INLINE void shear_increment(double *fs, const double *n, double ks, const double *dus,
+                                     double twist)
 {
   rotate_shear(fs, n);
   twist_shear(fs, n, twist);
@@ -345,7 +347,7 @@ BONDGRAN_INLINE bool shear_kinematics(const double *d, const double *dprev, cons
 }
 
 // The branch vector of this evaluation, for the next step's increment.
-inline void store_branch(double *h, const double *d)
+BONDGRAN_INLINE void store_branch(double *h, const double *d)
 {
   h[H_DPREV] = d[0];
   h[H_DPREV + 1] = d[1];
@@ -355,7 +357,7 @@ inline void store_branch(double *h, const double *d)
 // A pair that has separated beyond its reference: no force, the shear force and
 // the branch vector cleared (its next contact starts anew); a broken bond takes
 // the distance reached, at most Ra + Rb, as its reference.
-inline void separate(double *h, double dist, double radsum)
+BONDGRAN_INLINE void separate(double *h, double dist, double radsum)
 {
   h[H_FS] = h[H_FS + 1] = h[H_FS + 2] = 0.0;
   h[H_DPREV] = h[H_DPREV + 1] = h[H_DPREV + 2] = 0.0;
@@ -367,19 +369,19 @@ inline void separate(double *h, double dist, double radsum)
 
 // Reference distance of an unbonded pair's normal force: that of the broken
 // bond, Ra + Rb for a pair never bonded.
-inline double unbonded_reference(const double *h, double radsum)
+BONDGRAN_INLINE double unbonded_reference(const double *h, double radsum)
 {
   return (h[H_FLAG] == FLAG_BROKEN) ? h[H_D0] : radsum;
 }
 
-inline void store_shear(double *h, const double *fs)
+BONDGRAN_INLINE void store_shear(double *h, const double *fs)
 {
   h[H_FS] = fs[0];
   h[H_FS + 1] = fs[1];
   h[H_FS + 2] = fs[2];
 }
 
-inline void set_result_shear(Result &r, const double *fs)
+BONDGRAN_INLINE void set_result_shear(Result &r, const double *fs)
 {
   r.fs[0] = fs[0];
   r.fs[1] = fs[1];
@@ -387,7 +389,7 @@ inline void set_result_shear(Result &r, const double *fs)
 }
 
 // Cap the shear force at magnitude fmax (fmax <= 0 clears it).
-inline void cap_shear(double *fs, double fmax)
+BONDGRAN_INLINE void cap_shear(double *fs, double fmax)
 {
   if (fmax <= 0.0) {
     fs[0] = fs[1] = fs[2] = 0.0;
@@ -560,15 +562,11 @@ struct PairInput {
   const double *wa = nullptr, *wb = nullptr;    // spins (the integrator's mid-step values)
 };
 
-// Geometry and kinematics of a pair in one step (dt) with history h. With
-// update, the tangential increment since the pair's last evaluation and the
-// branch vector for the next; without (LAMMPS' setup passes re-evaluate without
-// advancing the history), a zero increment, and a pair seen for the first time
-// gets its branch vector (a zero first increment, as in a run).
-BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt, double *h,
-                                                 bool update)
+// Geometry of a pair: distance, normal, lever arms (everything of
+// ContactGeometry but the increment and the twist). Pure: it reads and writes
+// no history.
+BONDGRAN_INLINE void pair_geometry(const PairInput &in, ContactGeometry &g)
 {
-  ContactGeometry g;
   g.Ra = in.Ra;
   g.Rb = in.Rb;
   g.radsum = in.Ra + in.Rb;
@@ -584,6 +582,17 @@ BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt,
   // the contact point splits the centre line in the ratio of the radii
   g.ra = g.dist * in.Ra * g.inv_radsum;
   g.rb = g.dist * in.Rb * g.inv_radsum;
+}
+
+// Kinematics of a pair in one step (dt) with history h, given its geometry g
+// (pair_geometry()): the increment and twist of g. With update, the tangential
+// increment since the pair's last evaluation and the branch vector for the
+// next; without (LAMMPS' setup passes re-evaluate without advancing the
+// history), a zero increment, and a pair seen for the first time gets its
+// branch vector (a zero first increment, as in a run).
+BONDGRAN_INLINE void pair_kinematics(const PairInput &in, double dt, double *h, bool update,
+                                     ContactGeometry &g)
+{
   if (update) {
     shear_kinematics(in.d, &h[H_DPREV], g.n, g.ra, in.wa, g.rb, in.wb, dt, g.dus, g.twist);
     store_branch(h, in.d);
@@ -592,6 +601,16 @@ BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt,
     g.twist = 0.0;
     if (h[H_DPREV] == 0.0 && h[H_DPREV + 1] == 0.0 && h[H_DPREV + 2] == 0.0) store_branch(h, in.d);
   }
+}
+
+// Geometry and kinematics of a pair in one step (pair_geometry(), then
+// pair_kinematics()).
+BONDGRAN_INLINE ContactGeometry contact_geometry(const PairInput &in, double dt, double *h,
+                                                 bool update)
+{
+  ContactGeometry g;
+  pair_geometry(in, g);
+  pair_kinematics(in, dt, h, update, g);
   return g;
 }
 
