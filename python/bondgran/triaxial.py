@@ -9,6 +9,7 @@ intact (stresses in MPa, compression positive; eps1 = shortening / initial heigh
 epsv = -(V - V0)/V0, dilation negative).
 
     meta, r = read_run("out/p15/triax.txt")   # r["eps1"], r["q"], ... (numpy arrays)
+                                              # (pconf 0: the unconfined test, UCS = peak q)
     E, n = young(r)                           # MPa (the modulus fit and its points)
     nu = poisson(r)                           # Poisson's ratio to half the peak
     k, qpk, epk = peak(r)
@@ -54,6 +55,9 @@ def read_run(path):
         raise ValueError(f"{path}: not a triax.txt file (header: {first.strip()})")
     meta.update(pconf=float(m.group(1)), scale=m.group(2), N=int(m.group(3)),
                 seed=int(m.group(4)), erate=float(m.group(5)))
+    # preparation pressure (records since the unconfined test; before: pconf)
+    mp = re.search(r"pprep (\S+) MPa", first)
+    meta["pprep"] = float(mp.group(1)) if mp else meta["pconf"]
     d = np.loadtxt(path, comments="#", ndmin=2)
     if len(d) < 10:
         raise ValueError(f"{path}: only {len(d)} rows, run incomplete?")
@@ -170,8 +174,10 @@ def summary(path, log=None):
     ipk = int(np.argmax(r["q"]))
     s3 = 0.5 * (r["sxx"] + r["syy"])
     E, nfit = young(r)
+    # relative to pconf; unconfined (pconf 0): to the preparation pressure
+    pref = meta["pconf"] if meta["pconf"] > 0 else meta["pprep"]
     err = np.maximum(np.abs(r["sxx"] - meta["pconf"]),
-                     np.abs(r["syy"] - meta["pconf"])) / meta["pconf"]
+                     np.abs(r["syy"] - meta["pconf"])) / pref
     # bonds per sphere at creation, from the run's log
     Z = float("nan")
     EV = float("nan")

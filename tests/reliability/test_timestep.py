@@ -102,7 +102,7 @@ class Estimate(unittest.TestCase):
             with open(paths.source(deck)) as f:
                 text = f.read()
             self.assertRegex(text, r"variable dtfrac\s+index %s\b" % frac)
-            self.assertRegex(text, r"variable ratio\s+equal 1.0/3.0")
+            self.assertRegex(text, r"variable ratio\s+(equal 1.0/3.0|index 0.333333333333333\b)")
             self.assertLess(frac * math.sqrt(3.5 / 3.0), SAFE)
 
 
