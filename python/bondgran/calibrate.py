@@ -44,6 +44,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -71,13 +72,14 @@ FIXED = ("resid", "gamma", "rho")
 STUDY_MICRO = {"Emod": 5.0e9, "ratio": 1.0 / 3.0, "tens": 4.5e6, "coh": 5.0e6, "fric": 18.0,
                "resid": 18.0, "gamma": 1.01, "rho": 4800.0}
 BOUNDS = {"Emod": (1.0e7, 1.0e13), "ratio": (0.02, 1.0), "tens": (1.0e3, 1.0e10),
-          "coh": (1.0e3, 1.0e10), "fric": (0.0, 60.0)}
+          "coh": (1.0e3, 1.0e10), "fric": (0.0, 60.0), "resid": (0.0, 60.0)}
 # default tolerances: relative for the log targets, absolute for the others
 TOLERANCE = {"E_GPa": 0.02, "nu": 0.03, "ucs_MPa": 0.03, "tensile_MPa": 0.03,
              "friction_deg": 0.5, "cohesion_MPa": 0.1}
 # the search's coordinates: a micro parameter, or strength (log of the factor on
 # both t and c), ct (log of the factor on c/t)
-FREE_NAMES = ("Emod", "ratio", "tens", "coh", "strength", "ct", "fric")
+FREE_NAMES = ("Emod", "ratio", "tens", "coh", "strength", "ct", "fric", "resid")
+ANGLES = ("fric", "resid")
 MICRO_UNITS = {"Emod": "Pa", "ratio": "", "tens": "Pa", "coh": "Pa", "fric": "deg",
                "resid": "deg", "gamma": "", "rho": "kg/m3"}
 MICRO_LABEL = {"Emod": "Eeq", "ratio": "ks/kn", "tens": "t", "coh": "c", "fric": "phi_b",
@@ -115,7 +117,7 @@ class Config:
                  backend="python", max_evals=12, tolerance=None, erate=0.02,
                  brazilian_erate=0.01, postpk=0.9, nice=10, out="calibration", cache=None,
                  envelope_with_ucs=False, quiet=False, title=None, eprep=None,
-                 ratio_prep=None):
+                 ratio_prep=None, scales=None):
         self.targets = {}
         for k, v in targets.items():
             if k not in TARGETS:
@@ -180,6 +182,8 @@ class Config:
         self.max_evals = int(max_evals)
         self.tolerance = dict(TOLERANCE)
         self.tolerance.update(tolerance or {})
+        self.scales = {"cohesion_MPa": 1.0, "friction_deg": 0.0}
+        self.scales.update(scales or {})
         self.erate, self.brazilian_erate, self.postpk = float(erate), float(brazilian_erate), \
             float(postpk)
         self.nice = nice
@@ -490,8 +494,19 @@ class Evaluation:
                     sd=self.sd)
 
 
+def residual_scale(cfg, k):
+    """The stress or angle a linear residual is divided by: the target, but at
+    least cfg.scales[k] (cohesion: 1 MPa by default, so that a target near zero
+    does not outweigh the others; the intercept of a straight envelope moves by
+    about that much when one peak moves by 1 MPa)."""
+    t = cfg.targets[k][0]
+    return max(abs(t), cfg.scales.get(k, 0.0))
+
+
 def residuals(cfg, mean):
-    """Weighted residual vector over the targets (None where a value is missing)."""
+    """Weighted residual vector over the targets (None where a value is missing):
+    log(value/target) for the positive ones, (value - target)/residual_scale
+    for friction and cohesion."""
     r = []
     for k, (t, w) in cfg.targets.items():
         v = mean.get(k)
@@ -502,7 +517,7 @@ def residuals(cfg, mean):
                 return None
             r.append(math.sqrt(w) * math.log(v / t))
         else:
-            r.append(math.sqrt(w) * (v - t) / abs(t))
+            r.append(math.sqrt(w) * (v - t) / residual_scale(cfg, k))
     return np.array(r)
 
 
@@ -549,7 +564,7 @@ class Space:
         x = []
         for n in self.names:
             x.append({"strength": ls, "ct": lct}.get(n) if n in ("strength", "ct")
-                     else micro["fric"] / 10.0 if n == "fric" else math.log(micro[n]))
+                     else micro[n] / 10.0 if n in ANGLES else math.log(micro[n]))
         return np.array(x)
 
     def to_micro(self, x):
@@ -560,8 +575,8 @@ class Space:
             m["tens"] = self.base["tens"] * math.exp(ls - 0.5 * lct)
             m["coh"] = self.base["coh"] * math.exp(ls + 0.5 * lct)
         for n, val in v.items():
-            if n == "fric":
-                m["fric"] = 10.0 * val
+            if n in ANGLES:
+                m[n] = 10.0 * val
             elif n in ("Emod", "ratio", "tens", "coh"):
                 m[n] = math.exp(val)
         return m
@@ -578,21 +593,22 @@ class Space:
             elif n == "ct":
                 lo.append(-math.log(1e3))
                 hi.append(math.log(1e3))
-            elif n == "fric":
-                lo.append(BOUNDS["fric"][0] / 10.0)
-                hi.append(BOUNDS["fric"][1] / 10.0)
+            elif n in ANGLES:
+                lo.append(BOUNDS[n][0] / 10.0)
+                hi.append(BOUNDS[n][1] / 10.0)
             else:
                 lo.append(math.log(BOUNDS[n][0]))
                 hi.append(math.log(BOUNDS[n][1]))
         return np.array(lo), np.array(hi)
 
     def max_step(self):
-        """Trust region per coordinate: a factor 10 for the scaled ones (the
-        scalings are trusted far), the probe's size for the probed ones (their
-        response is curved: the UCS follows the weaker of t and c)."""
+        """Trust region per coordinate: a factor 10 for the scaled coordinates (the
+        scalings are trusted far), twice the probe for the probed ones (their
+        response is measured, not known: curved), the probe's size for c/t (the
+        UCS follows the weaker of t and c)."""
         pr = self.probed()
-        return np.array([self.probe_step(j) if j in pr else math.log(10.0)
-                         for j in range(len(self.names))])
+        return np.array([self.probe_step(j) if n == "ct" else 2.0 * self.probe_step(j)
+                         if j in pr else math.log(10.0) for j, n in enumerate(self.names)])
 
     def probed(self):
         """Coordinates whose Jacobian column is measured (a finite difference at the
@@ -601,10 +617,40 @@ class Space:
         part of a triaxial peak does not scale with the bonds)."""
         env = any(k in self.cfg.targets for k in ("friction_deg", "cohesion_MPa"))
         return [j for j, n in enumerate(self.names)
-                if n in ("ct", "fric", "tens", "coh") or (n == "strength" and env)]
+                if n in ("ct", "tens", "coh") + ANGLES or (n in ("strength", "Emod") and env)]
 
     def probe_step(self, j):
-        return 0.5 if self.names[j] == "fric" else math.log(1.5)
+        return 0.5 if self.names[j] in ANGLES else math.log(1.5)
+
+    def scaling_step(self, x, mean):
+        """The step the model's scalings give from x with macro values `mean`:
+        log Eeq by log(E_target/E); ks/kn so that the uniform-strain nu changes by
+        nu_target/nu; the common strength factor by the mean log ratio of the
+        strength targets (UCS, tensile; the cohesion alone when it is the only
+        one and positive). Others unchanged (they are probed)."""
+        t = self.cfg.targets
+        dx = np.zeros(len(x))
+        for j, n in enumerate(self.names):
+            if n == "Emod" and "E_GPa" in t and mean.get("E_GPa", 0) > 0:
+                dx[j] = math.log(t["E_GPa"][0] / mean["E_GPa"])
+            elif n == "ratio" and "nu" in t and mean.get("nu", 0) > 0:
+                a0 = math.exp(x[j])
+                want = _affine_nu(min(a0, 0.95)) * t["nu"][0] / mean["nu"]
+                # invert (1 - a)/(4 + a) = want: a = (1 - 4 want)/(1 + want)
+                a1 = (1.0 - 4.0 * want) / (1.0 + want)
+                a1 = min(max(a1, BOUNDS["ratio"][0]), BOUNDS["ratio"][1])
+                dx[j] = math.log(a1 / a0)
+            elif n in ("strength", "tens", "coh"):
+                logs = [math.log(t[k][0] / mean[k]) for k in ("ucs_MPa", "tensile_MPa")
+                        if k in t and mean.get(k, 0) > 0]
+                if not logs and "cohesion_MPa" in t and mean.get("cohesion_MPa", 0) > 0 \
+                        and t["cohesion_MPa"][0] > 0:
+                    logs = [math.log(t["cohesion_MPa"][0] / mean["cohesion_MPa"])]
+                if logs:
+                    dx[j] = float(np.mean(logs))
+        lo, hi = self.bounds()
+        dx = np.clip(dx, -self.max_step(), self.max_step())
+        return np.clip(x + dx, lo, hi) - x
 
     def prior_jacobian(self, micro, mean):
         """d(residual)/dx from the model's scalings, at `micro` with macro `mean`:
@@ -636,15 +682,13 @@ class Space:
 
 
 def lm_step(J, r, lam, lo, hi, x, maxstep):
-    """Levenberg-Marquardt step minimising |r + J dx|^2 + lam |D dx|^2, scaled
-    into the trust region and the bounds."""
+    """Levenberg-Marquardt step minimising |r + J dx|^2 + lam |D dx|^2, each
+    coordinate clipped to its trust region (maxstep) and to the bounds."""
     n = J.shape[1]
     JTJ = J.T @ J
     D = np.diag(np.maximum(np.diag(JTJ), 1e-6))
     dx = np.linalg.solve(JTJ + lam * D + 1e-12 * np.eye(n), -J.T @ r)
-    s = np.max(np.abs(dx) / maxstep)
-    if s > 1.0:
-        dx = dx / s
+    dx = np.clip(dx, -maxstep, maxstep)
     xn = np.clip(x + dx, lo, hi)
     return xn - x
 
@@ -728,7 +772,7 @@ def calibrate(cfg, log=None):
 
     def show(ev, n, F, best_n):
         errs = errors(cfg, ev.mean)
-        mic = " ".join(f"{MICRO_LABEL[k]} {fmt_micro(ev.micro[k])}" for k in MICRO)
+        mic = " ".join(f"{MICRO_LABEL[k]} {fmt_micro(ev.micro[k])}" for k in MICRO + ("resid",))
         say(f"eval {n}: {mic}")
         say("   " + "  ".join(f"{k} {v:.4g} (target {t:g}, {e}{'' if ok else ' !'})"
                               for k, (v, t, e, ok) in errs.items())
@@ -740,12 +784,8 @@ def calibrate(cfg, log=None):
     x = space.to_x(cfg.start)
     lo, hi = space.bounds()
     maxstep = space.max_step()
-    # the start and, with it (the runs side by side), one probe per coordinate
-    # whose Jacobian column no scaling gives
-    probes = space.probed() if space.names else []
-    xs = [x] + [x + space.probe_step(j) * np.eye(len(x))[j] for j in probes]
-    evs = evaluate_many([space.to_micro(xx) for xx in xs], cfg.search_seeds)
-    ev, err = evs[0]
+    # 1. the start
+    ev, err = evaluate(space.to_micro(x), cfg.search_seeds)
     if ev is None:
         raise RuntimeError(f"the starting micro set failed: {err}")
     r = residuals(cfg, ev.mean)
@@ -755,25 +795,51 @@ def calibrate(cfg, log=None):
     history.append(dict(n=1, x=x.tolist(), F=F, kind="start", **ev.as_dict()))
     best = dict(x=x, r=r, F=F, ev=ev, n=1)
     show(ev, 1, F, 1)
-    J = space.prior_jacobian(ev.micro, ev.mean)
     n = 1
-    for j, xx, (evp, errp) in zip(probes, xs[1:], evs[1:]):
+    # 2. the scaling step (E by Eeq, strengths by t and c, nu by ks/kn)
+    base = dict(x=x, r=r, ev=ev)
+    dx = space.scaling_step(x, ev.mean) if space.names else np.zeros(0)
+    if len(dx) and np.max(np.abs(dx)) > 1e-6:
+        x1 = x + dx
         n += 1
-        rp = residuals(cfg, evp.mean) if evp is not None else None
-        if rp is None:
-            notes.append(f"probe of {space.names[j]} (eval {n}) failed: "
-                         f"{(errp or 'a target without value')[:300]}; its column is 0")
-            history.append(dict(n=n, x=xx.tolist(), F=None, kind=f"probe {space.names[j]}",
-                                micro=rounded(space.to_micro(xx)), error=(errp or "")[:2000]))
-            J[:, j] = 0.0
-            continue
-        J[:, j] = (rp - r) / space.probe_step(j)
-        Fp = float(rp @ rp)
-        history.append(dict(n=n, x=xx.tolist(), F=Fp, kind=f"probe {space.names[j]}",
-                            **evp.as_dict()))
-        if Fp < best["F"]:
-            best = dict(x=xx, r=rp, F=Fp, ev=evp, n=n)
-        show(evp, n, Fp, best["n"])
+        ev1, err = evaluate(space.to_micro(x1), cfg.search_seeds)
+        r1 = residuals(cfg, ev1.mean) if ev1 is not None else None
+        if r1 is None:
+            notes.append(f"the scaling step (eval {n}) failed: {(err or 'a target without value')[:300]}")
+            history.append(dict(n=n, x=x1.tolist(), F=None, kind="scaling",
+                                micro=rounded(space.to_micro(x1)), error=(err or "")[:2000]))
+        else:
+            F1 = float(r1 @ r1)
+            history.append(dict(n=n, x=x1.tolist(), F=F1, kind="scaling", **ev1.as_dict()))
+            # the scaled point is the incumbent even if its objective is higher (an
+            # envelope far off once E is right): the search descends from it
+            best = dict(x=x1, r=r1, F=F1, ev=ev1, n=n)
+            base = dict(x=x1, r=r1, ev=ev1)
+            show(ev1, n, F1, best["n"])
+    # 3. at the scaled point, one probe per coordinate whose Jacobian column no
+    # scaling gives, the runs side by side
+    probes = space.probed() if space.names else []
+    J = space.prior_jacobian(base["ev"].micro, base["ev"].mean)
+    if probes and not all(ok for (_, _, _, ok) in errors(cfg, best["ev"].mean).values()):
+        xs = [base["x"] + space.probe_step(j) * np.eye(len(x))[j] for j in probes]
+        evs = evaluate_many([space.to_micro(xx) for xx in xs], cfg.search_seeds)
+        for j, xx, (evp, errp) in zip(probes, xs, evs):
+            n += 1
+            rp = residuals(cfg, evp.mean) if evp is not None else None
+            if rp is None:
+                notes.append(f"probe of {space.names[j]} (eval {n}) failed: "
+                             f"{(errp or 'a target without value')[:300]}; its column is 0")
+                history.append(dict(n=n, x=xx.tolist(), F=None, kind=f"probe {space.names[j]}",
+                                    micro=rounded(space.to_micro(xx)), error=(errp or "")[:2000]))
+                J[:, j] = 0.0
+                continue
+            J[:, j] = (rp - base["r"]) / space.probe_step(j)
+            Fp = float(rp @ rp)
+            history.append(dict(n=n, x=xx.tolist(), F=Fp, kind=f"probe {space.names[j]}",
+                                **evp.as_dict()))
+            if Fp < best["F"]:
+                best = dict(x=xx, r=rp, F=Fp, ev=evp, n=n)
+            show(evp, n, Fp, best["n"])
     lam = 1e-3
     status = "max_evals"
     stall = 0
@@ -937,15 +1003,16 @@ def write_report(res, path=None):
     reach = reachability(res)
     if reach:
         L += ["", "## Targets not met", ""] + reach
-    L += ["", "## History", "", "Evaluation 1 is the start, the probes measure the Jacobian "
-          "columns no scaling gives (run beside the start), the steps are Levenberg-Marquardt "
-          "steps on the Broyden-updated Jacobian (doc/calibration.md).", "",
-          "| eval | kind | " + " | ".join(MICRO_LABEL[k] for k in MICRO) + " | "
+    L += ["", "## History", "", "Evaluation 1 is the start, the scaling step applies the "
+          "model's scalings to it, the probes (run side by side at the scaled point) measure the "
+          "Jacobian columns no scaling gives, the steps are Levenberg-Marquardt steps on the "
+          "Broyden-updated Jacobian (doc/calibration.md).", "",
+          "| eval | kind | " + " | ".join(MICRO_LABEL[k] for k in MICRO + ("resid",)) + " | "
           + " | ".join(cfg.targets) + " | objective |",
-          "| --- | --- |" + " --- |" * (len(MICRO) + len(cfg.targets) + 1)]
+          "| --- | --- |" + " --- |" * (len(MICRO) + 1 + len(cfg.targets) + 1)]
     for h in res.history:
         mean = h.get("mean", {})
-        L.append(f"| {h['n']} | {h.get('kind', '')} | " + " | ".join(fmt_micro(h["micro"][k]) for k in MICRO) + " | "
+        L.append(f"| {h['n']} | {h.get('kind', '')} | " + " | ".join(fmt_micro(h["micro"][k]) for k in MICRO + ("resid",)) + " | "
                  + " | ".join(_fmtv(mean.get(k)) for k in cfg.targets) + " | "
                  + (f"{h['F']:.3g}" if h.get("F") is not None else "failed") + " |")
     rn = res.runner
@@ -973,7 +1040,7 @@ def load_config(path, **over):
     import tomllib
     with open(path, "rb") as f:
         d = tomllib.load(f)
-    known = {"title", "targets", "start", "fixed", "free", "tests", "run", "tolerance"}
+    known = {"title", "targets", "start", "fixed", "free", "tests", "run", "tolerance", "scales"}
     bad = set(d) - known
     if bad:
         raise ValueError(f"{path}: unknown section(s) {', '.join(sorted(bad))} "
@@ -993,7 +1060,8 @@ def load_config(path, **over):
     runs.update({k: v for k, v in over.items() if v is not None})
     kw = dict(targets=d.get("targets", {}), start=d.get("start"), fixed=d.get("fixed"),
               free=d.get("free", {}).get("names") if isinstance(d.get("free"), dict) else d.get("free"),
-              tolerance=d.get("tolerance"), title=d.get("title"), out=out, cache=cache)
+              tolerance=d.get("tolerance"), title=d.get("title"), out=out, cache=cache,
+              scales=d.get("scales"))
     tk = {"pressures_MPa": "pressures", "modulus_test": "modulus_test", "pprep_MPa": "pprep",
           "envelope_with_ucs": "envelope_with_ucs", "Eprep": "eprep", "ratio_prep": "ratio_prep"}
     for k, v in tests.items():
@@ -1037,6 +1105,8 @@ def main(argv=None):
     except (ValueError, OSError) as exc:
         print(f"bondgran-calibrate: {exc}", file=sys.stderr)
         return 2
+    # a kill (SIGTERM) ends the runs in flight too (finished runs stay in the cache)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     res = calibrate(cfg)
     print(f"bondgran-calibrate: {res.status}; report {os.path.join(cfg.out, 'calibration.md')}")
     return 0
