@@ -648,9 +648,32 @@ class Space:
                     logs = [math.log(t["cohesion_MPa"][0] / mean["cohesion_MPa"])]
                 if logs:
                     dx[j] = float(np.mean(logs))
+        # E also moves with ks/kn (uniform-strain estimate): Eeq makes up for it
+        if "Emod" in self.names and "ratio" in self.names and "E_GPa" in t:
+            je, jr = self.names.index("Emod"), self.names.index("ratio")
+            a0 = min(math.exp(x[jr]), 0.95)
+            a1 = min(math.exp(x[jr] + dx[jr]), 0.95)
+            dx[je] -= math.log(_affine_E(a1) / _affine_E(a0))
         lo, hi = self.bounds()
-        dx = np.clip(dx, -self.max_step(), self.max_step())
+        cap = math.log(10.0)        # a trusted step: up to a factor 10
+        dx = np.clip(dx, -cap, cap)
         return np.clip(x + dx, lo, hi) - x
+
+    def exact_mask(self):
+        """1 where the Jacobian may be updated, 0 where a scaling fixes the entry:
+        the rows of E and nu (Eeq and ks/kn alone set them on one packing) and the
+        strength-factor column of the UCS and tensile rows."""
+        tk = list(self.cfg.targets)
+        M = np.ones((len(tk), len(self.names)))
+        for i, k in enumerate(tk):
+            for j, n in enumerate(self.names):
+                if k in ("E_GPa", "nu") and n not in ("ratio",) and k == "E_GPa":
+                    M[i, j] = 0.0
+                if k == "nu":
+                    M[i, j] = 0.0
+                if k in ("ucs_MPa", "tensile_MPa") and n == "strength":
+                    M[i, j] = 0.0
+        return M
 
     def prior_jacobian(self, micro, mean):
         """d(residual)/dx from the model's scalings, at `micro` with macro `mean`:
@@ -682,12 +705,38 @@ class Space:
 
 
 def lm_step(J, r, lam, lo, hi, x, maxstep):
-    """Levenberg-Marquardt step minimising |r + J dx|^2 + lam |D dx|^2, each
-    coordinate clipped to its trust region (maxstep) and to the bounds."""
+    """Levenberg-Marquardt step minimising |r + J dx|^2 + lam |D dx|^2 (D the
+    diagonal of J^T J) inside the trust region |dx_j| <= maxstep_j and the
+    bounds: the coordinate that overshoots its region most is held at the edge
+    of it (at 0 if it sits on a bound the step would push through) and the others
+    are solved again with that part of the step taken, until the rest fits. An
+    unreachable target (a residual no coordinate moves much) thus spends its
+    coordinate's region without dragging the others along a clipped direction."""
     n = J.shape[1]
-    JTJ = J.T @ J
-    D = np.diag(np.maximum(np.diag(JTJ), 1e-6))
-    dx = np.linalg.solve(JTJ + lam * D + 1e-12 * np.eye(n), -J.T @ r)
+    held = {}
+    for _ in range(n + 1):
+        act = [j for j in range(n) if j not in held]
+        dx = np.zeros(n)
+        for j, v in held.items():
+            dx[j] = v
+        if act:
+            Ja = J[:, act]
+            JTJ = Ja.T @ Ja
+            D = np.diag(np.maximum(np.diag(JTJ), 1e-9))
+            d = np.linalg.solve(JTJ + max(lam, 1e-9) * D + 1e-12 * np.eye(len(act)),
+                                -Ja.T @ (r + J @ dx))
+            dx[act] = d
+        push = [j for j in act if (x[j] <= lo[j] + 1e-12 and dx[j] < 0)
+                or (x[j] >= hi[j] - 1e-12 and dx[j] > 0)]
+        if push:
+            for j in push:
+                held[j] = 0.0
+            continue
+        over = [(abs(dx[j]) / maxstep[j], j) for j in act if abs(dx[j]) > maxstep[j]]
+        if not over:
+            break
+        _, j = max(over)
+        held[j] = math.copysign(maxstep[j], dx[j])
     dx = np.clip(dx, -maxstep, maxstep)
     xn = np.clip(x + dx, lo, hi)
     return xn - x
@@ -799,7 +848,7 @@ def calibrate(cfg, log=None):
     # 2. the scaling step (E by Eeq, strengths by t and c, nu by ks/kn)
     base = dict(x=x, r=r, ev=ev)
     dx = space.scaling_step(x, ev.mean) if space.names else np.zeros(0)
-    if len(dx) and np.max(np.abs(dx)) > 1e-6:
+    if len(dx) and np.max(np.abs(dx)) > 1e-6 and n < cfg.max_evals:
         x1 = x + dx
         n += 1
         ev1, err = evaluate(space.to_micro(x1), cfg.search_seeds)
@@ -820,7 +869,12 @@ def calibrate(cfg, log=None):
     # scaling gives, the runs side by side
     probes = space.probed() if space.names else []
     J = space.prior_jacobian(base["ev"].micro, base["ev"].mean)
-    if probes and not all(ok for (_, _, _, ok) in errors(cfg, best["ev"].mean).values()):
+    mask = space.exact_mask()
+    rw = np.array([10.0 if k in ("E_GPa", "nu") and any(
+        n == {"E_GPa": "Emod", "nu": "ratio"}[k] for n in space.names) else 1.0
+        for k in cfg.targets])
+    if probes and n < cfg.max_evals and \
+            not all(ok for (_, _, _, ok) in errors(cfg, best["ev"].mean).values()):
         xs = [base["x"] + space.probe_step(j) * np.eye(len(x))[j] for j in probes]
         evs = evaluate_many([space.to_micro(xx) for xx in xs], cfg.search_seeds)
         for j, xx, (evp, errp) in zip(probes, xs, evs):
@@ -853,7 +907,11 @@ def calibrate(cfg, log=None):
         if not space.names:
             status = "nothing free"
             break
-        dx = lm_step(J, best["r"], lam, lo, hi, best["x"], maxstep)
+        # the step is solved with the rows that a scaling settles exactly (E by Eeq,
+        # nu by ks/kn) weighted 10x: their coordinate fixes them, and the search
+        # does not trade them for a target it cannot reach (the objective, which
+        # decides what is kept, keeps the targets' own weights)
+        dx = lm_step(J * rw[:, None], best["r"] * rw, lam, lo, hi, best["x"], maxstep)
         if np.max(np.abs(dx)) < 1e-4:
             at = [space.names[j] for j in range(len(dx))
                   if best["x"][j] <= lo[j] + 1e-9 or best["x"][j] >= hi[j] - 1e-9]
@@ -876,9 +934,11 @@ def calibrate(cfg, log=None):
             history.append(dict(n=n, x=xn.tolist(), F=None, **evn.as_dict()))
             continue
         Fn = float(rn @ rn)
-        # Broyden's (good) update of the Jacobian with the step just taken
+        # Broyden's (good) update of the Jacobian with the step just taken, on the
+        # entries no exact scaling fixes (mask): the change of the other residuals
+        # must not leak into E's dependence on Eeq
         s = xn - best["x"]
-        J = J + np.outer(rn - best["r"] - J @ s, s) / float(s @ s)
+        J = J + mask * np.outer(rn - best["r"] - J @ s, s) / float(s @ s)
         history.append(dict(n=n, x=xn.tolist(), F=Fn, kind="step", **evn.as_dict()))
         if Fn < best["F"]:
             improvement = (best["F"] - Fn) / best["F"]
@@ -944,6 +1004,32 @@ def reachability(res):
     return out
 
 
+def sensitivities(res):
+    """(n of the base evaluation, [(probe label, {target: change})]) from the
+    history: each probe against the scaled point (or the start)."""
+    hist = res.history
+    base = next((h for h in hist if h.get("kind") == "scaling" and h.get("F") is not None),
+                hist[0] if hist else None)
+    if base is None:
+        return None
+    out = []
+    for h in hist:
+        kind = h.get("kind", "")
+        if not kind.startswith("probe") or h.get("F") is None:
+            continue
+        name = kind.split()[1]
+        bm, pm = base["micro"], h["micro"]
+        if name in ANGLES:
+            lab = f"{MICRO_LABEL[name]} {bm[name]:.3g} -> {pm[name]:.3g} deg"
+        elif name in ("strength", "ct"):
+            lab = (f"{name}: t x {pm['tens'] / bm['tens']:.3g}, c x {pm['coh'] / bm['coh']:.3g}")
+        else:
+            lab = f"{MICRO_LABEL[name]} x {pm[name] / bm[name]:.3g}"
+        out.append((lab, {k: h["mean"][k] - base["mean"][k] for k in res.cfg.targets
+                          if k in h["mean"] and k in base["mean"]}))
+    return (base["n"], out) if out else None
+
+
 def write_report(res, path=None):
     """calibration.md and calibration.json in the output directory."""
     cfg = res.cfg
@@ -1003,6 +1089,16 @@ def write_report(res, path=None):
     reach = reachability(res)
     if reach:
         L += ["", "## Targets not met", ""] + reach
+    sens = sensitivities(res)
+    if sens:
+        L += ["", "## Sensitivities measured by the probes", "",
+              "Change of each macro value from the scaled point (evaluation "
+              f"{sens[0]}) to each probe, seed set 0:", "",
+              "| probe | " + " | ".join(cfg.targets) + " |",
+              "| --- |" + " --- |" * len(cfg.targets)]
+        for lab, d in sens[1]:
+            L.append(f"| {lab} | " + " | ".join(
+                ("%+.3g" % d[k]) if k in d else "-" for k in cfg.targets) + " |")
     L += ["", "## History", "", "Evaluation 1 is the start, the scaling step applies the "
           "model's scalings to it, the probes (run side by side at the scaled point) measure the "
           "Jacobian columns no scaling gives, the steps are Levenberg-Marquardt steps on the "
@@ -1030,6 +1126,20 @@ def write_report(res, path=None):
               cost=dict(wall=res.wall, runs=rn.nrun, reused=rn.nhit, failed=rn.nfail, cpu=rn.cpu,
                         load=res.load))
     _write_json(os.path.join(cfg.out, "calibration.json"), js)
+    write_material(res.best["ev"].micro, os.path.join(cfg.out, "material.lmp"),
+                   f"{cfg.title}: {res.status}, {os.path.join(cfg.out, 'calibration.md')}")
+    return path
+
+
+def write_material(micro, path, note=""):
+    """The micro set as LAMMPS equal-style variables (Emod ratio tens coh fric
+    resid gamma rho), for `include` in a deck (inputs/sandbox: -var material
+    calibrated)."""
+    L = ["# BONDGRAN micro set written by bondgran.calibrate" + (f" ({note})" if note else "")]
+    for k in ("rho", "Emod", "ratio", "fric", "resid", "tens", "coh", "gamma"):
+        L.append(f"variable {k:<8} equal {micro[k]:.6g}   # {MICRO_LABEL[k]} [{MICRO_UNITS[k] or '-'}]")
+    with open(path, "w") as f:
+        f.write("\n".join(L) + "\n")
     return path
 
 
