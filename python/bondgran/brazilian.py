@@ -61,16 +61,20 @@ def summary(path):
     """The Brazilian test's results: D, t, N (m, m, spheres), st (peak sigma_t,
     MPa), epk (closure/D there), fpk (peak mean platen force, N), nt, ns (tensile
     and shear breaks at the peak), ntf, nsf (at the end), bonds0 (intact bonds
-    at the start), post (sigma_t at the end / peak), imbalance (largest
-    |F_lo - F_hi| / (F_lo + F_hi) up to the peak, for F above 10% of its peak)."""
+    at the start), post (sigma_t at the end / peak), imbalance and imbalance_max
+    (median and largest |F_lo - F_hi| / (F_lo + F_hi) up to the peak, for F above
+    10% of its peak: quasi-static loading balances the two platens; transients at
+    the breaks make the largest)."""
     meta, r = read_run(path)
     k, st, epk = peak(r)
     f = 0.5 * (r["flo"] + r["fhi"])
     sel = np.arange(k + 1)
     sel = sel[f[sel] > 0.1 * f[k]]
-    imb = float(np.max(np.abs(r["flo"][sel] - r["fhi"][sel]) / (r["flo"][sel] + r["fhi"][sel]))) \
-        if len(sel) else float("nan")
+    im = np.abs(r["flo"][sel] - r["fhi"][sel]) / (r["flo"][sel] + r["fhi"][sel])
+    imb = float(np.median(im)) if len(sel) else float("nan")
+    imbmax = float(np.max(im)) if len(sel) else float("nan")
     return dict(D=meta["D"], t=meta["t"], N=meta["N"], st=st, epk=epk, fpk=float(f[k]),
                 nt=int(r["nt"][k]), ns=int(r["ns"][k]), ntf=int(r["nt"][-1]),
                 nsf=int(r["ns"][-1]), bonds0=int(r["ni"][0]),
-                post=float(r["st"][-1] / st) if st > 0 else float("nan"), imbalance=imb)
+                post=float(r["st"][-1] / st) if st > 0 else float("nan"), imbalance=imb,
+                imbalance_max=imbmax)

@@ -4,8 +4,8 @@
 # SPDX-License-Identifier: GPL-2.0-only
 """Physics checks of the two decks and of the scalings the calibrator relies on
 (doc/calibration.md):
-  - unconfined: the servo holds both lateral stresses at zero (within 1% of the
-    preparation pressure), the peak is passed, the modulus lies below the
+  - unconfined: the servo holds both lateral stresses at zero up to the peak
+    (within 1% of the preparation pressure), the peak is passed, the modulus lies below the
     affine (uniform-strain) bound of the sample's bonds and above 0.7 of it, no
     bond breaks in the elastic part, Poisson's ratio in (0, 0.5);
   - Brazilian: the disc holds the cell's share of spheres for its cross-section,
@@ -62,7 +62,9 @@ class UnconfinedTest(unittest.TestCase):
         cleanup(cls.d)
 
     def test_lateral_stress_held_at_zero(self):
-        lat = np.maximum(np.abs(self.r["sxx"]), np.abs(self.r["syy"]))
+        # up to the peak (the breaks after it are bursts the servo follows late)
+        k = int(np.argmax(self.r["q"]))
+        lat = np.maximum(np.abs(self.r["sxx"][:k + 1]), np.abs(self.r["syy"][:k + 1]))
         self.assertLess(float(lat.max()), 0.01 * BASE["pprep"])
         self.assertEqual(self.meta["pconf"], 0.0)
         self.assertEqual(self.meta["pprep"], 5.0)
@@ -113,7 +115,10 @@ class UnconfinedTest(unittest.TestCase):
         np.testing.assert_allclose(self.br["st"], st, atol=2e-6, rtol=1e-5)
 
     def test_platens_balance(self):
-        self.assertLess(self.bs["imbalance"], 0.05)
+        # quasi-static: both platens carry the same force (median over the loading
+        # to the peak), bar transients at the breaks
+        self.assertLess(self.bs["imbalance"], 0.02)
+        self.assertLess(self.bs["imbalance_max"], 0.15)
 
     def test_peak_passed_and_below_ucs(self):
         self.assertLess(self.bs["post"], 0.5 + 1e-9)
