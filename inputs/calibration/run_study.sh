@@ -7,6 +7,7 @@
 #   4. the study's rock at the small scale (2,000 spheres), from 2.'s micro set
 #   5. the quick sandbox with the study's and with the calibrated micro set,
 #      analysed as scripts/run-main.sh does, compared (compare_sandbox.py)
+#   6. the cost: stage 2 again from an empty cache (its wall time on 2 cores)
 #   inputs/calibration/run_study.sh [first_stage] [last_stage]
 # Finished runs are cached in out/calibration-cache: run it again to resume.
 # SPDX-License-Identifier: GPL-2.0-only
@@ -17,7 +18,7 @@ export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"
 CACHE="$ROOT/out/calibration-cache"
 RES="$HERE/results"
 FIRST="${1:-1}"
-LAST="${2:-5}"
+LAST="${2:-6}"
 mkdir -p "$RES" "$CACHE"
 LOG="$RES/run_study.log"
 say() { echo "[$(date -u +%H:%M:%S) UTC] $* (load $(cut -d' ' -f1-3 /proc/loadavg))" | tee -a "$LOG"; }
@@ -53,7 +54,7 @@ best = json.load(open(sys.argv[1]))["best"]["micro"]
 text = open(sys.argv[1].replace("results/study/calibration.json", "study_resid.toml")).read()
 text = text.replace('title = "The study\'s rock: Eeq, bond strengths, phi_b and phi_r"',
                     'title = "The study\'s rock at the small scale (2,000 spheres), from the test scale\'s micro set"')
-text = text.replace('scale = "test"', 'scale = "small"').replace("max_evals = 14", "max_evals = 8")
+text = text.replace('scale = "test"', 'scale = "small"').replace("max_evals = 14", "max_evals = 6")
 text = text.replace('free = ["Emod", "strength", "fric", "resid"]', 'free = ["Emod", "strength", "resid"]')
 text = text.replace("final_seeds = 3", "final_seeds = 2").replace('out = "results/study"', 'out = "."')
 text = text.replace("[tests]", "[start]\n" + "".join(
@@ -84,5 +85,15 @@ if stage 5; then
      "$ROOT/out/sandbox-calibrated/fractures/fracture_stats.txt" "$ROOT/out/sandbox-calibrated/faults/faults_summary.txt" \
      "$RES/sandbox-calibrated/" 2>/dev/null || true
   say "stage 5 done in $(( $(date +%s) - t0 )) s"
+fi
+if stage 6; then
+  say "stage 6: stage 2 again from an empty cache (the cost)"
+  t0=$(date +%s)
+  rm -rf "$ROOT/out/calibration-cache-timing" "$ROOT/out/study-timing"
+  "$CAL" "$HERE/study_resid.toml" --cache "$ROOT/out/calibration-cache-timing" \
+    --out "$ROOT/out/study-timing" | grep -v "^\[.*\]   run " || true
+  mkdir -p "$RES/study-timing"
+  cp "$ROOT/out/study-timing/calibration.md" "$RES/study-timing/" 2>/dev/null || true
+  say "stage 6 done in $(( $(date +%s) - t0 )) s"
 fi
 say "run_study.sh: stages $FIRST-$LAST finished"

@@ -827,6 +827,13 @@ def calibrate(cfg, log=None):
                               for k, (v, t, e, ok) in errs.items())
             + f"  objective {F:.3g}; best: eval {best_n}"
             + f"  [{runner.nrun} runs, {runner.nhit} reused, {time.time() - t_start:.0f} s]")
+        # the report so far (status "running"), so that a killed calibration leaves
+        # its best point on disk (the runs themselves are in the cache)
+        try:
+            write_report(Result(cfg, history, best, best["ev"], runner, time.time() - t_start,
+                                "running", notes, (load0, _uptime())))
+        except Exception as exc:      # a report must not stop the calibration
+            say(f"(report not written: {exc})")
 
     history = []
     notes = []

@@ -89,11 +89,16 @@ class SpaceTest(unittest.TestCase):
         x = sp.to_x(c.start)
         dx = sp.scaling_step(x, {"E_GPa": 2.5, "nu": 0.25, "ucs_MPa": 20})
         m = sp.to_micro(x + dx)
-        self.assertAlmostEqual(m["Emod"] / c.start["Emod"], 4.0, places=9)   # E ~ Eeq
         self.assertAlmostEqual(m["tens"] / c.start["tens"], 2.0, places=9)   # UCS ~ t, c
         # nu: the uniform-strain estimate (1 - a)/(4 + a) scaled by 0.2/0.25
         a0, a1 = c.start["ratio"], m["ratio"]
         self.assertAlmostEqual((1 - a1) / (4 + a1), (1 - a0) / (4 + a0) * 0.8, places=9)
+        # E ~ Eeq, and Eeq makes up for the change of the uniform-strain E with ks/kn
+        # (E = 9KG/(3K+G), K ~ 1/9, G ~ (2 + 3a)/30)
+        def eaff(a):
+            K, G = 1 / 9, (2 + 3 * a) / 30
+            return 9 * K * G / (3 * K + G)
+        self.assertAlmostEqual(m["Emod"] * eaff(a1) / (c.start["Emod"] * eaff(a0)), 4.0, places=9)
 
     def test_scaling_step_stays_in_trust_region(self):
         c = self.cfg({"E_GPa": 1000})

@@ -52,9 +52,26 @@ class Triaxial(unittest.TestCase):
         self.path = os.path.join(self.dir, "triax.txt")
         self.e1, self.q = record(self.path)
 
+    def test_unconfined_header(self):
+        # the unconfined test (pconf 0) names its preparation pressure; the servo
+        # error is relative to it (the lateral stresses of the record are PCONF,
+        # i.e. PCONF off the unconfined target 0)
+        with open(self.path) as f:
+            text = f.read()
+        first, rest = text.split("\n", 1)
+        first = first.replace(f"pconf {PCONF:g} MPa", "pconf 0 MPa") + " pprep 5 MPa"
+        with open(self.path, "w") as f:
+            f.write(first + "\n" + rest)
+        meta, r = triaxial.read_run(self.path)
+        self.assertEqual((meta["pconf"], meta["pprep"]), (0.0, 5.0))
+        s = triaxial.summary(self.path)
+        self.assertAlmostEqual(s["servo"], float(np.max(np.abs(r["sxx"]))) / 5.0, places=12)
+
     def test_read_run(self):
         meta, r = triaxial.read_run(self.path)
-        self.assertEqual(meta, dict(pconf=PCONF, scale="test", N=N, seed=77, erate=0.02))
+        # no "pprep" in the header (records before the unconfined test): pconf
+        self.assertEqual(meta, dict(pconf=PCONF, scale="test", N=N, seed=77, erate=0.02,
+                                    pprep=PCONF))
         self.assertEqual(list(r), triaxial.COLUMNS)
         self.assertEqual(len(r["q"]), NREC)
 
