@@ -22,8 +22,6 @@ import argparse
 import os
 import time
 
-import numpy as np
-
 from bondgran import calibrate as cal
 
 TRUTH = dict(cal.STUDY_MICRO, Emod=1.2e10, ratio=0.2, tens=8.0e6, coh=1.2e7, fric=25.0)

@@ -1043,7 +1043,7 @@ def write_report(res, path=None):
     path = path or os.path.join(cfg.out, "calibration.md")
     fin = res.final
     L = [f"# {cfg.title}", ""]
-    L.append(f"Written by `bondgran.calibrate` (doc/calibration.md). Tests: "
+    L.append("Written by `bondgran.calibrate` (doc/calibration.md). Tests: "
              + ", ".join(filter(None, [
                  "unconfined compression" if cfg.tests()[0] else "",
                  "Brazilian" if cfg.tests()[1] else "",

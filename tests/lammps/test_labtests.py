@@ -18,7 +18,6 @@
 Run with /usr/bin/python3 (ctest does)."""
 import math
 import os
-import re
 import unittest
 
 import numpy as np
