@@ -15,7 +15,7 @@ set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"
-CACHE="$ROOT/out/calibration-cache"
+CACHE="${BONDGRAN_CALIB_CACHE:-$ROOT/out/calibration-cache}"
 RES="$HERE/results"
 FIRST="${1:-1}"
 LAST="${2:-6}"

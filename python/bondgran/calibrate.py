@@ -626,8 +626,10 @@ class Space:
         """The step the model's scalings give from x with macro values `mean`:
         log Eeq by log(E_target/E); ks/kn so that the uniform-strain nu changes by
         nu_target/nu; the common strength factor by the mean log ratio of the
-        strength targets (UCS, tensile; the cohesion alone when it is the only
-        one and positive). Others unchanged (they are probed)."""
+        strength targets (UCS, tensile: proportional to t and c at zero confinement;
+        not the cohesion, an intercept with an offset: at a cohesion near zero its
+        ratio to the target says nothing about the bonds). Others unchanged (they
+        are probed)."""
         t = self.cfg.targets
         dx = np.zeros(len(x))
         for j, n in enumerate(self.names):
@@ -643,9 +645,6 @@ class Space:
             elif n in ("strength", "tens", "coh"):
                 logs = [math.log(t[k][0] / mean[k]) for k in ("ucs_MPa", "tensile_MPa")
                         if k in t and mean.get(k, 0) > 0]
-                if not logs and "cohesion_MPa" in t and mean.get("cohesion_MPa", 0) > 0 \
-                        and t["cohesion_MPa"][0] > 0:
-                    logs = [math.log(t["cohesion_MPa"][0] / mean["cohesion_MPa"])]
                 if logs:
                     dx[j] = float(np.mean(logs))
         # E also moves with ks/kn (uniform-strain estimate): Eeq makes up for it
