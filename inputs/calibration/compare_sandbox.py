@@ -19,8 +19,15 @@ import re
 import numpy as np
 
 
+def find(d, sub, name):
+    """d/sub/name (a scripts/run-main.sh output directory) or d/name (the flat
+    layout of inputs/sandbox/results, collect_results.sh)."""
+    p = os.path.join(d, sub, name)
+    return p if os.path.exists(p) else os.path.join(d, name)
+
+
 def fractures(d):
-    with open(os.path.join(d, "fractures", "fracture_stats.txt")) as f:
+    with open(find(d, "fractures", "fracture_stats.txt")) as f:
         text = f.read()
     m = re.search(r"breaks: (\d+), tensile (\d+), shear (\d+)", text)
     if not m:
@@ -29,11 +36,11 @@ def fractures(d):
 
 
 def faults(d):
-    with open(os.path.join(d, "faults", "fault_tracks.csv")) as f:
+    with open(find(d, "faults", "fault_tracks.csv")) as f:
         rows = list(csv.DictReader(f))
     lasting = [r for r in rows if int(r["frames"]) >= 3]
     frames = []
-    with open(os.path.join(d, "faults", "faults_summary.txt")) as f:
+    with open(find(d, "faults", "faults_summary.txt")) as f:
         for ln in f:
             m = re.match(r"step (\d+) \(([\d.]+) %\): (\d+) faults", ln)
             if m:

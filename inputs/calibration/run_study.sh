@@ -71,15 +71,21 @@ if stage 5; then
   say "stage 5: quick sandbox, study micro set and calibrated ($MAT)"
   t0=$(date +%s)
   cd "$ROOT"
-  BONDGRAN_OUT="$ROOT/out/sandbox-study" nice -n 10 scripts/run-main.sh > "$ROOT/out/sandbox-study.log" 2>&1
-  say "sandbox (study) done in $(( $(date +%s) - t0 )) s"
+  # the study's micro set: the committed quick run (inputs/sandbox/results: the same
+  # deck and seed, scripts/run-main.sh on 2 ranks), unless BONDGRAN_RUN_STUDY_SANDBOX=1
+  STUDY_DIR="$ROOT/inputs/sandbox/results"
+  if [ "${BONDGRAN_RUN_STUDY_SANDBOX:-0}" = 1 ]; then
+    STUDY_DIR="$ROOT/out/sandbox-study"
+    BONDGRAN_OUT="$STUDY_DIR" nice -n 10 scripts/run-main.sh > "$ROOT/out/sandbox-study.log" 2>&1
+    say "sandbox (study) done in $(( $(date +%s) - t0 )) s"
+  fi
   t1=$(date +%s)
   BONDGRAN_OUT="$ROOT/out/sandbox-calibrated" BONDGRAN_SANDBOX_ARGS="-var material calibrated -var matfile $MAT" \
     nice -n 10 scripts/run-main.sh > "$ROOT/out/sandbox-calibrated.log" 2>&1
   say "sandbox (calibrated) done in $(( $(date +%s) - t1 )) s"
-  /usr/bin/python3 "$HERE/compare_sandbox.py" "$ROOT/out/sandbox-study" "$ROOT/out/sandbox-calibrated" \
+  /usr/bin/python3 "$HERE/compare_sandbox.py" "$STUDY_DIR" "$ROOT/out/sandbox-calibrated" \
     --out "$RES/sandbox_compare.md" \
-    --note "Calibrated set: \`${MAT#$ROOT/}\`. Wall times: study $(grep -o 'run took [0-9]* s' "$ROOT/out/sandbox-study.log" || echo '?'), calibrated $(grep -o 'run took [0-9]* s' "$ROOT/out/sandbox-calibrated.log" || echo '?') (2 MPI ranks)."
+    --note "Study's set: \`${STUDY_DIR#$ROOT/}\`; calibrated set: \`${MAT#$ROOT/}\`, its run: $(grep -o 'run took [0-9]* s' "$ROOT/out/sandbox-calibrated.log" || echo '?') (2 MPI ranks, nice 10, load $(cut -d' ' -f1 /proc/loadavg))."
   mkdir -p "$RES/sandbox-calibrated"
   cp "$ROOT/out/sandbox-calibrated/report.md" "$ROOT/out/sandbox-calibrated/faults/faults_timeline.png" \
      "$ROOT/out/sandbox-calibrated/fractures/fracture_stats.txt" "$ROOT/out/sandbox-calibrated/faults/faults_summary.txt" \
