@@ -16,7 +16,8 @@ Targets (any subset, each with a weight): E_GPa (Young's modulus), nu (Poisson's
 ratio), ucs_MPa (unconfined compressive strength), tensile_MPa (Brazilian
 indirect tensile strength), friction_deg and cohesion_MPa (Mohr-Coulomb
 envelope of triaxial peaks). Micro parameters found: Emod (Eeq), ratio (ks/kn),
-tens (t), coh (c), fric (phi_b); resid (phi_r), gamma and rho stay fixed.
+tens (t), coh (c), fric (phi_b), and resid (phi_r) when listed in `free`; gamma
+and rho stay fixed.
 
 The tests are the project's decks: inputs/triaxial/in.triaxial (triaxial at
 each confining pressure; with pconf 0 the unconfined compression test, giving
@@ -30,13 +31,14 @@ contents: a calibration that is stopped and started again reuses every
 finished run.
 
 The scheme (doc/calibration.md): residuals in log space for the positive
-quantities (E, nu, UCS, tensile) and relative to the target for the envelope
-(friction, cohesion); a Jacobian first taken from the model's scalings
-(E proportional to Eeq, strengths to t and c, nu from ks/kn through the
-uniform-strain estimate, friction from phi_b), so that the first step is the
-scaling step, then corrected by Broyden's update after every evaluation;
-Levenberg-Marquardt steps in log parameter space inside a trust region and the
-parameter bounds.
+quantities (E, nu, UCS, tensile) and relative to a scale for the envelope
+(friction, cohesion); first the scaling step (E proportional to Eeq on one
+packing, the unconfined strengths to t and c, nu from ks/kn through the
+uniform-strain estimate), then probes of the coordinates no scaling settles
+(c/t, phi_b, phi_r, and Eeq and the strengths against the envelope), side by
+side, then Levenberg-Marquardt steps in log parameter space inside a trust
+region and the bounds, the Jacobian corrected by Broyden's update after every
+evaluation.
 """
 import argparse
 import hashlib
