@@ -19,19 +19,19 @@ import re
 import numpy as np
 
 
-def find(d, sub, name):
-    """d/sub/name (a scripts/run-main.sh output directory) or d/name (the flat
-    layout of inputs/sandbox/results, collect_results.sh)."""
+def find(d, sub, name, flat=None):
+    """d/sub/name (a scripts/run-main.sh output directory) or d/flat (the flat
+    layout of inputs/sandbox/results, collect_results.sh; default the same name)."""
     p = os.path.join(d, sub, name)
-    return p if os.path.exists(p) else os.path.join(d, name)
+    return p if os.path.exists(p) else os.path.join(d, flat or name)
 
 
 def fractures(d):
-    with open(find(d, "fractures", "fracture_stats.txt")) as f:
+    with open(os.path.join(d, "fracture_stats.txt")) as f:
         text = f.read()
     m = re.search(r"breaks: (\d+), tensile (\d+), shear (\d+)", text)
     if not m:
-        raise ValueError(f"{d}: no break counts in fractures/fracture_stats.txt")
+        raise ValueError(f"{d}: no break counts in fracture_stats.txt")
     return dict(breaks=int(m.group(1)), tensile=int(m.group(2)), shear=int(m.group(3)))
 
 
@@ -40,7 +40,7 @@ def faults(d):
         rows = list(csv.DictReader(f))
     lasting = [r for r in rows if int(r["frames"]) >= 3]
     frames = []
-    with open(find(d, "faults", "faults_summary.txt")) as f:
+    with open(find(d, "faults", "summary.txt", "faults_summary.txt")) as f:
         for ln in f:
             m = re.match(r"step (\d+) \(([\d.]+) %\): (\d+) faults", ln)
             if m:

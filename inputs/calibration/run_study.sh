@@ -86,10 +86,7 @@ if stage 5; then
   /usr/bin/python3 "$HERE/compare_sandbox.py" "$STUDY_DIR" "$ROOT/out/sandbox-calibrated" \
     --out "$RES/sandbox_compare.md" \
     --note "Study's set: \`${STUDY_DIR#$ROOT/}\`; calibrated set: \`${MAT#$ROOT/}\`, its run: $(grep -o 'run took [0-9]* s' "$ROOT/out/sandbox-calibrated.log" || echo '?') (2 MPI ranks, nice 10, load $(cut -d' ' -f1 /proc/loadavg))."
-  mkdir -p "$RES/sandbox-calibrated"
-  cp "$ROOT/out/sandbox-calibrated/report.md" "$ROOT/out/sandbox-calibrated/faults/faults_timeline.png" \
-     "$ROOT/out/sandbox-calibrated/fractures/fracture_stats.txt" "$ROOT/out/sandbox-calibrated/faults/faults_summary.txt" \
-     "$RES/sandbox-calibrated/" 2>/dev/null || true
+  "$ROOT/inputs/sandbox/collect_results.sh" "$ROOT/out/sandbox-calibrated" "$RES/sandbox-calibrated"
   say "stage 5 done in $(( $(date +%s) - t0 )) s"
 fi
 if stage 6; then
