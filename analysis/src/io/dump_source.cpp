@@ -50,6 +50,24 @@ namespace {
     return v == std::floor(v) && v >= -2147483648.0 && v <= 2147483647.0;
   }
 
+  // The id column: an integer, or an integral "12.0"-style number; the end of the field,
+  // nullptr when it is neither (v is then unspecified).
+  const char *parse_id(const char *p, const char *e, int64_t &v)
+  {
+    v = 0;
+    auto res = std::from_chars(p, e, v);
+    const char *q = res.ec == std::errc() ? res.ptr : nullptr;
+    if (q && q < e && !is_space(*q)) {
+      double d;
+      q = parse_double(p, e, d);
+      if (q && d == std::floor(d) && std::fabs(d) < 9e15)
+        v = static_cast<int64_t>(d);
+      else
+        q = nullptr;
+    }
+    return q;
+  }
+
   // One atom row (without its newline) as read_text_rows accepts it: the same checks,
   // the same values; false on anything read_text_rows would reject (it then reparses the
   // rows and names the error).
@@ -63,16 +81,7 @@ namespace {
       const char *q;
       if (static_cast<int>(c) == cid) {
         int64_t v;
-        auto res = std::from_chars(p, e, v);
-        q = res.ec == std::errc() ? res.ptr : nullptr;
-        if (q && q < e && !is_space(*q)) {
-          double d;
-          q = parse_double(p, e, d);
-          if (q && d == std::floor(d) && std::fabs(d) < 9e15)
-            v = static_cast<int64_t>(d);
-          else
-            q = nullptr;
-        }
+        q = parse_id(p, e, v);
         id = v;
         out[c] = static_cast<double>(v);
       } else {
@@ -456,17 +465,7 @@ void DumpReader::Source::read_text_rows(Frame &f, size_t n, int cid, const Colum
       const char *q;
       if (static_cast<int>(c) == cid) {
         int64_t v;
-        auto res = std::from_chars(p, e, v);
-        q = res.ec == std::errc() ? res.ptr : nullptr;
-        if (q && q < e && !is_space(*q)) {
-          // "12.0"-style ids are accepted if integral
-          double d;
-          q = parse_double(p, e, d);
-          if (q && d == std::floor(d) && std::fabs(d) < 9e15)
-            v = static_cast<int64_t>(d);
-          else
-            q = nullptr;
-        }
+        q = parse_id(p, e, v);
         ids_raw.push_back(v);
         out[c] = static_cast<double>(v);
       } else {
